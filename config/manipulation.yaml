@@ -8,6 +8,10 @@ sampling:
   object_linear_speed_m_s: 0.01   # fixed-point translation speed
   rolling_speed_rad_s: 0.25       # |omega_x|, |omega_y| of a rolling finger during reconfiguration
   hold_theta6: true               # PCwF/SF redundancy: joint 6 held (seed 5.2)
+  # PCwF/SF fixed-point plans: the finger turns with the object at the contact
+  # (no rolling; PCwF keeps its spin free, SF holds like CF). false: the seed's
+  # least-norm orientation, which rolls the ball along (docs/results.md).
+  fixed_point_no_rolling: true
 
 # The seed's ball grasp (C.1, 5.12, Table 6.3) used by the CLI.
 ball:

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <numbers>
+#include <algorithm>
 #include <vector>
 
 #include <tactus_lcm/command_ack_t.hpp>
@@ -315,6 +317,24 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
   const planning::PlanCheck check = planning::CheckPlan(bench_, grasp, plan, options.checks);
   if (!check.ok()) {
     *why = std::string(planning::PlanStatusName(check.status)) + ": " + check.detail;
+    // Where: which finger, and how far into the motion (it is linear in time).
+    if (check.finger >= 0) *why += " (finger " + std::to_string(check.finger + 1);
+    if (check.sample >= 0) {
+      const double t = check.sample * options.sample_period_s;
+      char where[96];
+      if (r.kind == control::CommandKind::kRotate)
+        std::snprintf(where, sizeof where, "%s%.1f deg of %.1f deg",
+                      check.finger >= 0 ? ", at " : " (at ",
+                      std::min(t * options.object_angular_speed_rad_s, std::abs(motion.angle_rad)) *
+                          180.0 / std::numbers::pi,
+                      std::abs(motion.angle_rad) * 180.0 / std::numbers::pi);
+      else
+        std::snprintf(where, sizeof where, "%s%.3f m of %.3f m", check.finger >= 0 ? ", at " : " (at ",
+                      std::min(t * options.object_linear_speed_m_s, motion.translation_P_m.norm()),
+                      motion.translation_P_m.norm());
+      *why += where;
+    }
+    if (check.finger >= 0 || check.sample >= 0) *why += ")";
     return nullptr;
   }
   // The plan moves the object at constant speed; the stream must start and

@@ -45,6 +45,30 @@ control::BenchJoints ReadBenchJoints(const Field& parent, std::string_view name)
   return out;
 }
 
+// A step's fingers: a list of 1-based finger numbers (e.g. [1, 3, 4]) with
+// at least `min_count` different ones, or, for `move`, the command's bit mask
+// 1..15 (bit 0 = finger 1) as the LCM command carries it.
+std::uint8_t ReadFingers(const Field& f, int min_count) {
+  std::uint8_t mask = 0;
+  if (f.IsSequence()) {
+    for (std::size_t i = 0; i < f.Size(); ++i) {
+      const Field e = f.At(i);
+      const int n = static_cast<int>(e.NumberIn(1, 4));
+      if (e.Number() != n) e.Fail("expected a finger number 1..4");
+      mask = static_cast<std::uint8_t>(mask | (1u << (n - 1)));
+    }
+  } else {
+    mask = static_cast<std::uint8_t>(f.NumberIn(1, 15));
+    if (f.Number() != mask) f.Fail("expected a list of finger numbers or a mask 1..15");
+  }
+  int count = 0;
+  for (int b = 0; b < 4; ++b) count += (mask >> b) & 1;
+  if (count < min_count)
+    f.Fail(min_count == 3 ? "a hand needs at least three different fingers"
+                          : "expected at least one finger");
+  return mask;
+}
+
 SupervisorState ParseState(const Field& f) {
   std::vector<std::string> names;
   for (int s = 0; s <= static_cast<int>(SupervisorState::kAborted); ++s)
@@ -136,24 +160,13 @@ ScenarioStep ReadStep(const Field& item) {
   if (s.is_wait) s.duration_s = o["duration_s"].NumberIn(0.0, 1e6);
   if (s.command.kind == CommandKind::kMove) {
     s.command.joints = ReadBenchJoints(o, "joints");
-    if (const auto f = o.Find("fingers"))
-      s.command.finger_mask = static_cast<std::uint8_t>(f->NumberIn(1, 15));
+    if (const auto f = o.Find("fingers")) s.command.finger_mask = ReadFingers(*f, 1);
   }
   if (s.command.kind == CommandKind::kAcquire) {
+    // The hand (the seed ran most trials with 1, 3, 4).
     if (const auto f = o.Find("fingers")) {
-      // The hand, as 1-based finger numbers (the seed ran most trials with 1, 3, 4).
       if (!f->IsSequence()) f->Fail("expected a list of finger numbers, e.g. [1, 3, 4]");
-      std::uint8_t mask = 0;
-      for (std::size_t i = 0; i < f->Size(); ++i) {
-        const Field e = f->At(i);
-        const int n = static_cast<int>(e.NumberIn(1, 4));
-        if (e.Number() != n) e.Fail("expected a finger number 1..4");
-        mask = static_cast<std::uint8_t>(mask | (1u << (n - 1)));
-      }
-      int count = 0;
-      for (int b = 0; b < 4; ++b) count += (mask >> b) & 1;
-      if (count < 3) f->Fail("a hand needs at least three different fingers");
-      s.command.finger_mask = mask;
+      s.command.finger_mask = ReadFingers(*f, 3);
     }
   }
   if (s.command.kind == CommandKind::kRotate) {

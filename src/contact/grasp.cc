@@ -104,18 +104,31 @@ JointRates ModifiedConstraintRates(const Jacobian6& J_spatial, const Pose& X_PS,
 }
 
 JointRates FixedContactRates(const Jacobian6& J_spatial, const Pose& X_PS, const Pose& X_SC,
-                             const Twist& V_PO, FingerModel model, bool hold_theta6) {
+                             const Twist& V_PO, FingerModel model, bool hold_theta6,
+                             bool no_rolling) {
   using Rows = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 7, 6>;
   using Rhs = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 7, 1>;
-  const WrenchBasis B = Basis(model);
-  const int m = static_cast<int>(B.cols());
+  // No rolling: the tangential rotations ω_x, ω_y (twist rows 3, 4) join the
+  // model's rows; PCwF + them = {0,1,2,3,4}, SF + them = all six (CF's).
+  const FingerModel rows_model =
+      no_rolling && model == FingerModel::kSoftFinger ? FingerModel::kCompliantFinger : model;
+  const WrenchBasis B = Basis(rows_model);
+  const int m_model = static_cast<int>(B.cols());
+  const bool extra = no_rolling && rows_model == FingerModel::kPointWithFriction;
+  const int m = m_model + (extra ? 2 : 0);
   const bool hold = hold_theta6 && m < 6;
   const int n = m + (hold ? 1 : 0);
   Rows A(n, 6);
   Rhs b(n);
-  A.topRows(m) = B.transpose() * (AdjointInverse(X_SC) * J_spatial);
+  const Jacobian6 J_C = AdjointInverse(X_SC) * J_spatial;
   // V^b of the object-fixed contact frame: Ad_{X_PC}⁻¹ V^s_PO, X_PC = X_PS X_SC.
-  b.head(m) = B.transpose() * (AdjointInverse(X_PS * X_SC) * V_PO);
+  const Twist V_C = AdjointInverse(X_PS * X_SC) * V_PO;
+  A.topRows(m_model) = B.transpose() * J_C;
+  b.head(m_model) = B.transpose() * V_C;
+  if (extra) {
+    A.middleRows(m_model, 2) = J_C.middleRows(3, 2);
+    b.segment(m_model, 2) = V_C.segment(3, 2);
+  }
   if (hold) {
     A.row(m).setZero();
     A(m, 5) = 1.0;

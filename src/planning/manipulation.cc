@@ -475,12 +475,15 @@ ManipulationPlan PlanFixedPoint(const BenchKinematics& bench, const Grasp& grasp
       const Pose& X_PS = bench.X_PS[U(c.finger)];
       const JointVector& q_prev = plan.fingers[U(i)].q.back();
       Pose X_OF = X_OF0[U(i)];
-      if (c.model != FingerModel::kCompliantFinger) {
+      const bool rigid = c.model == FingerModel::kCompliantFinger ||
+                         (options.no_rolling && c.model == FingerModel::kSoftFinger);
+      if (!rigid) {
         // Orientation from the least-norm rates (midpoint rule), position put back.
         auto rates = [&](const JointVector& q, double tt, contact::JointRates* r) {
           const Pose X_SC = X_PS.inverse(Eigen::Isometry) * object_at(tt) * X_OC[U(i)];
           *r = contact::FixedContactRates(kinematics::SpatialJacobian(bench.model, q), X_PS, X_SC,
-                                          twist_at(tt), c.model, options.hold_theta6);
+                                          twist_at(tt), c.model, options.hold_theta6,
+                                          options.no_rolling);
           return r->status == contact::RateStatus::kOk;
         };
         contact::JointRates r1, r2;

@@ -40,6 +40,7 @@ ManipulationOptions LoadManipulationConfig(const std::string& path) {
   o.object_linear_speed_m_s = Positive(s, "object_linear_speed_m_s");
   o.rolling_speed_rad_s = Positive(s, "rolling_speed_rad_s");
   o.hold_theta6 = s["hold_theta6"].Bool();
+  o.no_rolling = s["fixed_point_no_rolling"].Bool();
 
   const config::Field b = root["ball"];
   o.ball_radius_m = PositiveLength(b, "radius");

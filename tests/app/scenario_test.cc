@@ -400,8 +400,24 @@ TEST(ScenarioTest, MalformedFilesAreRefusedWithLineAndField) {
        "0.5 rad"},
       {"negative_noise", "sim: {pad_noise_sigma_v: -1}\nsteps: [enable]\n", "pad_noise_sigma_v"},
       {"zero_axis", "report: {rotation_axis: [0, 0, 0]}\nsteps: [enable]\n", "nonzero length"},
+      {"two_finger_hand", "steps:\n  - acquire: {fingers: [1, 3]}\n", "three different fingers"},
+      {"acquire_mask", "steps:\n  - acquire: {fingers: 13}\n", "list of finger numbers"},
+      {"move_finger_5", "steps:\n  - move: {joints_deg: [0, 0, 0, 0, 0, 0], fingers: [5]}\n",
+       "[1, 4]"},
+      {"move_fraction_mask", "steps:\n  - move: {joints_deg: [0, 0, 0, 0, 0, 0], fingers: 2.5}\n",
+       "a mask 1..15"},
   };
   testing_files::ExpectRefused(cases);
+  // `move` takes the finger list as `acquire` does, or the command's mask.
+  const auto mask_of = [](const char* fingers) {
+    const Scenario sc = LoadScenario(testing_files::WriteScenario(
+        "move_fingers", std::string("steps:\n  - move: {joints_deg: [0, 0, 0, 0, 0, 0], fingers: ") +
+                            fingers + "}\n"));
+    return sc.steps.at(0).command.finger_mask;
+  };
+  EXPECT_EQ(mask_of("[1, 3, 4]"), 0b1101);
+  EXPECT_EQ(mask_of("13"), 0b1101);
+  EXPECT_EQ(mask_of("[2]"), 0b0010);
   // A daemon config that does not exist, relative to the scenario.
   const std::string path = ::testing::TempDir() + "/missing_config.yaml";
   std::ofstream(path) << "name: x\ndaemon_config: nowhere.yaml\nsteps: [enable]\n";

@@ -87,6 +87,47 @@ TEST(GraspTest, ConstraintRowsHoldForEveryFingerModel) {
   EXPECT_LT((v_finger - v_object).norm(), 1e-9);
 }
 
+TEST(GraspTest, NoRollingTurnsTheFingerWithTheObjectAtTheContact) {
+  const auto& b = testing::Bench();
+  const int finger = 0;
+  const double rf = b.tip_radius_m[finger];
+  const Vec5 x = (Vec5() << 0.05, 0.1, -0.05, -std::numbers::pi / 2 + 0.1, -0.1).finished();
+  JointVector q;
+  ASSERT_TRUE(testing::FingerJoints(finger, x, &q));
+  const Jacobian6 Js = kinematics::SpatialJacobian(b.model, q);
+  const Pose& X_PS = b.X_PS[finger];
+  const Pose X_SC = kinematics::ForwardKinematics(b.model, q) * testing::TipToCentre(rf) *
+                    LocalFrame(SphereChart(rf, x[0], x[1]));
+  const Vector3 w = Vector3(0.3, -0.2, 0.5);  // tangential and normal parts at the contact
+  Twist V_PO;
+  V_PO << -w.cross(testing::BallPose().translation()), w;
+  // The finger's body twist relative to the object's, in the contact frame.
+  auto relative = [&](const JointVector& qdot) -> Twist {
+    return AdjointInverse(X_SC) * (Js * qdot) - AdjointInverse(X_PS * X_SC) * V_PO;
+  };
+  const JointRates seed = FixedContactRates(Js, X_PS, X_SC, V_PO, FingerModel::kPointWithFriction,
+                                            /*hold_theta6=*/true, /*no_rolling=*/false);
+  const JointRates pcwf = FixedContactRates(Js, X_PS, X_SC, V_PO, FingerModel::kPointWithFriction,
+                                            /*hold_theta6=*/true, /*no_rolling=*/true);
+  const JointRates sf = FixedContactRates(Js, X_PS, X_SC, V_PO, FingerModel::kSoftFinger,
+                                          /*hold_theta6=*/true, /*no_rolling=*/true);
+  const JointRates cf = FixedContactRates(Js, X_PS, X_SC, V_PO, FingerModel::kCompliantFinger,
+                                          /*hold_theta6=*/true);
+  ASSERT_EQ(seed.status, RateStatus::kOk);
+  ASSERT_EQ(pcwf.status, RateStatus::kOk);
+  ASSERT_EQ(sf.status, RateStatus::kOk);
+  // The seed's least-norm rates roll the finger on the object; no_rolling does not.
+  EXPECT_GT(relative(seed.qdot).segment<2>(3).norm(), 1e-3);
+  const Twist rel = relative(pcwf.qdot);
+  EXPECT_LT(rel.head<3>().norm(), 1e-9);        // the contact points move together
+  EXPECT_LT(rel.segment<2>(3).norm(), 1e-9);    // no rolling
+  EXPECT_NEAR(pcwf.qdot[5], 0.0, 1e-12);        // the free spin holds joint 6
+  EXPECT_GT(std::abs(rel[5]), 1e-4);            // ... and is used
+  // SF without rolling is the rigid hold: CF's rates, joint 6 free.
+  EXPECT_LT((sf.qdot - cf.qdot).norm(), 1e-9);
+  EXPECT_LT(relative(sf.qdot).norm(), 1e-9);
+}
+
 TEST(GraspTest, SingularArmIsReportedNotInverted) {
   Jacobian6 J = Jacobian6::Identity();
   J.col(5) = J.col(3);  // two equal columns

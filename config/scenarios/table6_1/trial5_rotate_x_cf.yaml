@@ -1,7 +1,10 @@
 # Seed Table 6.1, trial 5: rotate 45 deg about (1, 0, 0), CF. Seed result: 53 deg (an over-rotation).
 # One fixed-point motion of the held ball (seed 6.1.1:
 # 6 in translations and 45 deg rotations commanded, straight-line trajectory).
-# The seed ran three fingers (robot 2 out); this runs four.
+# The seed ran three fingers (robot 2 out); this runs four. One 45 deg step
+# about x is out of reach for the lifted ball (finger 1 meets a joint limit at
+# 36 deg), so the supervisor rotates in two 22.5 deg steps and regrasps each
+# finger between them, the seed's own stepping (docs/results.md).
 name: trial5_rotate_x_cf
 description: "Table 6.1 trial 5: rotate 45 deg about (1, 0, 0), CF"
 daemon_config: ../../tactusd.yaml
@@ -19,5 +22,5 @@ limits:
 steps:
   - enable
   - acquire: {timeout_s: 30}
-  - rotate: {axis: [1, 0, 0], angle_deg: 45, finger_model: CF, timeout_s: 200}
+  - rotate: {axis: [1, 0, 0], angle_deg: 45, max_step_deg: 22.5, finger_model: CF, timeout_s: 200}
   - wait: {duration_s: 1.0}

@@ -77,7 +77,16 @@ JointRates ModifiedConstraintRates(const Jacobian6& J_spatial, const Pose& X_PS,
 /// redundancy is resolved by the least-norm θ̇, with θ̇6 = 0 added as a
 /// constraint when `hold_theta6` (the seed holds joint 6 to spare the pads,
 /// 5.2). With the compliant finger all six rows are used and θ6 is not held.
+///
+/// `no_rolling` adds the rows ω_x, ω_y of the relative body twist in the
+/// contact frame: the finger may not roll on the object. A fixed-point plan
+/// keeps each contact where it is on both surfaces, and with friction a
+/// finger that turns less than the object rolls it along instead (the ball
+/// over-rotates by about (r_o + r_f)/r_o, docs/results.md); the seed's rows
+/// (false) leave that rotation to the least norm. PCwF then has five rows
+/// (plus θ̇6 = 0: square); SF has all six, as CF, and θ6 is not held.
 JointRates FixedContactRates(const Jacobian6& J_spatial, const Pose& X_PS, const Pose& X_SC,
-                             const Twist& V_PO, FingerModel model, bool hold_theta6);
+                             const Twist& V_PO, FingerModel model, bool hold_theta6,
+                             bool no_rolling = false);
 
 }  // namespace tactus::contact

@@ -209,6 +209,10 @@ struct ManipulationOptions {
   double object_linear_speed_m_s = 0.01;
   double rolling_speed_rad_s = 0.2;  ///< |ω_x|, |ω_y| of the rolling finger
   bool hold_theta6 = true;           ///< PCwF/SF redundancy: θ̇6 = 0 (seed 5.2)
+  /// PCwF/SF fixed-point plans: the finger may not roll on the object
+  /// (`FixedContactRates` no_rolling; SF becomes CF's rigid hold). False is
+  /// the seed's least-norm orientation, with which the ball is rolled along.
+  bool no_rolling = true;
   SteeringOptions steering;
   IterativeOptions iterative;  ///< reconfiguration: tolerance in the state norm
   ReconfigurationOptions reconfiguration;
@@ -233,7 +237,8 @@ struct ObjectMotion {
 
 /// Fixed-point plan: all fingers keep their contacts while the object moves.
 /// CF: X_OF is held, so the fingertip follows the object's rigid motion.
-/// PCwF/SF: each sample's orientation comes from the least-norm rates of
+/// SF with `no_rolling` is held the same way. PCwF (and SF without
+/// `no_rolling`): each sample's orientation comes from the rates of
 /// `FixedContactRates` (θ̇6 held) integrated by the midpoint rule from the
 /// previous sample's joints; the finger centre is then put back at its place
 /// in the object frame (drift correction) and the pose goes through the IK.
