@@ -1,8 +1,8 @@
-# Rotation beyond one fixed-point step: 90 degrees about palm z in 30-degree
+# Rotation beyond one fixed-point step: 180 degrees about (-1, 1, 1) in 30-degree
 # fixed-point steps (CF), every finger regrasped between steps (back off,
 # return to its home contact, close under the slip controller), then release.
 name: rotate_ball_axis_180
-description: acquire and lift the ball, rotate it 90 degrees about palm z in 30-degree steps with regrasps, release it
+description: acquire and lift the ball, rotate it 180 degrees about (-1, 1, 1) in 30-degree steps with regrasps, release it
 daemon_config: ../tactusd.yaml
 object: ball
 seed: 1

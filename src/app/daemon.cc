@@ -279,8 +279,12 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
     }
     centre = AtA.ldlt().solve(Atb).head<3>();
   }
+  // The chart: the dead-reckoned orientation, turned away from the contacts
+  // when one nears its pole (the joints of the plan do not depend on it).
+  std::vector<Vector3> directions;
+  for (const Pose& X : X_PF) directions.push_back(X.translation() - centre);
   Pose X_PO = Pose::Identity();
-  X_PO.linear() = R_PO_estimate_;
+  X_PO.linear() = planning::BallChartAwayFromPoles(R_PO_estimate_, directions);
   X_PO.translation() = centre;
   planning::Grasp grasp;
   grasp.object = object;

@@ -349,6 +349,55 @@ MeasuredContact ContactFromJoints(const BenchKinematics& bench, int finger, cons
   return m;
 }
 
+Matrix3 BallChartAwayFromPoles(const Matrix3& R_PO, const std::vector<Vector3>& contact_dirs_P) {
+  // Candidate pole directions in the object frame: 3 axes, 6 face diagonals,
+  // 4 body diagonals (one of each ± pair: a pole pair is an axis).
+  static const std::array<Vector3, 13> kCandidates = [] {
+    std::array<Vector3, 13> c{};
+    c[0] = Vector3::UnitZ();
+    c[1] = Vector3::UnitX();
+    c[2] = Vector3::UnitY();
+    c[3] = Vector3(1, 1, 0).normalized();
+    c[4] = Vector3(1, -1, 0).normalized();
+    c[5] = Vector3(1, 0, 1).normalized();
+    c[6] = Vector3(1, 0, -1).normalized();
+    c[7] = Vector3(0, 1, 1).normalized();
+    c[8] = Vector3(0, 1, -1).normalized();
+    c[9] = Vector3(1, 1, 1).normalized();
+    c[10] = Vector3(1, 1, -1).normalized();
+    c[11] = Vector3(1, -1, 1).normalized();
+    c[12] = Vector3(-1, 1, 1).normalized();
+    return c;
+  }();
+  // The contact directions in the object frame; the score of a pole axis is
+  // the largest |sin| of latitude (|cos| of the angle to the axis).
+  std::vector<Vector3> d;
+  d.reserve(contact_dirs_P.size());
+  for (const Vector3& v : contact_dirs_P)
+    if (v.norm() > 0.0) d.push_back(R_PO.transpose() * v.normalized());
+  std::size_t best = 0;
+  double best_score = 2.0;
+  for (std::size_t k = 0; k < kCandidates.size(); ++k) {
+    double score = 0.0;
+    for (const Vector3& v : d) score = std::max(score, std::abs(v.dot(kCandidates[k])));
+    if (score < best_score - 1e-12) {
+      best_score = score;
+      best = k;
+    }
+    if (k == 0 && score < std::sin(45.0 * kPi / 180.0)) break;  // the material chart is clear
+  }
+  if (best == 0) return R_PO;
+  // R_c: z_c along the chosen axis, x_c the object axis least aligned with it.
+  const Vector3 z = kCandidates[best];
+  const Vector3 seed_x = std::abs(z.x()) < 0.9 ? Vector3::UnitX() : Vector3::UnitY();
+  const Vector3 x = (seed_x - seed_x.dot(z) * z).normalized();
+  Matrix3 R_c;
+  R_c.col(0) = x;
+  R_c.col(1) = z.cross(x);
+  R_c.col(2) = z;
+  return R_PO * R_c;
+}
+
 std::optional<JointVector> GraspJoints(const BenchKinematics& bench, const Grasp& grasp,
                                        const GraspContact& c) {
   const Pose X_OF =

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -559,6 +560,43 @@ TEST(PlanCheckTest, RejectsBadGraspsAtSetUp) {
   pole[0] = 2.0;
   EXPECT_THROW(PlanReconfiguration(Bench(), g, 0, pole, o), InvalidArgument);
   EXPECT_THROW(PlanReconfiguration(Bench(), g, 5, g.contacts[0].x, o), InvalidArgument);
+}
+
+// --- charts ---------------------------------------------------------------------------
+
+TEST(BallChartTest, KeepsTheMaterialChartUntilAContactNearsItsPoleThenTurnsAway) {
+  const Matrix3 R = Eigen::AngleAxisd(0.7, Vector3(1, -2, 0.5).normalized()).toRotationMatrix();
+  auto worst_latitude = [](const Matrix3& R_chart, const std::vector<Vector3>& dirs) {
+    double worst = 0.0;
+    for (const Vector3& d : dirs)
+      worst = std::max(worst, std::asin(std::abs((R_chart.transpose() * d.normalized()).z())));
+    return worst;
+  };
+  // The seed's grasp on the equator of the material frame: kept as it is.
+  std::vector<Vector3> equator;
+  for (int i = 0; i < 4; ++i)
+    equator.push_back(R * Vector3(std::cos(i * kPi / 2), std::sin(i * kPi / 2), 0.1));
+  EXPECT_TRUE(BallChartAwayFromPoles(R, equator).isApprox(R, 0.0));
+  // Two fingers at the poles (the seed's 120° about (−1, 1, 1)), two on the
+  // equator: the chart turns so that every contact is at least 35° from a pole.
+  const std::vector<Vector3> poles = {R * Vector3(0, 0, 1), R * Vector3(0.02, 0, -1),
+                                      R * Vector3(1, 0, 0), R * Vector3(0, -1, 0.05)};
+  const Matrix3 C = BallChartAwayFromPoles(R, poles);
+  EXPECT_TRUE((C.transpose() * C).isIdentity(1e-12));
+  EXPECT_NEAR(C.determinant(), 1.0, 1e-12);
+  EXPECT_GT(worst_latitude(R, poles), 85 * kDeg);
+  EXPECT_LT(worst_latitude(C, poles), 55 * kDeg);
+  // Seeded random hands: the chosen chart is a rotation and never worse than
+  // the material one.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> n01;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Vector3> dirs;
+    for (int i = 0; i < 4; ++i) dirs.push_back(Vector3(n01(rng), n01(rng), n01(rng)));
+    const Matrix3 Ct = BallChartAwayFromPoles(R, dirs);
+    EXPECT_LE(worst_latitude(Ct, dirs), worst_latitude(R, dirs) + 1e-12) << trial;
+    EXPECT_TRUE((Ct.transpose() * Ct).isIdentity(1e-12)) << trial;
+  }
 }
 
 // --- limits -------------------------------------------------------------------------

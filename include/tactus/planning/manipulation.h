@@ -78,6 +78,17 @@ MeasuredContact ContactFromJoints(const kinematics::BenchKinematics& bench, int 
                                   const JointVector& q, const Pose& X_PO,
                                   const contact::ObjectSurface& object);
 
+/// A chart for a ball grasp, away from its poles (issue 7; the seed's single
+/// sphere chart put two fingers at its pole near 120° about (−1, 1, 1)). The
+/// sphere chart (u = asin(z/r), v = atan2(y, x)) is singular at ±z of the
+/// object frame; this returns R_PO·R_c, the object orientation rotated so
+/// that its z axis is the candidate direction (the 3 axes, 6 face and 4 body
+/// diagonals of R_PO's frame) farthest from every contact direction
+/// `contact_dirs_P` (unit or not, palm frame, from the centre), ties to the
+/// first (R_c = I when the poles are clear). A fixed-point plan's joints do
+/// not depend on the chart; its recorded contact coordinates do.
+Matrix3 BallChartAwayFromPoles(const Matrix3& R_PO, const std::vector<Vector3>& contact_dirs_P);
+
 /// Starting joints for a grasp contact: the IK solution of its pose nearest
 /// (by the largest joint move) to the solution of the acquisition pose nearest
 /// θ = 0 (the branch the seed's arms start in, C.8). Fails (nullopt) when the
