@@ -17,9 +17,24 @@ ContourStreamer::ContourStreamer(const StreamerConfig& config, const board::Axis
                                  const std::array<kinematics::ArmDrive, kFingers>& drives)
     : config_(config), map_(map), drives_(drives) {}
 
+int ContourStreamer::DtExponentFor(const BenchTrajectory& traj) const {
+  if (traj.segment_time_s == 0.0) return config_.dt_exponent;
+  for (int n = 1; n <= 8; ++n) {
+    const double T = config_.sample_time_s * static_cast<double>(1 << n);
+    if (std::abs(traj.segment_time_s - T) <= 1e-9 * T) return n;
+  }
+  return -1;
+}
+
 std::string ContourStreamer::Validate(const BenchTrajectory& traj,
                                       const board::BenchCounts& start_counts) const {
   std::ostringstream why;
+  const int dt = DtExponentFor(traj);
+  if (dt < 0) {
+    why << "trajectory planned for segments of " << traj.segment_time_s
+        << " s: not 2^n servo samples of " << config_.sample_time_s << " s for n in 1..8";
+    return why.str();
+  }
   if (traj.time_s.size() < 2 || traj.q.size() != traj.time_s.size()) {
     why << "trajectory needs at least 2 samples with matching times (got " << traj.time_s.size()
         << " times, " << traj.q.size() << " samples)";
@@ -31,7 +46,7 @@ std::string ContourStreamer::Validate(const BenchTrajectory& traj,
       return why.str();
     }
   }
-  const double T = config_.segment_time_s();
+  const double T = config_.sample_time_s * static_cast<double>(1 << dt);
   std::size_t cursor = 0;
   BenchJoints q;
   std::array<Vector6, kFingers> prev, prev_v;  // Eigen does not zero on {}
@@ -103,6 +118,14 @@ StreamState ContourStreamer::Start(const BenchTrajectory* traj,
                                    const board::BenchCounts& start_counts, const Boards& boards) {
   boards_ = boards;
   trajectory_ = traj;
+  dt_exponent_ = DtExponentFor(*traj);
+  if (dt_exponent_ < 0) {  // not validated: refuse rather than stream at a wrong DT
+    dt_exponent_ = config_.dt_exponent;
+    segment_time_s_ = config_.segment_time_s();
+    Fail(StreamFault::kBoardRejected);
+    return state_;
+  }
+  segment_time_s_ = config_.sample_time_s * static_cast<double>(1 << dt_exponent_);
   cursor_ = 0;
   t_sent_ = 0.0;
   fault_ = StreamFault::kNone;
@@ -126,7 +149,7 @@ StreamState ContourStreamer::Start(const BenchTrajectory* traj,
   Tick(empty);
   if (state_ == StreamState::kFault) return state_;
   for (board::MotionBoard* b : boards_) {
-    if (!b->SetContourTime(config_.dt_exponent).ok()) {
+    if (!b->SetContourTime(dt_exponent_).ok()) {
       Fail(StreamFault::kBoardRejected);
       return state_;
     }
@@ -142,7 +165,7 @@ void ContourStreamer::RequestStop() {
 }
 
 void ContourStreamer::ComputeTrajectorySegment(Increments* inc) {
-  const double T = config_.segment_time_s();
+  const double T = segment_time_s_;
   t_sent_ += T;
   BenchJoints q;
   trajectory_->Sample(std::min(t_sent_, trajectory_->duration()), &cursor_, &q);
@@ -164,7 +187,7 @@ void ContourStreamer::ComputeTrajectorySegment(Increments* inc) {
 }
 
 bool ContourStreamer::ComputeStopSegment(Increments* inc) {
-  const double T = config_.segment_time_s();
+  const double T = segment_time_s_;
   bool moving = false;
   for (std::size_t f = 0; f < kFingers; ++f) {
     for (std::size_t j = 0; j < 6; ++j) {
@@ -228,7 +251,7 @@ StreamState ContourStreamer::Tick(const Records& records) {
         bool at_rest = true;
         for (const auto& arm : velocity_)
           for (double v : arm)
-            if (std::abs(v) * config_.segment_time_s() > kRestCountsPerSegment) at_rest = false;
+            if (std::abs(v) * segment_time_s_ > kRestCountsPerSegment) at_rest = false;
         if (!at_rest) {
           RequestStop();
           continue;

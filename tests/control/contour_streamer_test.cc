@@ -109,6 +109,33 @@ TEST(ContourStreamerTest, StreamsAMoveToItsExactEndCountsWithoutUnderrun) {
   }
 }
 
+TEST(ContourStreamerTest, StreamsATrajectoryAtTheSegmentTimeItWasPlannedFor) {
+  // Configured DT 3; a trajectory planned for 256 ms segments (DT 8, as slow
+  // reconfiguration plans are) is streamed with DT 8 and ends exactly.
+  StreamerBench bench;
+  BenchTrajectory traj = BenchTrajectory::MinimumJerk(Zeros(), Target(), 2.048, 0.256);
+  traj.segment_time_s = 0.256;
+  EXPECT_EQ(bench.streamer_->DtExponentFor(traj), 8);
+  const board::BenchCounts start = bench.Reference();
+  ASSERT_EQ(bench.streamer_->Validate(traj, start), "");
+  ASSERT_EQ(bench.streamer_->Start(&traj, start, bench.boards_), StreamState::kStreaming);
+  for (auto& b : bench.fake_) {
+    int dt = 0;
+    ASSERT_TRUE(b.GetContourTime(dt).ok());
+    EXPECT_EQ(dt, 8);
+  }
+  EXPECT_DOUBLE_EQ(bench.streamer_->segment_time_s(), 0.256);
+  ASSERT_EQ(bench.Run(10000, [](int) {}), StreamState::kDone) << int(bench.streamer_->fault());
+  EXPECT_EQ(bench.Reference(), bench.CountsOf(Target()));
+  // Not a DT spacing: refused by Validate, and by Start if it was not validated.
+  traj.segment_time_s = 0.1;
+  EXPECT_EQ(bench.streamer_->DtExponentFor(traj), -1);
+  EXPECT_NE(bench.streamer_->Validate(traj, start).find("not 2^n servo samples"),
+            std::string::npos);
+  traj.segment_time_s = 0.0;  // the configured DT
+  EXPECT_EQ(bench.streamer_->DtExponentFor(traj), 3);
+}
+
 TEST(ContourStreamerTest, StopRampsToRestWithinTheStopTimeAndNeverJumps) {
   StreamerBench bench;
   const BenchTrajectory traj = BenchTrajectory::MinimumJerk(Zeros(), Target(), 2.0, 0.001);

@@ -68,7 +68,8 @@ class ContourStreamer {
   ContourStreamer(const StreamerConfig& config, const board::AxisMap& map,
                   const std::array<kinematics::ArmDrive, kFingers>& drives);
 
-  /// Checks a trajectory against the limits before it is accepted: it must
+  /// Checks a trajectory against the limits before it is accepted: its
+  /// segment time must be a DT (BenchTrajectory::segment_time_s), it must
   /// start at `start_counts` (within one count), end at rest, and keep every
   /// segment's velocity, acceleration and CD increment within bounds.
   /// Returns an empty string, or the reason naming time, arm and joint.
@@ -95,6 +96,12 @@ class ContourStreamer {
   const std::array<std::array<std::int64_t, 6>, kFingers>& sent_counts() const { return sent_; }
   /// Trajectory time covered by the segments sent so far [s].
   double sent_time_s() const { return t_sent_; }
+  /// The DT exponent for a trajectory: the configured one when its
+  /// segment_time_s is 0, else n ∈ [1, 8] with 2ⁿ · sample_time_s equal to it
+  /// (to 1e-9 relative), else −1. Real-time safe.
+  int DtExponentFor(const BenchTrajectory& trajectory) const;
+  /// Segment time of the stream in progress (or of the last one) [s].
+  double segment_time_s() const { return segment_time_s_; }
 
  private:
   // Sends one segment of bench increments to every board.
@@ -110,6 +117,8 @@ class ContourStreamer {
   const BenchTrajectory* trajectory_ = nullptr;
   std::size_t cursor_ = 0;
   double t_sent_ = 0.0;
+  int dt_exponent_ = 0;          // DT of the stream in progress
+  double segment_time_s_ = 0.0;  // its segment time [s]
   std::array<std::array<std::int64_t, 6>, kFingers> sent_{};
   std::array<std::array<double, 6>, kFingers> velocity_{};       // of the last segment [counts/s]
   std::array<std::array<double, 6>, kFingers> stop_velocity_{};  // ramp state [counts/s]

@@ -19,6 +19,13 @@ using BenchJoints = std::array<JointVector, kFingers>;  ///< [finger] joint angl
 struct BenchTrajectory {
   std::vector<double> time_s;  ///< strictly increasing, time_s[0] = 0
   std::vector<BenchJoints> q;  ///< same length as time_s
+  /// The contour segment length the trajectory was planned for [s]: its
+  /// samples are meant as segment ends and the streamer uses this DT
+  /// (2ⁿ servo samples, n = 1..8) for it. 0: the streamer's configured DT.
+  /// Slow plans (a reconfiguration by rolling) are sampled at the seed's
+  /// DT 8, 256 ms, with the interpolation error between samples checked by
+  /// the planner (planning::ReconfigurationOptions).
+  double segment_time_s = 0.0;
 
   double duration() const { return time_s.empty() ? 0.0 : time_s.back(); }
 
