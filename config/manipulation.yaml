@@ -6,7 +6,11 @@ sampling:
   sample_period_s: 0.001          # the contour streamer's 1 ms (TM 1000 us); DT n gives 2^n ms
   object_angular_speed_deg_s: 3.0 # fixed-point rotation speed of the object (30 deg in 10 s)
   object_linear_speed_m_s: 0.01   # fixed-point translation speed
-  rolling_speed_rad_s: 0.25       # |omega_x|, |omega_y| of a rolling finger during reconfiguration
+  # |omega_x|, |omega_y| of a rolling finger during reconfiguration, at most:
+  # the planner slows it where a joint would pass 0.9 rad/s (reconfiguration:
+  # limit_joint_speed). On the 15 deg move along the ball that limit takes over
+  # at about 0.5 rad/s (0.25: 679 s on the arm; 0.5: 521 s; 1.0: 521 s).
+  rolling_speed_rad_s: 0.5
   hold_theta6: true               # PCwF/SF redundancy: joint 6 held (seed 5.2)
 
 # The seed's ball grasp (C.1, 5.12, Table 6.3) used by the CLI.
@@ -30,16 +34,35 @@ reconfiguration:
   # of exp(sum v_i B_i), microseconds) or rk4 (h_steps steps, the old path).
   h_integration: exact
   h_steps: 50                     # RK4 steps of dh/dt = Q(h) v per pass (rk4 only)
-  flow_step_s: 1.0e-3             # RK4 step when SUPCI simulates a pass (unit speed)
+  # RK4 step [rad of rolling at unit speed] when SUPCI simulates a pass, and
+  # the largest step when a plan rolls between samples. 0.1 lands the 15 deg
+  # move on the same final contact as 1e-3 (4.56e-6 vs 4.57e-6 rad from the
+  # target), at 1/100 of the cost.
+  flow_step_s: 0.1
   # What makes a move along the ball executable on finger 1's wrist
   # (docs/manipulation.md, "What the arm can execute"). The seed's method is
   # sub_moves 1, limit_joint_speed false (`tactus manip reconfigure --seed`):
   # it fails the 15 deg move at the wrist (joint 4 to its -170 deg limit).
   sub_moves: 27                   # eps = (h/n)^(1/3): 27 sub-moves shrink each flow 3x
+  # Passes for every sub-move but the last (0: each steered to the tolerance).
+  # The waypoints are absolute, so the next sub-move's pass corrects what one
+  # pass left; a correction pass rolls nearly as far as a full one (eps ~ h^(1/3)).
+  # 1: 30 passes and 147 rad of rolling for the 15 deg move instead of 108 and 354.
+  intermediate_passes: 1
   finger_return: 1.0              # 1: (u_f, v_f, psi) back where they were (the seed)
   limit_joint_speed: true         # slow the rolling where a joint would pass 0.9 x the limit
   speed_fraction: 0.9
   mirror_brackets: false          # mirrored sequences drive joint 5 into its -10 deg limit here
+  # How the plan is sampled for the streamer (docs/manipulation.md, "Sampling
+  # for the streamer"): every 256 ms, the seed's DT 8 (6.4.3), streamed with
+  # that DT. Samples end at every segment switch; the finger centre on the
+  # straight line between two samples' joints stays within the interpolation
+  # error of the rolled path; the samples at switches and at the ends are slow
+  # enough for the joints to turn or stop within one segment at the
+  # acceleration (0.9 x the streamer's ~4 rad/s^2, config/tactusd.yaml).
+  sample_period_s: 0.256
+  max_interpolation_error_in: 0.02   # 0.5 mm
+  max_joint_accel_rad_s2: 3.6
   single_branch_ik: true          # IK of the previous sample's branch only (falls back to all 8)
   single_branch_min_sine: 0.05
   max_samples: 2000000

@@ -31,7 +31,7 @@ struct ManipArgs {
   std::vector<double> delta;  // reconfigure: change of (u_f, v_f, u_o, v_o, psi), degrees
   std::optional<double> sample_period_s, squeeze_in;
   // reconfigure: SUPCI and execution knobs (default: config)
-  std::optional<int> sub_moves;
+  std::optional<int> sub_moves, intermediate_passes;
   std::optional<double> finger_return, critical_distance, rolling_speed, tolerance;
   std::optional<bool> limit_joint_speed, mirror_brackets;
   bool seed = false;  // the seed's method: one SUPCI run, constant speed
@@ -111,6 +111,7 @@ void Print(const GlobalOptions& g, const Loaded& l, const ManipulationPlan& p, j
     out["contact_error"] = {{"centre_m", centre}, {"depth_m", depth}};
   } else {
     out["final_contact_error"] = p.final_contact_error;
+    out["interpolation_error_m"] = p.interpolation_error_m;
     out["steering"] = {{"iterations", p.steering_iterations},
                        {"error", p.steering_error},
                        {"segments", p.segments.size()}};
@@ -163,7 +164,11 @@ void RunReconfigure(const GlobalOptions& g, const ManipArgs& a) {
   }
   ManipulationOptions o = l.options;
   if (a.seed) o.reconfiguration = ReconfigurationOptions{};
+  // --sample-period-s is the reconfiguration's own spacing too (config:
+  // reconfiguration.sample_period_s, the streamer's DT for the plan).
+  if (a.sample_period_s) o.reconfiguration.sample_period_s = *a.sample_period_s;
   if (a.sub_moves) o.reconfiguration.sub_moves = *a.sub_moves;
+  if (a.intermediate_passes) o.reconfiguration.intermediate_passes = *a.intermediate_passes;
   if (a.finger_return) o.reconfiguration.finger_return = *a.finger_return;
   if (a.limit_joint_speed) o.reconfiguration.limit_joint_speed = *a.limit_joint_speed;
   if (a.mirror_brackets) o.steering.mirror_brackets = *a.mirror_brackets;
@@ -178,6 +183,9 @@ void RunReconfigure(const GlobalOptions& g, const ManipArgs& a) {
          {"target", {t[0], t[1], t[2], t[3], t[4]}},
          {"reconfiguration",
           {{"sub_moves", o.reconfiguration.sub_moves},
+           {"intermediate_passes", o.reconfiguration.intermediate_passes},
+           {"max_interpolation_error_m", o.reconfiguration.max_interpolation_error_m},
+           {"max_joint_accel_rad_s2", o.reconfiguration.max_joint_accel_rad_s2},
            {"finger_return", o.reconfiguration.finger_return},
            {"limit_joint_speed", o.reconfiguration.limit_joint_speed},
            {"mirror_brackets", o.steering.mirror_brackets},
@@ -223,6 +231,9 @@ void RegisterManipulationCommands(CLI::App& app, GlobalOptions& g) {
       ->delimiter(',');
   rec->add_option("--sub-moves", ca->sub_moves,
                   "split the move into n sub-moves (default: config)");
+  rec->add_option("--intermediate-passes", ca->intermediate_passes,
+                  "passes for every sub-move but the last, 0: each to the tolerance "
+                  "(default: config)");
   rec->add_option("--finger-return", ca->finger_return,
                   "fraction of the way (u_f, v_f, psi) return, 0..1 (default: config)");
   rec->add_option("--limit-joint-speed", ca->limit_joint_speed,

@@ -98,32 +98,54 @@ void ValidateOptions(const ManipulationOptions& o) {
   if (!(r.single_branch_min_sine >= 0.0 && r.single_branch_min_sine <= 1.0))
     throw InvalidArgument("reconfiguration.single_branch_min_sine must be in [0, 1], got " +
                           std::to_string(r.single_branch_min_sine));
+  if (r.intermediate_passes < 0)
+    throw InvalidArgument("reconfiguration.intermediate_passes must be >= 0, got " +
+                          std::to_string(r.intermediate_passes));
+  auto non_negative = [](double v, const char* name) {
+    if (!(v >= 0.0) || !std::isfinite(v))
+      throw InvalidArgument(std::string("reconfiguration.") + name +
+                            " must be finite and >= 0, got " + std::to_string(v));
+  };
+  non_negative(r.sample_period_s, "sample_period_s");
+  non_negative(r.max_interpolation_error_m, "max_interpolation_error_m");
+  non_negative(r.max_joint_accel_rad_s2, "max_joint_accel_rad_s2");
   if (r.max_samples < 1)
     throw InvalidArgument("reconfiguration.max_samples must be >= 1, got " +
                           std::to_string(r.max_samples));
 }
 
 // IK of one sample's fingertip pose, nearest q_prev; a status when it fails.
+// `branch` (single-branch IK only, may be null): in, the branch of q_prev
+// (> 7: unknown, computed from q_prev); out, the branch of *q.
 PlanStatus SolveSample(const BenchKinematics& bench, const Pose& X_Sf, const JointVector& q_prev,
-                       JointVector* q, double* value,
-                       const ReconfigurationOptions* fast = nullptr) {
+                       JointVector* q, double* value, const ReconfigurationOptions* fast = nullptr,
+                       std::uint8_t* branch = nullptr) {
   if (fast != nullptr && fast->single_branch_ik) {
     // The previous sample's branch alone; accepted when it is clearly the
-    // nearest (away from the singular sets where branches meet).
-    const kinematics::IkSolutions one = kinematics::SolveIkBranch(
-        bench.model, X_Sf, kinematics::BranchOf(bench.model, q_prev), bench.ik);
+    // nearest (away from the singular sets where branches meet). The branch
+    // of an accepted solution is the one asked for (its sines are ≥ the
+    // margin, so the indicators' signs are that branch's), so a caller that
+    // keeps it skips BranchOf's forward kinematics on the next sample.
+    const std::uint8_t b = branch != nullptr && *branch <= 7u
+                               ? *branch
+                               : kinematics::BranchOf(bench.model, q_prev);
+    const kinematics::IkSolutions one = kinematics::SolveIkBranch(bench.model, X_Sf, b, bench.ik);
     if (one.count == 1) {
       const kinematics::IkSolution& s = one.solutions[0];
       const double m = fast->single_branch_min_sine;
       if (s.shoulder_sine >= m && s.elbow_sine >= m && s.wrist_sine >= m &&
-          kinematics::NearestSolution(bench.model, one, q_prev, bench.continuity, q))
+          kinematics::NearestSolution(bench.model, one, q_prev, bench.continuity, q)) {
+        if (branch != nullptr) *branch = b;
         return PlanStatus::kOk;
+      }
     }
   }
   const kinematics::IkSolutions sols = kinematics::SolveIk(bench.model, X_Sf, bench.ik);
   if (sols.status != kinematics::IkStatus::kOk) return PlanStatus::kUnreachable;
-  if (kinematics::NearestSolution(bench.model, sols, q_prev, bench.continuity, q))
+  if (kinematics::NearestSolution(bench.model, sols, q_prev, bench.continuity, q)) {
+    if (branch != nullptr) *branch = kinematics::BranchOf(bench.model, *q);
     return PlanStatus::kOk;
+  }
   kinematics::NearestOptions relaxed = bench.continuity;
   relaxed.max_joint_step_rad = std::numeric_limits<double>::infinity();
   JointVector q_any;
@@ -257,23 +279,24 @@ bool Done(const RollCursor& c, const std::vector<Segment>& segments) {
   return c.seg >= segments.size();
 }
 
-// Rolls `amount` rad along the segments (segment switches inside handled
-// exactly), RK4 with ≤ kMaxRollPerStep per step.
-void Roll(RollCursor& c, double amount, const std::vector<Segment>& segments, double r_f,
-          const ObjectSurface& object) {
-  constexpr double kMaxRollPerStep = 0.01;
-  while (amount > 0.0 && c.seg < segments.size()) {
-    const Segment& s = segments[c.seg];
-    const double a = std::min(amount, c.left);
-    const int steps = std::max(1, static_cast<int>(std::ceil(a / kMaxRollPerStep)));
-    const double wx = s.input == 0 ? s.value : 0.0, wy = s.input == 1 ? s.value : 0.0;
-    for (int j = 0; j < steps; ++j) c.x = Rk4Roll(c.x, r_f, object, wx, wy, a / steps);
-    amount -= a;
-    c.left -= a;
-    if (c.left <= 1e-15) {
-      ++c.seg;
-      if (c.seg < segments.size()) c.left = segments[c.seg].duration_s;
-    }
+double TotalRolling(const std::vector<Segment>& segments) {
+  double sum = 0.0;
+  for (const Segment& s : segments) sum += s.duration_s;
+  return sum;
+}
+
+// Rolls `amount` rad (≤ c.left) along the current segment, RK4 in steps of
+// at most `max_step` rad; moves to the next segment when this one is used up.
+void RollWithin(RollCursor& c, double amount, const std::vector<Segment>& segments, double r_f,
+                const ObjectSurface& object, double max_step) {
+  const Segment& s = segments[c.seg];
+  const int steps = std::max(1, static_cast<int>(std::ceil(amount / max_step)));
+  const double wx = s.input == 0 ? s.value : 0.0, wy = s.input == 1 ? s.value : 0.0;
+  for (int j = 0; j < steps; ++j) c.x = Rk4Roll(c.x, r_f, object, wx, wy, amount / steps);
+  c.left -= amount;
+  if (c.left <= 0.0) {
+    ++c.seg;
+    c.left = c.seg < segments.size() ? segments[c.seg].duration_s : 0.0;
   }
 }
 
@@ -325,8 +348,16 @@ const char* PlanStatusName(PlanStatus status) {
 Pose FingerCentreInObject(const ContactCoords& x, double r_f, const ObjectSurface& object,
                           double squeeze_m) {
   Pose X_OF = contact::FingerFromContact(x, r_f, object);
-  // The object's Gauss z points into the object (docs/contact.md).
-  X_OF.translation() += squeeze_m * object.Geometry(x[2], x[3]).gauss.col(2);
+  // The object's Gauss z points into the object (docs/contact.md): −ĉ(u_o, v_o)
+  // on the sphere chart c = r ĉ, +z on a plane face. Written out, as the chart
+  // geometry (metric, curvature) is not needed here.
+  if (object.kind == ObjectSurface::Kind::kSphere) {
+    const double cu = std::cos(x[2]);
+    X_OF.translation() -=
+        squeeze_m * Vector3(cu * std::cos(x[3]), cu * std::sin(x[3]), std::sin(x[2]));
+  } else {
+    X_OF.translation().z() += squeeze_m;
+  }
   return X_OF;
 }
 
@@ -532,9 +563,10 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
   const GraspContact& moving = grasp.contacts[U(contact_index)];
   const double r_f = TipRadius(bench, moving.finger);
 
+  const ReconfigurationOptions& ro = options.reconfiguration;
   ManipulationPlan plan;
   plan.kind = PlanKind::kReconfiguration;
-  plan.sample_period_s = options.sample_period_s;
+  plan.sample_period_s = ro.sample_period_s > 0.0 ? ro.sample_period_s : options.sample_period_s;
   plan.moving_contact = contact_index;
   plan.target = target;
   for (const GraspContact& c : grasp.contacts) {
@@ -547,7 +579,6 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
       sphere ? MakeSystem("sphere-sphere",
                           {{"object_radius_m", grasp.object.radius}, {"finger_radius_m", r_f}})
              : MakeSystem("sphere-plane", {{"finger_radius_m", r_f}});
-  const ReconfigurationOptions& ro = options.reconfiguration;
   const ContactCoords goal = PartialReturnTarget(*system, moving.x, target, ro.finger_return);
   plan.target = goal;
   StateVector x_sub = moving.x;
@@ -555,13 +586,16 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
     for (int i = 1; i <= ro.sub_moves; ++i) {
       const StateVector xf =
           StateVector(moving.x + (static_cast<double>(i) / ro.sub_moves) * (goal - moving.x));
-      const SteeringResult r = Steer(*system, x_sub, xf, options.steering, options.iterative);
+      IterativeOptions iterative = options.iterative;
+      const bool last = i == ro.sub_moves;
+      if (!last && ro.intermediate_passes > 0) iterative.max_iterations = ro.intermediate_passes;
+      const SteeringResult r = Steer(*system, x_sub, xf, options.steering, iterative);
       for (const Pass& p : r.passes)
         plan.segments.insert(plan.segments.end(), p.plan.segments.begin(), p.plan.segments.end());
       plan.steering_iterations += r.iterations();
       plan.steering_error = r.error;
       x_sub = r.final_state;
-      if (!r.converged) {
+      if (!r.converged && (last || ro.intermediate_passes == 0)) {
         plan.build = {PlanStatus::kSteeringFailed,
                       0,
                       moving.finger,
@@ -578,13 +612,39 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
   }
 
   // Roll the contact along the segments, sample by sample, each through the IK.
-  const double dt = options.sample_period_s;
+  // No sample spans a segment switch: the joints turn there, and the
+  // streamer's straight line between samples would cut the corner. Within a
+  // segment the samples are equal, at most rolling_speed_rad_s · Δt each, and
+  // shrunk where a joint would pass the speed cap or where the straight line
+  // between two samples' joints leaves the rolled path by more than
+  // max_interpolation_error_m at the midpoint (the streamer interpolates
+  // motor counts, linear in the joints, between segment ends).
+  const double dt = plan.sample_period_s;
   const double nominal = dt * options.rolling_speed_rad_s;  // rad of rolling per sample
   const double speed_cap = ro.speed_fraction * options.checks.max_joint_speed_rad_s;
+  const double max_step = options.steering.flow_step_s;
+  const double bound = ro.max_interpolation_error_m;
+  const bool adapt = ro.limit_joint_speed || bound > 0.0;
+  constexpr int kMaxAttempts = 40;
+  const Pose X_SO = bench.X_PS[U(moving.finger)].inverse(Eigen::Isometry) * grasp.X_PO;
   FingerTrajectory& tr = plan.fingers[U(contact_index)];
+  const std::size_t expected = static_cast<std::size_t>(
+      std::min(static_cast<double>(ro.max_samples), 1.1 * TotalRolling(plan.segments) / nominal +
+                                                        static_cast<double>(plan.segments.size())));
+  for (FingerTrajectory& f : plan.fingers) {
+    f.q.reserve(expected + 1);
+    f.contact.reserve(expected + 1);
+  }
+  plan.X_PO.reserve(expected + 1);
   RollCursor cursor;
   cursor.x = moving.x;
   cursor.left = plan.segments.empty() ? 0.0 : plan.segments[0].duration_s;
+  double reach = nominal;  // rolling per sample that the last accepted sample allowed
+  // Joint speed at the samples either side of a switch, so that the velocity
+  // change there (and from rest at the start, to rest at the end) stays
+  // within max_joint_accel_rad_s2 over one sample period.
+  const double corner_cap = 0.5 * ro.max_joint_accel_rad_s2 * dt;
+  std::uint8_t branch_prev = 0xff, branch = 0xff;  // IK branch of the last sample (0xff: unknown)
   for (int k = 1; !Done(cursor, plan.segments); ++k) {
     if (k > ro.max_samples) {
       plan.build = {PlanStatus::kJointSpeed,
@@ -595,36 +655,86 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
                     "the rolling needs more samples than reconfiguration.max_samples"};
       break;
     }
+    const bool segment_start = cursor.left == plan.segments[cursor.seg].duration_s;
+    if (segment_start) reach = nominal;  // another input: the joints' speed ratio changes
+    const double left = cursor.left;
+    double amount = left / std::max(1.0, std::ceil(left / reach - 1e-9));
     RollCursor next;
     JointVector q;
     PlanStatus st = PlanStatus::kOk;
-    double value = 0.0, amount = nominal;
-    // Without the speed limit one try; with it, up to seven more, each scaled to
-    // the fastest joint's speed (the speed is nearly linear in the step).
-    for (int attempt = 0; attempt < (ro.limit_joint_speed ? 8 : 1); ++attempt) {
+    double value = 0.0;
+    const char* why = nullptr;
+    double error = 0.0;
+    ContactCoords rate0;  // contact rates at the sample's start (unit speed)
+    bool have_rate0 = false;
+    for (int attempt = 0;; ++attempt) {
       next = cursor;
-      Roll(next, amount, plan.segments, r_f, grasp.object);
+      const Segment& seg = plan.segments[cursor.seg];
+      // Up to the switch exactly when this sample ends the segment.
+      RollWithin(next, amount, plan.segments, r_f, grasp.object, max_step);
       if (std::abs(next.x[0]) >= kPi / 2 || (sphere && std::abs(next.x[2]) >= kPi / 2)) {
         st = PlanStatus::kSteeringFailed;
         value = next.x[0];
         break;
       }
       const Pose X_OF = FingerCentreInObject(next.x, r_f, grasp.object, grasp.squeeze_m);
+      branch = branch_prev;
       st = SolveSample(bench, FingertipInStation(bench, moving.finger, grasp.X_PO, X_OF),
-                       tr.q.back(), &q, &value, &ro);
-      if (st != PlanStatus::kOk || !ro.limit_joint_speed) break;
+                       tr.q.back(), &q, &value, &ro, &branch);
+      if (st == PlanStatus::kDiscontinuous && adapt && attempt + 1 < kMaxAttempts) {
+        amount *= 0.5;  // a long step may need a large joint move; a flip stays one
+        continue;
+      }
+      if (st != PlanStatus::kOk || !adapt) break;
+      double shrink = 1.0;
       const double speed = (q - tr.q.back()).cwiseAbs().maxCoeff() / dt;
-      if (speed <= speed_cap) break;
-      amount *= 0.98 * speed_cap / speed;
+      // Next to a switch (or the start or end, at rest) the joints turn or
+      // stop within one streamer segment: half the velocity change each side.
+      const bool at_switch = segment_start || amount == left;
+      const double cap =
+          at_switch && corner_cap > 0.0 ? std::min(speed_cap, corner_cap) : speed_cap;
+      if (ro.limit_joint_speed && speed > cap) shrink = 0.98 * cap / speed;
+      if (bound > 0.0) {
+        // The rolled path's midpoint by cubic Hermite interpolation of the
+        // contact coordinates (rates at both ends; its error, ~h⁴/384 · |x⁗|,
+        // is far below the bound).
+        const double wx = seg.input == 0 ? seg.value : 0.0, wy = seg.input == 1 ? seg.value : 0.0;
+        if (!have_rate0) {
+          rate0 = RollingRates(cursor.x, r_f, grasp.object, wx, wy);
+          have_rate0 = true;
+        }
+        const ContactCoords x_mid =
+            0.5 * (cursor.x + next.x) +
+            (amount / 8.0) * (rate0 - RollingRates(next.x, r_f, grasp.object, wx, wy));
+        const Vector3 p_true =
+            X_SO * FingerCentreInObject(x_mid, r_f, grasp.object, grasp.squeeze_m).translation();
+        const Vector3 p_line = kinematics::ForwardKinematics(bench.model, 0.5 * (q + tr.q.back()),
+                                                             bench.X_fF(moving.finger))
+                                   .translation();
+        error = (p_line - p_true).norm();
+        // The midpoint error of a smooth arc grows with the square of the step.
+        if (error > bound) shrink = std::min(shrink, 0.95 * std::sqrt(bound / error));
+      }
+      if (shrink == 1.0) break;
+      if (attempt + 1 == kMaxAttempts) {
+        st = PlanStatus::kJointSpeed;
+        value = speed;
+        why = "could not bring the joint speed and the interpolation error within bounds";
+        break;
+      }
+      amount *= shrink;
     }
     if (st == PlanStatus::kSteeringFailed) {
       plan.build = {st, k, moving.finger, -1, value, "the contact left the chart"};
       break;
     }
     if (st != PlanStatus::kOk) {
-      plan.build = {st, k, moving.finger, -1, value, SampleDetail(st)};
+      plan.build = {st, k, moving.finger, -1, value, why != nullptr ? why : SampleDetail(st)};
       break;
     }
+    reach = std::min(nominal, 1.25 * amount);
+    branch_prev = branch;
+    plan.interpolation_error_m = std::max(plan.interpolation_error_m, error);
     cursor = next;
     tr.q.push_back(q);
     tr.contact.push_back(cursor.x);

@@ -76,6 +76,19 @@ ManipulationOptions LoadManipulationConfig(const std::string& path) {
       f->Fail("expected a whole number in [1, 10000], got " + std::to_string(v));
     ro.sub_moves = static_cast<int>(v);
   }
+  if (const auto f = r.Find("intermediate_passes")) {
+    const long long v = f->Integer();
+    if (v < 0 || v > 1000)
+      f->Fail("expected a whole number in [0, 1000], got " + std::to_string(v));
+    ro.intermediate_passes = static_cast<int>(v);
+  }
+  if (const auto f = r.Find("sample_period_s")) ro.sample_period_s = f->NumberIn(1e-4, 10.0);
+  ro.max_interpolation_error_m = config::ReadLength(r, "max_interpolation_error", 0.0);
+  if (!(ro.max_interpolation_error_m >= 0.0 && ro.max_interpolation_error_m <= 0.1))
+    r.Fail("max_interpolation_error: expected a length in [0, 0.1] m, got " +
+           std::to_string(ro.max_interpolation_error_m) + " m");
+  if (const auto f = r.Find("max_joint_accel_rad_s2"))
+    ro.max_joint_accel_rad_s2 = f->NumberIn(0.0, 1000.0);
   if (const auto f = r.Find("finger_return")) ro.finger_return = f->NumberIn(0.0, 1.0);
   if (const auto f = r.Find("limit_joint_speed")) ro.limit_joint_speed = f->Bool();
   if (const auto f = r.Find("speed_fraction")) ro.speed_fraction = f->NumberIn(1e-3, 1.0);

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -45,6 +47,7 @@ ManipulationOptions OnePass() {
   o.iterative.max_iterations = 1;
   o.iterative.critical_distance = std::numeric_limits<double>::infinity();
   o.iterative.tolerance = 0.05;
+  o.reconfiguration.sample_period_s = 0.0;  // the streamer's 1 ms, as the seed's integration
   return o;
 }
 
@@ -371,42 +374,180 @@ TEST(ReconfigurationPlanTest, FifteenDegreeRollAlongTheBallReachesTheTargetButNo
 }
 
 TEST(ReconfigurationPlanTest, FifteenDegreesAlongTheBallInSubMovesPassesTheChecks) {
-  // The configured method (27 sub-moves, rolling slowed to 0.9 of the joint
-  // speed limit) at the streamer's 8 ms spacing: the seed's 15° move that the
-  // seed's method cannot execute (test above) passes every check and lands on
-  // the target, finger point and ψ included, through FK.
-  ManipulationOptions o = Options();
+  // The configured method (27 sub-moves of one pass each, the last steered to
+  // the tolerance; rolling slowed to 0.9 of the joint speed limit) at the
+  // spacing the streamer uses for it, the seed's DT 8 (256 ms): the seed's 15°
+  // move that the seed's method cannot execute (test above) passes every
+  // check and lands on the target, finger point and ψ included, through FK.
+  const ManipulationOptions o = Options();
   ASSERT_EQ(o.reconfiguration.sub_moves, 27);
+  ASSERT_EQ(o.reconfiguration.intermediate_passes, 1);
   ASSERT_TRUE(o.reconfiguration.limit_joint_speed);
-  o.sample_period_s = 0.008;
+  ASSERT_EQ(o.reconfiguration.sample_period_s, 0.256);
   const Grasp g = Ball({0, 1, 2, 3}, FingerModel::kPointWithFriction, o);
   ContactCoords target = g.contacts[0].x;
   target[3] += 15 * kDeg;
   const ManipulationPlan p = PlanReconfiguration(Bench(), g, 0, target, o);
+  ASSERT_EQ(p.sample_period_s, 0.256);
   const PlanCheck check = CheckPlan(Bench(), g, p, o.checks);
-  double max_speed = 0.0, max_uf = 0.0;
+  const double dt = p.sample_period_s;
+  const auto& q = p.fingers[0].q;
+  const auto Q = [&](int k) { return q[static_cast<std::size_t>(k)]; };
+  double max_speed = 0.0, max_uf = 0.0, max_accel = 0.0;
   for (int k = 1; k < p.samples(); ++k)
-    max_speed = std::max(max_speed, (p.fingers[0].q[static_cast<std::size_t>(k)] -
-                                     p.fingers[0].q[static_cast<std::size_t>(k - 1)])
-                                            .cwiseAbs()
-                                            .maxCoeff() /
-                                        o.sample_period_s);
+    max_speed = std::max(max_speed, (Q(k) - Q(k - 1)).cwiseAbs().maxCoeff() / dt);
+  // Velocity change per sample, from rest before the first sample and to rest
+  // after the last (what the streamer's acceleration check sees).
+  for (int k = 0; k < p.samples(); ++k) {
+    const JointVector v_in = k == 0 ? JointVector::Zero().eval() : ((Q(k) - Q(k - 1)) / dt).eval();
+    const JointVector v_out =
+        k + 1 == p.samples() ? JointVector::Zero().eval() : ((Q(k + 1) - Q(k)) / dt).eval();
+    max_accel = std::max(max_accel, (v_out - v_in).cwiseAbs().maxCoeff() / dt);
+  }
   for (const ContactCoords& x : p.fingers[0].contact) max_uf = std::max(max_uf, std::abs(x[0]));
   std::printf(
-      "15 deg along the ball, %d sub-moves: %d passes, %zu segments, %d samples (%.0f s), "
-      "max |u_f| %.2f rad, max joint speed %.3f rad/s, final contact error %.1e, check %s\n",
-      o.reconfiguration.sub_moves, p.steering_iterations, p.segments.size(), p.samples(),
-      p.duration_s(), max_uf, max_speed, p.final_contact_error, PlanStatusName(check.status));
+      "15 deg along the ball, %d sub-moves: %d passes, %zu segments, %d samples at %.3f s "
+      "(%.0f s), max |u_f| %.2f rad, max joint speed %.3f rad/s, max accel %.2f rad/s^2, "
+      "interpolation error %.2e m, final contact error %.1e, check %s\n",
+      o.reconfiguration.sub_moves, p.steering_iterations, p.segments.size(), p.samples(), dt,
+      p.duration_s(), max_uf, max_speed, max_accel, p.interpolation_error_m,
+      p.final_contact_error, PlanStatusName(check.status));
   EXPECT_TRUE(check.ok()) << PlanStatusName(check.status) << " at " << check.sample << ": "
                           << check.detail;
   EXPECT_LT(p.final_contact_error, 1e-3);
   EXPECT_LE(max_speed, 0.9 * o.checks.max_joint_speed_rad_s + 1e-9);
-  EXPECT_EQ(p.target, target);  // full return: the requested target
+  EXPECT_LE(max_accel, o.reconfiguration.max_joint_accel_rad_s2 * (1 + 1e-6));
+  EXPECT_LE(p.interpolation_error_m, o.reconfiguration.max_interpolation_error_m);
+  EXPECT_GT(p.interpolation_error_m, 0.0);  // it was measured
+  EXPECT_EQ(p.target, target);              // full return: the requested target
   const MeasuredContact end =
       ContactFromJoints(Bench(), 0, p.fingers[0].q.back(), g.X_PO, g.object);
   EXPECT_NEAR(end.x[3], target[3], 1e-3);
   EXPECT_NEAR(end.x[1], 0.0, 1e-3);  // the finger's own point is back
   EXPECT_NEAR(end.x[4], 0.0, 1e-3);
+  // One pass per sub-move but the last: far fewer than steering each to the tolerance (108).
+  EXPECT_LE(p.steering_iterations, 27 + o.iterative.max_iterations);
+}
+
+TEST(ReconfigurationPlanTest, TheStraightLineBetweenSamplesStaysOnTheRolledPathWithinTheBound) {
+  // What the arm does between two 256 ms samples is the streamer's straight
+  // line in motor counts (linear in the joints). Checked here without the
+  // planner's own midpoint: the finger centre at the joints' midpoint against
+  // the centre for the mean of the two samples' contact coordinates (the
+  // rolled path's midpoint to second order in the step, ~1e-5 m here), and
+  // its depth against the squeeze. A coarser bound gives fewer samples and
+  // larger errors, still within it.
+  ManipulationOptions o = Options();
+  const Grasp g = Ball({0, 1, 2, 3}, FingerModel::kPointWithFriction, o);
+  ContactCoords target = g.contacts[0].x;
+  target[3] += 15 * kDeg;
+  const double r_f = Bench().tip_radius_m[0];
+  const Pose X_SO = Bench().X_PS[0].inverse(Eigen::Isometry) * g.X_PO;
+  int previous_samples = 0;
+  for (const double bound_in : {0.02, 0.01}) {
+    o.reconfiguration.max_interpolation_error_m = units::InchesToMetres(bound_in);
+    const ManipulationPlan p = PlanReconfiguration(Bench(), g, 0, target, o);
+    ASSERT_TRUE(p.build.ok()) << p.build.detail;
+    const FingerTrajectory& tr = p.fingers[0];
+    double worst = 0.0, worst_depth = 0.0;
+    for (std::size_t k = 1; k < tr.q.size(); ++k) {
+      const JointVector q_mid = 0.5 * (tr.q[k - 1] + tr.q[k]);
+      const Vector3 p_line =
+          kinematics::ForwardKinematics(Bench().model, q_mid, Bench().X_fF(0)).translation();
+      const ContactCoords x_mid = 0.5 * (tr.contact[k - 1] + tr.contact[k]);
+      const Vector3 p_path =
+          X_SO * FingerCentreInObject(x_mid, r_f, g.object, g.squeeze_m).translation();
+      worst = std::max(worst, (p_line - p_path).norm());
+      const MeasuredContact m = ContactFromJoints(Bench(), 0, q_mid, g.X_PO, g.object);
+      worst_depth = std::max(worst_depth, std::abs(m.depth_m - g.squeeze_m));
+    }
+    std::printf("interpolation bound %.2f in: %d samples, midpoint error %.2e m (planner %.2e m), "
+                "depth error %.2e m\n",
+                bound_in, p.samples(), worst, p.interpolation_error_m, worst_depth);
+    EXPECT_LE(worst, o.reconfiguration.max_interpolation_error_m + 5e-5);
+    EXPECT_LE(worst_depth, o.reconfiguration.max_interpolation_error_m + 5e-5);
+    EXPECT_LE(p.interpolation_error_m, o.reconfiguration.max_interpolation_error_m);
+    EXPECT_GE(p.samples(), previous_samples);  // a tighter bound never needs fewer samples
+    previous_samples = p.samples();
+  }
+  // A tight bound binds: the planner shortens the samples to meet it.
+  o.reconfiguration.max_interpolation_error_m = units::InchesToMetres(0.002);
+  const ManipulationPlan tight = PlanReconfiguration(Bench(), g, 0, target, o);
+  EXPECT_GT(tight.samples(), previous_samples);
+  EXPECT_LE(tight.interpolation_error_m, units::InchesToMetres(0.002));
+}
+
+TEST(ReconfigurationPlanTest, RejectsBadSamplingOptions) {
+  ManipulationOptions o = Options();
+  const Grasp g = Ball({0, 1, 2, 3}, FingerModel::kPointWithFriction, o);
+  ContactCoords target = g.contacts[0].x;
+  target[3] += 1 * kDeg;
+  auto throws_naming = [&](ManipulationOptions bad, const char* field) {
+    try {
+      PlanReconfiguration(Bench(), g, 0, target, bad);
+      ADD_FAILURE() << "no throw for " << field;
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  ManipulationOptions bad = o;
+  bad.reconfiguration.intermediate_passes = -1;
+  throws_naming(bad, "intermediate_passes");
+  bad = o;
+  bad.reconfiguration.sample_period_s = -0.256;
+  throws_naming(bad, "sample_period_s");
+  bad = o;
+  bad.reconfiguration.max_interpolation_error_m = std::numeric_limits<double>::quiet_NaN();
+  throws_naming(bad, "max_interpolation_error_m");
+  bad = o;
+  bad.reconfiguration.max_joint_accel_rad_s2 = -1.0;
+  throws_naming(bad, "max_joint_accel_rad_s2");
+}
+
+TEST(ManipulationConfigTest, ThrowsNamingFileFieldAndValueForBadReconfigurationSampling) {
+  // Each bad value in a copy of the shipped file: the message names the file,
+  // the field and the value.
+  std::string shipped;
+  {
+    std::ifstream in(std::string(TACTUS_SOURCE_DIR) + "/config/manipulation.yaml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    shipped = ss.str();
+  }
+  const struct {
+    const char* from;
+    const char* to;
+    const char* field;
+    const char* value;
+  } cases[] = {
+      {"intermediate_passes: 1", "intermediate_passes: -2", "intermediate_passes", "-2"},
+      {"sample_period_s: 0.256", "sample_period_s: 20", "sample_period_s", "20"},
+      {"max_interpolation_error_in: 0.02", "max_interpolation_error_in: -0.5",
+       "max_interpolation_error", "-0.0127"},
+      {"max_joint_accel_rad_s2: 3.6", "max_joint_accel_rad_s2: -3", "max_joint_accel_rad_s2",
+       "-3"},
+  };
+  for (const auto& c : cases) {
+    std::string text = shipped;
+    const std::size_t at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    text.replace(at, std::string(c.from).size(), c.to);
+    const std::string path = ::testing::TempDir() + "/manipulation_bad.yaml";
+    {
+      std::ofstream f(path);
+      f << text;
+    }
+    try {
+      LoadManipulationConfig(path);
+      ADD_FAILURE() << "no throw for " << c.to;
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("manipulation_bad.yaml"), std::string::npos) << what;
+      EXPECT_NE(what.find(c.field), std::string::npos) << what;
+      EXPECT_NE(what.find(c.value), std::string::npos) << what;
+    }
+    std::remove(path.c_str());
+  }
 }
 
 TEST(ReconfigurationPlanTest, SingleBranchIkGivesTheSameJointsAsTheFullIk) {

@@ -142,6 +142,10 @@ struct ManipulationPlan {
   /// max_i |x_i − target_i| of the contact measured from the last sample's
   /// joints through FK (rad; u_o, v_o in m on a plane).
   double final_contact_error = 0.0;
+  /// Largest midpoint distance between the straight line in joint space and
+  /// the rolled path over all samples [m] (measured when
+  /// reconfiguration.max_interpolation_error_m > 0, else 0).
+  double interpolation_error_m = 0.0;
 
   int samples() const { return fingers.empty() ? 0 : static_cast<int>(fingers.front().q.size()); }
   double duration_s() const { return samples() > 0 ? (samples() - 1) * sample_period_s : 0.0; }
@@ -181,6 +185,14 @@ struct ReconfigurationOptions {
   /// ε ≈ (h/n)^{1/3} (smaller excursions of the fingertip, hence the wrist),
   /// at the price of about n^{2/3} times the rolling.
   int sub_moves = 1;
+  /// Passes allowed for each sub-move but the last (0: as many as
+  /// `iterative.max_iterations`, each steered to the tolerance, the seed's
+  /// rule). The waypoints are absolute, so a sub-move that stops short is
+  /// corrected by the next one's pass, which aims from where it ended; only
+  /// the last sub-move must reach the tolerance. A correction pass costs
+  /// nearly as much rolling as a full one (ε ∝ h^{1/3}), so 1 saves most of
+  /// the rolling.
+  int intermediate_passes = 0;
   /// Fraction of the way the finger's own coordinates (u_f, v_f, ψ) go back
   /// to the target's, in [0, 1]: 1 is the seed's full return; 0 leaves them
   /// where rolling the object coordinates (u_o, v_o) straight to the target
@@ -200,6 +212,22 @@ struct ReconfigurationOptions {
   /// nearer). Same joints as the full IK otherwise (bit-identical).
   bool single_branch_ik = true;
   double single_branch_min_sine = 0.05;
+  /// Sample spacing of reconfiguration plans [s]; 0: `sample_period_s` of
+  /// the options (as fixed-point plans). The streamer uses the plan's spacing
+  /// as its DT (2ⁿ servo samples; control::BenchTrajectory::segment_time_s).
+  double sample_period_s = 0.0;
+  /// Samples next to a segment switch, and the first and last, move no
+  /// joint faster than ½ · this · Δt, so that the joints' velocity change
+  /// across a switch, from rest at the start and to rest at the end, is at
+  /// most this over one sample period [rad/s²] (the streamer's acceleration
+  /// check; needs limit_joint_speed). 0: not limited (the seed).
+  double max_joint_accel_rad_s2 = 0.0;
+  /// Largest distance [m] between the finger centre on the straight line in
+  /// joint space between two samples (what the streamer's linear
+  /// interpolation of motor counts makes the arm do) and on the rolled path,
+  /// at the midpoint; the rolling per sample shrinks until it holds. 0: not
+  /// checked (the seed).
+  double max_interpolation_error_m = 0.0;
   int max_samples = 2000000;  ///< a plan longer than this is not built (kJointSpeed)
 };
 
