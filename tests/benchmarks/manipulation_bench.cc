@@ -1,6 +1,6 @@
 // Cost of manipulation plans (issue 3): one finger reconfiguration including
-// the IK at the streamer's 1 ms spacing and at a DT 8 (256 ms) spacing, and a
-// 30 deg fixed-point rotation. Counters report samples, passes and the final
+// the IK at the spacing the streamer uses for it (DT 8, 256 ms) and at 8 ms,
+// and a 30 deg fixed-point rotation. Counters report samples, passes and the final
 // contact error, so a number is never read without what it bought.
 #include <numbers>
 #include <string>
@@ -30,19 +30,37 @@ ManipulationOptions Options(double dt) {
 }
 
 void Report(benchmark::State& state, const ManipulationPlan& p) {
+  double rolling = 0.0;
+  for (const Segment& s : p.segments) rolling += s.duration_s;
   state.counters["samples"] = p.samples();
+  state.counters["spacing_s"] = p.sample_period_s;
+  state.counters["arm_time_s"] = p.duration_s();
+  state.counters["rolling_rad"] = rolling;
   state.counters["passes"] = p.steering_iterations;
   state.counters["supci_error"] = p.steering_error;
   state.counters["final_contact_error_rad"] = p.final_contact_error;
+  state.counters["interpolation_error_m"] = p.interpolation_error_m;
   state.counters["built_ok"] = p.build.ok() ? 1 : 0;
 }
 
 // Arg: coordinate (3 = v_o, 4 = psi) and degrees; range(2): sample spacing in
-// ms; range(3): 1 = the configured method (sub-moves, speed limit), 0 = the
-// seed's (one SUPCI run, constant speed).
+// ms, 0 = the configured one (reconfiguration.sample_period_s, the streamer's
+// DT for the plan); range(3): 1 = the configured method, 0 = the seed's (one
+// SUPCI run, constant speed), 2 = the previous default (every sub-move
+// steered to the tolerance, 0.25 rad/s, SUPCI's RK4 at 1e-3, samples may
+// span switches' corners unchecked: no interpolation or switch limit).
 void BM_Reconfiguration(benchmark::State& state) {
-  ManipulationOptions o = Options(static_cast<double>(state.range(2)) * 1e-3);
+  ManipulationOptions o = Options(8e-3);
   if (state.range(3) == 0) o.reconfiguration = ReconfigurationOptions{};
+  if (state.range(3) == 2) {
+    o.reconfiguration.intermediate_passes = 0;
+    o.reconfiguration.max_interpolation_error_m = 0.0;
+    o.reconfiguration.max_joint_accel_rad_s2 = 0.0;
+    o.rolling_speed_rad_s = 0.25;
+    o.steering.flow_step_s = 1e-3;
+  }
+  if (state.range(2) > 0)
+    o.reconfiguration.sample_period_s = static_cast<double>(state.range(2)) * 1e-3;
   const Grasp g = SeedBallGrasp({0, 1, 2, 3}, o.ball_radius_m, o.ball_centre_P_m, o.squeeze_m,
                                 contact::FingerModel::kPointWithFriction);
   ContactCoords target = g.contacts[0].x;
@@ -54,11 +72,13 @@ void BM_Reconfiguration(benchmark::State& state) {
   }
   Report(state, p);
 }
-// 15 deg along the ball (v_o, seed 6.4.3) and a 15 deg twist (psi), 1 ms and 256 ms.
+// 15 deg along the ball (v_o, seed 6.4.3) and a 15 deg twist (psi).
 BENCHMARK(BM_Reconfiguration)
-    ->Args({3, 15, 8, 1})  // the issue's benchmark: 15 deg along the ball, DT 3, executable
+    ->Args({3, 15, 0, 1})  // the issue's benchmark: 15 deg along the ball, executable, DT 8
+    ->Args({3, 15, 8, 1})  // the same method at the streamer's default DT 3 (8 ms)
+    ->Args({3, 15, 8, 2})  // the previous default at 8 ms (407 ms in the last record)
     ->Args({3, 15, 8, 0})  // the seed's method: fails at the wrist (built up to the flip)
-    ->Args({4, 15, 8, 1})  // 15 deg twist
+    ->Args({4, 15, 0, 1})  // 15 deg twist
     ->Args({4, 15, 8, 0})
     ->Args({3, 15, 256, 0})
     ->Unit(benchmark::kMillisecond)

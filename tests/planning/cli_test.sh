@@ -46,6 +46,8 @@ check manip-bad-model 2 '' -- manip rotate --angle-deg 30 --model glue --json
 check manip-bad-finger 2 '' -- manip reconfigure --finger 2 --fingers 1,3 --delta-deg 0,0,0,0,1 --json
 check manip-twist-seed 0 '"sub_moves":1' -- manip reconfigure --finger 1 --delta-deg 0,0,0,0,-5 --seed --sample-period-s 0.05 --json
 check manip-sub-moves 0 '"sub_moves":3' -- manip reconfigure --finger 1 --delta-deg 0,0,0,0,-5 --sub-moves 3 --sample-period-s 0.05 --json
+check manip-reconf-dt8 0 '"sample_period_s":0.256' -- manip reconfigure --finger 1 --delta-deg 0,0,0,0,-5 --json
+check manip-reconf-passes 0 '"intermediate_passes":2' -- manip reconfigure --finger 1 --delta-deg 0,0,0,0,-5 --sub-moves 2 --intermediate-passes 2 --json
 check manip-bad-return 2 '' -- manip reconfigure --finger 1 --delta-deg 0,0,0,0,-5 --finger-return 2 --json
 check manip-bad-delta 2 '' -- manip reconfigure --finger 1 --delta-deg 0,0,0 --json
 exit $fail
