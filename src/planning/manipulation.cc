@@ -246,6 +246,22 @@ double CapsuleClearance(const std::array<Capsule, kCapsules>& a,
   return best;
 }
 
+// The finger centre F in the station frame at joints q: the forward
+// kinematics of the point alone (each joint, last first, turns it about its
+// axis by Rodrigues' formula), without composing poses; equal to
+// ForwardKinematics(q, X_fF).translation() to rounding.
+Vector3 FingerCentreInStation(const BenchKinematics& bench, int finger, const JointVector& q) {
+  const auto& m = bench.model;
+  Vector3 p = (m.X_Sf_zero() * bench.X_fF(finger)).translation();
+  for (int i = kinematics::kNumJoints - 1; i >= 0; --i) {
+    const kinematics::RevoluteJoint& j = m.joint(i);
+    const double c = std::cos(q[i]), s = std::sin(q[i]);
+    const Vector3 v = p - j.q_S;
+    p = j.q_S + c * v + s * j.w_S.cross(v) + ((1.0 - c) * j.w_S.dot(v)) * j.w_S;
+  }
+  return p;
+}
+
 // Contact-coordinate rates for rolling at (ω_x, ω_y) (Montana, eq. 3.25).
 ContactCoords RollingRates(const ContactCoords& x, double r_f, const ObjectSurface& object,
                            double wx, double wy) {
@@ -258,9 +274,10 @@ ContactCoords RollingRates(const ContactCoords& x, double r_f, const ObjectSurfa
   return contact::ContactRates<double>(mf, mo, x[4], V);
 }
 
+// One RK4 step; `k1` (may be null) is the rates at x when the caller has them.
 ContactCoords Rk4Roll(const ContactCoords& x, double r_f, const ObjectSurface& object, double wx,
-                      double wy, double h) {
-  const ContactCoords k1 = RollingRates(x, r_f, object, wx, wy);
+                      double wy, double h, const ContactCoords* k1_at_x = nullptr) {
+  const ContactCoords k1 = k1_at_x != nullptr ? *k1_at_x : RollingRates(x, r_f, object, wx, wy);
   const ContactCoords k2 = RollingRates(x + 0.5 * h * k1, r_f, object, wx, wy);
   const ContactCoords k3 = RollingRates(x + 0.5 * h * k2, r_f, object, wx, wy);
   const ContactCoords k4 = RollingRates(x + h * k3, r_f, object, wx, wy);
@@ -287,12 +304,14 @@ double TotalRolling(const std::vector<Segment>& segments) {
 
 // Rolls `amount` rad (≤ c.left) along the current segment, RK4 in steps of
 // at most `max_step` rad; moves to the next segment when this one is used up.
+// `rates` (may be null): the rolling rates at c.x for this segment's input.
 void RollWithin(RollCursor& c, double amount, const std::vector<Segment>& segments, double r_f,
-                const ObjectSurface& object, double max_step) {
+                const ObjectSurface& object, double max_step, const ContactCoords* rates) {
   const Segment& s = segments[c.seg];
   const int steps = std::max(1, static_cast<int>(std::ceil(amount / max_step)));
   const double wx = s.input == 0 ? s.value : 0.0, wy = s.input == 1 ? s.value : 0.0;
-  for (int j = 0; j < steps; ++j) c.x = Rk4Roll(c.x, r_f, object, wx, wy, amount / steps);
+  for (int j = 0; j < steps; ++j)
+    c.x = Rk4Roll(c.x, r_f, object, wx, wy, amount / steps, j == 0 ? rates : nullptr);
   c.left -= amount;
   if (c.left <= 0.0) {
     ++c.seg;
@@ -627,6 +646,7 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
   const bool adapt = ro.limit_joint_speed || bound > 0.0;
   constexpr int kMaxAttempts = 40;
   const Pose X_SO = bench.X_PS[U(moving.finger)].inverse(Eigen::Isometry) * grasp.X_PO;
+  const Pose X_Ff = bench.X_fF(moving.finger).inverse(Eigen::Isometry);
   FingerTrajectory& tr = plan.fingers[U(contact_index)];
   const std::size_t expected = static_cast<std::size_t>(
       std::min(static_cast<double>(ro.max_samples), 1.1 * TotalRolling(plan.segments) / nominal +
@@ -645,6 +665,8 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
   // within max_joint_accel_rad_s2 over one sample period.
   const double corner_cap = 0.5 * ro.max_joint_accel_rad_s2 * dt;
   std::uint8_t branch_prev = 0xff, branch = 0xff;  // IK branch of the last sample (0xff: unknown)
+  ContactCoords rate0, rate1;  // rolling rates at the sample's start and end (unit speed)
+  bool have_rate0 = false;
   for (int k = 1; !Done(cursor, plan.segments); ++k) {
     if (k > ro.max_samples) {
       plan.build = {PlanStatus::kJointSpeed,
@@ -665,13 +687,19 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
     double value = 0.0;
     const char* why = nullptr;
     double error = 0.0;
-    ContactCoords rate0;  // contact rates at the sample's start (unit speed)
-    bool have_rate0 = false;
+    const std::size_t seg_index = cursor.seg;
+    const Segment& seg = plan.segments[seg_index];
+    const double wx = seg.input == 0 ? seg.value : 0.0, wy = seg.input == 1 ? seg.value : 0.0;
+    // The rolling rates at the sample's start: RK4's first stage and the
+    // Hermite midpoint's start slope (carried over from the last sample's end
+    // within a segment).
+    if (!have_rate0) rate0 = RollingRates(cursor.x, r_f, grasp.object, wx, wy);
+    bool have_rate1 = false;
     for (int attempt = 0;; ++attempt) {
       next = cursor;
-      const Segment& seg = plan.segments[cursor.seg];
+      have_rate1 = false;
       // Up to the switch exactly when this sample ends the segment.
-      RollWithin(next, amount, plan.segments, r_f, grasp.object, max_step);
+      RollWithin(next, amount, plan.segments, r_f, grasp.object, max_step, &rate0);
       if (std::abs(next.x[0]) >= kPi / 2 || (sphere && std::abs(next.x[2]) >= kPi / 2)) {
         st = PlanStatus::kSteeringFailed;
         value = next.x[0];
@@ -679,8 +707,8 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
       }
       const Pose X_OF = FingerCentreInObject(next.x, r_f, grasp.object, grasp.squeeze_m);
       branch = branch_prev;
-      st = SolveSample(bench, FingertipInStation(bench, moving.finger, grasp.X_PO, X_OF),
-                       tr.q.back(), &q, &value, &ro, &branch);
+      // FingertipInStation with its constant factors taken out of the loop.
+      st = SolveSample(bench, X_SO * X_OF * X_Ff, tr.q.back(), &q, &value, &ro, &branch);
       if (st == PlanStatus::kDiscontinuous && adapt && attempt + 1 < kMaxAttempts) {
         amount *= 0.5;  // a long step may need a large joint move; a flip stays one
         continue;
@@ -698,19 +726,14 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
         // The rolled path's midpoint by cubic Hermite interpolation of the
         // contact coordinates (rates at both ends; its error, ~h⁴/384 · |x⁗|,
         // is far below the bound).
-        const double wx = seg.input == 0 ? seg.value : 0.0, wy = seg.input == 1 ? seg.value : 0.0;
-        if (!have_rate0) {
-          rate0 = RollingRates(cursor.x, r_f, grasp.object, wx, wy);
-          have_rate0 = true;
-        }
+        rate1 = RollingRates(next.x, r_f, grasp.object, wx, wy);
+        have_rate1 = true;
         const ContactCoords x_mid =
-            0.5 * (cursor.x + next.x) +
-            (amount / 8.0) * (rate0 - RollingRates(next.x, r_f, grasp.object, wx, wy));
+            0.5 * (cursor.x + next.x) + (amount / 8.0) * (rate0 - rate1);
         const Vector3 p_true =
             X_SO * FingerCentreInObject(x_mid, r_f, grasp.object, grasp.squeeze_m).translation();
-        const Vector3 p_line = kinematics::ForwardKinematics(bench.model, 0.5 * (q + tr.q.back()),
-                                                             bench.X_fF(moving.finger))
-                                   .translation();
+        const Vector3 p_line =
+            FingerCentreInStation(bench, moving.finger, 0.5 * (q + tr.q.back()));
         error = (p_line - p_true).norm();
         // The midpoint error of a smooth arc grows with the square of the step.
         if (error > bound) shrink = std::min(shrink, 0.95 * std::sqrt(bound / error));
@@ -733,6 +756,8 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
       break;
     }
     reach = std::min(nominal, 1.25 * amount);
+    have_rate0 = have_rate1 && next.seg == seg_index;
+    if (have_rate0) rate0 = rate1;
     branch_prev = branch;
     plan.interpolation_error_m = std::max(plan.interpolation_error_m, error);
     cursor = next;

@@ -465,6 +465,7 @@ TEST(ReconfigurationPlanTest, TheStraightLineBetweenSamplesStaysOnTheRolledPathW
                 "depth error %.2e m\n",
                 bound_in, p.samples(), worst, p.interpolation_error_m, worst_depth);
     EXPECT_LE(worst, o.reconfiguration.max_interpolation_error_m + 5e-5);
+    EXPECT_NEAR(worst, p.interpolation_error_m, 5e-5);  // the planner measures the same
     EXPECT_LE(worst_depth, o.reconfiguration.max_interpolation_error_m + 5e-5);
     EXPECT_LE(p.interpolation_error_m, o.reconfiguration.max_interpolation_error_m);
     EXPECT_GE(p.samples(), previous_samples);  // a tighter bound never needs fewer samples
