@@ -59,3 +59,25 @@ checks:
   elbow_radius_in: 2.75
   forearm_radius_in: 2.0
   finger_radius_in: 0.5
+
+# Face switching on the held cube (seed 5.9, 6.3.2; docs/manipulation.md "Face
+# switching on the cube"): one finger goes from its face to the next one over
+# the edge between them, the others holding. The seed gives no distances or
+# speeds for it; these are choices, reasons beside them.
+face_switch:
+  cube_half_width_in: 2.875       # seed C.1 (what the planner believes; the simulated cube is testbed.yaml's)
+  retract_in: 1                   # place: back off along the face normal, as a regrasp does
+  approach: slide                 # to the edge: slide (orientation held; the pads see the edge, seed 6.3.2) | roll (pure rolling; they cannot: docs/manipulation.md)
+  start_from_edge_in: 0.25        # place: start this short of the edge (rolling all 2.875 in from the face centre would turn the tip 120 deg)
+  edge_margin_in: 0.04            # approach roll: the contact meets the edge this far below the tip point
+  overshoot_in: 0.2               # the approach runs this far past the nominal edge, on the unfolded face; the pads stop it first
+  roll_on_new_face_in: 0.1        # after the pivot, roll this far on the new face (finger 3: joint 4 is within 4 deg of its -170 deg limit after the pivot)
+  rolling_speed_m_s: 0.0025       # finger-centre speed while rolling (mean; 0.25 in in 2.5 s)
+  pivot_rate_deg_s: 1.5           # turning over the edge (mean; 90 deg in 60 s): joints 4 and 6 swing ~150 deg near the wrist singularity on the way
+  move_speed_m_s: 0.02            # place: the free moves
+  min_leg_s: 0.5                  # no leg shorter than this
+  # Place: turn the finger this much about the edge-ward direction, so its axis
+  # does not sweep through the forearm's during the pivot. Finger 3 from face
+  # 2 to face 5: with 0 the wrist passes its singularity (joints 4 and 6 need
+  # a flip at ~50 deg of pivot); with -11.5 they swing 130 deg, continuously.
+  placement_yaw_deg: -11.5

@@ -13,13 +13,65 @@
 #include "tactus/kinematics/forward_kinematics.h"
 #include "tactus/kinematics/inverse_kinematics.h"
 #include "tactus/planning/systems.h"
+#include "sample_ik.h"
 
 namespace tactus::planning {
+namespace detail {
+
+// IK of one sample's fingertip pose, nearest q_prev; a status when it fails.
+PlanStatus SolveSample(const kinematics::BenchKinematics& bench, const Pose& X_Sf, const JointVector& q_prev,
+                       JointVector* q, double* value,
+                       const ReconfigurationOptions* fast) {
+  if (fast != nullptr && fast->single_branch_ik) {
+    // The previous sample's branch alone; accepted when it is clearly the
+    // nearest (away from the singular sets where branches meet).
+    const kinematics::IkSolutions one = kinematics::SolveIkBranch(
+        bench.model, X_Sf, kinematics::BranchOf(bench.model, q_prev), bench.ik);
+    if (one.count == 1) {
+      const kinematics::IkSolution& s = one.solutions[0];
+      const double m = fast->single_branch_min_sine;
+      if (s.shoulder_sine >= m && s.elbow_sine >= m && s.wrist_sine >= m &&
+          kinematics::NearestSolution(bench.model, one, q_prev, bench.continuity, q))
+        return PlanStatus::kOk;
+    }
+  }
+  const kinematics::IkSolutions sols = kinematics::SolveIk(bench.model, X_Sf, bench.ik);
+  if (sols.status != kinematics::IkStatus::kOk) return PlanStatus::kUnreachable;
+  if (kinematics::NearestSolution(bench.model, sols, q_prev, bench.continuity, q))
+    return PlanStatus::kOk;
+  kinematics::NearestOptions relaxed = bench.continuity;
+  relaxed.max_joint_step_rad = std::numeric_limits<double>::infinity();
+  JointVector q_any;
+  if (kinematics::NearestSolution(bench.model, sols, q_prev, relaxed, &q_any)) {
+    *value = (q_any - q_prev).cwiseAbs().maxCoeff();
+    return PlanStatus::kDiscontinuous;
+  }
+  *value = 0.0;
+  return PlanStatus::kJointLimit;  // every solution is outside the limits
+}
+
+const char* SampleDetail(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kUnreachable:
+      return "no IK solution for the sample's pose";
+    case PlanStatus::kDiscontinuous:
+      return "nearest IK solution needs a joint move over the continuity guard (rad)";
+    case PlanStatus::kJointLimit:
+      return "every IK solution is outside the joint limits";
+    default:
+      return "";
+  }
+}
+
+}  // namespace detail
+
 namespace {
 
 using contact::FingerModel;
 using contact::ObjectSurface;
 using kinematics::BenchKinematics;
+using detail::SampleDetail;
+using detail::SolveSample;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -101,51 +153,6 @@ void ValidateOptions(const ManipulationOptions& o) {
   if (r.max_samples < 1)
     throw InvalidArgument("reconfiguration.max_samples must be >= 1, got " +
                           std::to_string(r.max_samples));
-}
-
-// IK of one sample's fingertip pose, nearest q_prev; a status when it fails.
-PlanStatus SolveSample(const BenchKinematics& bench, const Pose& X_Sf, const JointVector& q_prev,
-                       JointVector* q, double* value,
-                       const ReconfigurationOptions* fast = nullptr) {
-  if (fast != nullptr && fast->single_branch_ik) {
-    // The previous sample's branch alone; accepted when it is clearly the
-    // nearest (away from the singular sets where branches meet).
-    const kinematics::IkSolutions one = kinematics::SolveIkBranch(
-        bench.model, X_Sf, kinematics::BranchOf(bench.model, q_prev), bench.ik);
-    if (one.count == 1) {
-      const kinematics::IkSolution& s = one.solutions[0];
-      const double m = fast->single_branch_min_sine;
-      if (s.shoulder_sine >= m && s.elbow_sine >= m && s.wrist_sine >= m &&
-          kinematics::NearestSolution(bench.model, one, q_prev, bench.continuity, q))
-        return PlanStatus::kOk;
-    }
-  }
-  const kinematics::IkSolutions sols = kinematics::SolveIk(bench.model, X_Sf, bench.ik);
-  if (sols.status != kinematics::IkStatus::kOk) return PlanStatus::kUnreachable;
-  if (kinematics::NearestSolution(bench.model, sols, q_prev, bench.continuity, q))
-    return PlanStatus::kOk;
-  kinematics::NearestOptions relaxed = bench.continuity;
-  relaxed.max_joint_step_rad = std::numeric_limits<double>::infinity();
-  JointVector q_any;
-  if (kinematics::NearestSolution(bench.model, sols, q_prev, relaxed, &q_any)) {
-    *value = (q_any - q_prev).cwiseAbs().maxCoeff();
-    return PlanStatus::kDiscontinuous;
-  }
-  *value = 0.0;
-  return PlanStatus::kJointLimit;  // every solution is outside the limits
-}
-
-const char* SampleDetail(PlanStatus s) {
-  switch (s) {
-    case PlanStatus::kUnreachable:
-      return "no IK solution for the sample's pose";
-    case PlanStatus::kDiscontinuous:
-      return "nearest IK solution needs a joint move over the continuity guard (rad)";
-    case PlanStatus::kJointLimit:
-      return "every IK solution is outside the joint limits";
-    default:
-      return "";
-  }
 }
 
 // --- capsules -----------------------------------------------------------------

@@ -120,9 +120,12 @@ struct FingerTrajectory {
   bool moving = true;                  ///< false: holds q[0] for the whole plan
   std::vector<JointVector> q;          ///< commanded joints per sample [rad]
   std::vector<ContactCoords> contact;  ///< expected contact coordinates per sample
+  /// Cube plans only (PlanFaceSwitchLeg): the face (1..6, cube.h) `contact[k]`
+  /// is on, in that face's chart; empty otherwise.
+  std::vector<int> face;
 };
 
-enum class PlanKind : std::uint8_t { kFixedPoint, kReconfiguration };
+enum class PlanKind : std::uint8_t { kFixedPoint, kReconfiguration, kFaceSwitch };
 
 /// A manipulation plan. Sample k is at t = k · sample_period_s; sample 0 is
 /// the starting configuration. When building stopped early (`build` not ok)

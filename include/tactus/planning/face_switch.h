@@ -1,0 +1,113 @@
+#pragma once
+/// @file
+/// Executable face switching on the held cube (seed 5.9, 6.3.2;
+/// docs/manipulation.md "Face switching on the cube"). One finger of a hand
+/// that holds the cube on its faces moves from face a to an adjacent face b
+/// while the others hold. The motion is cut into legs, each a
+/// `ManipulationPlan` (kind kFaceSwitch) built from the arms' current joints,
+/// so that the daemon can stop a leg on what the pads say and plan the next
+/// one from where the finger really is:
+///
+///  - kPlace: back off `retract` along the face normal, go to the start
+///    point `start_from_edge` short of the edge (the finger tilted back by
+///    (start_from_edge + edge_margin)/r_f about the edge axis), press in
+///    again to the hold's squeeze. Nominal geometry, as the seed acquired.
+///  - kToEdge: roll without slip toward the edge, on the unfolded face:
+///    the plan continues `overshoot` past the nominal edge. Rolling turns the
+///    finger about the edge axis e = n_a × n_b by s/r_f, so the contact
+///    reaches the edge `edge_margin` below the fingertip's tip point and the
+///    top pad row (1, 2, 6) lies beyond the edge: the pads see the edge
+///    (seed 6.3.2, Fig. 6.18) and the daemon stops the leg there.
+///  - kPivot: turn π/2 about the edge line through the contact point
+///    (both contact points stay; docs/planning.md "The edge is sharp").
+///  - kRollOnFace: roll `roll_on_new_face` further on face b, the same
+///    rotation about e continued: the seed's flows "corrected" onto the new
+///    face (on face 5 after face 2, +z in the net becomes −x).
+///
+/// Every sample's joints come from the analytic IK of the finger-centre pose
+/// (nearest the previous sample's), and the moving finger's expected contact
+/// (face and coordinates in that face's chart) is recorded per sample. The
+/// other fingers of the hand hold. Check with `CheckPlan` (object: a plane,
+/// so the ball-only link check is off).
+///
+/// Planner-thread code: allocates; bad requests throw InvalidArgument; what
+/// goes wrong along the motion is the plan's `build` status.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "tactus/core/types.h"
+#include "tactus/kinematics/bench.h"
+#include "tactus/planning/cube.h"
+#include "tactus/planning/manipulation.h"
+
+namespace tactus::planning {
+
+/// config/manipulation.yaml `face_switch` (inches there).
+struct FaceSwitchOptions {
+  double retract_m = 0.0254;            ///< place: back off this far along the face normal (1 in)
+  double start_from_edge_m = 0.00635;   ///< place: the contact this far short of the edge (0.25 in)
+  double edge_margin_m = 0.001;         ///< the contact reaches the edge this far below the tip point
+  double overshoot_m = 0.00508;         ///< roll-to-edge: continue this far past the nominal edge
+  double roll_on_new_face_m = 0.00635;  ///< after the pivot, roll this far on the new face
+  double rolling_speed_m_s = 0.0025;    ///< finger-centre speed while rolling (mean)
+  double pivot_rate_rad_s = 0.2;        ///< finger turning rate over the edge (mean)
+  double move_speed_m_s = 0.02;         ///< place: fingertip speed of the free moves (mean)
+  double min_leg_s = 0.5;               ///< no leg is shorter than this
+  /// Place: the finger is also turned by this about n_b (the edge-ward
+  /// direction), so that its axis does not sweep through the forearm's
+  /// during the pivot (the wrist singularity of the PUMA: joints 4 and 6
+  /// would flip) [rad]. The contact then sits yaw·r_f to the side of the tip
+  /// point, still between the pad rows' top and bottom.
+  double placement_yaw_rad = 0.0;
+  /// How the finger goes to the edge. kSlide (default): straight up the face
+  /// with its orientation held, so the contact stays at the tip point and the
+  /// top pad row passes the edge with the contact — the pads' edge signature
+  /// of seed 6.3.2 (the net motion of the seed's bracket reconfiguration,
+  /// without its excursions). kRoll: pure rolling, from a start tilted back
+  /// by (start_from_edge + edge_margin)/r_f; rolling maps each fingertip
+  /// point to one face point for the whole roll, so which pads lie beyond the
+  /// edge never changes and the pads cannot see the edge arrive (measured,
+  /// docs/manipulation.md).
+  enum class Approach : std::uint8_t { kSlide, kRoll } approach = Approach::kSlide;
+};
+
+/// Loads the `face_switch` section of config/manipulation.yaml: the options
+/// and the cube half-width the planner believes.
+/// @throws ConfigError naming file, field and value.
+FaceSwitchOptions LoadFaceSwitchConfig(const std::string& path, double* cube_half_width_m);
+
+enum class FaceSwitchLeg : std::uint8_t { kPlace, kToEdge, kPivot, kRollOnFace };
+const char* FaceSwitchLegName(FaceSwitchLeg leg);
+
+/// The held cube as the planner believes it.
+struct CubeHold {
+  double half_width_m = 0.073025;  ///< seed C.1: 2.875 in
+  Pose X_PO = Pose::Identity();    ///< centre and orientation in the palm frame
+  double squeeze_m = 0.0;          ///< finger centres this much nearer than rigid contact
+};
+
+struct FaceSwitchRequest {
+  FaceSwitchLeg leg = FaceSwitchLeg::kPlace;
+  int finger = 2;                                  ///< moving finger, 0-based
+  int from_face = 2, to_face = 5;                  ///< cube.h numbering; adjacent
+  std::array<JointVector, kinematics::kNumFingers> q{};  ///< every arm's joints now [rad]
+  std::uint8_t hand = 0x0F;  ///< fingers in the plan (bits); the others are left out
+};
+
+/// One leg of a face switch (see the file comment). Samples every
+/// `options.sample_period_s`, minimum-jerk timing over the leg.
+/// @throws InvalidArgument for faces that are not adjacent, a finger outside
+/// the hand, or bad options.
+ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, const CubeHold& hold,
+                                   const FaceSwitchRequest& request,
+                                   const FaceSwitchOptions& face_switch,
+                                   const ManipulationOptions& options);
+
+/// The face whose chart a finger centre at X_PF (palm frame) is over: the
+/// face with the largest outward component of the centre in the cube frame
+/// (1..6).
+int FaceUnderFinger(const CubeGeometry& cube, const Pose& X_PO, const Vector3& p_PF);
+
+}  // namespace tactus::planning

@@ -1,0 +1,303 @@
+#include "tactus/planning/face_switch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "sample_ik.h"
+#include "tactus/config/yaml.h"
+#include "tactus/core/error.h"
+#include "tactus/kinematics/forward_kinematics.h"
+
+namespace tactus::planning {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::size_t U(int i) { return static_cast<std::size_t>(i); }
+
+Matrix3 Rot(const Vector3& axis, double angle) {
+  return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+}
+
+// One piece of a leg: a pose of the finger centre in P as a function of the
+// piece's progress φ ∈ [0, 1] (minimum-jerk in time), and the expected
+// contact at φ.
+struct Piece {
+  double duration_s = 0.0;
+  std::function<Pose(double)> X_PF;
+  std::function<std::pair<int, ContactCoords>(double)> contact;
+};
+
+double MinimumJerk(double u) { return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u); }
+
+void Validate(const CubeGeometry& cube, const FaceSwitchRequest& r, const FaceSwitchOptions& o) {
+  if (r.finger < 0 || r.finger >= kinematics::kNumFingers || ((r.hand >> r.finger) & 1u) == 0)
+    throw InvalidArgument("face switch: finger " + std::to_string(r.finger + 1) +
+                          " is not in the hand");
+  if (r.from_face < 1 || r.from_face > kCubeFaceCount || r.to_face < 1 ||
+      r.to_face > kCubeFaceCount || !cube.Adjacent(r.from_face, r.to_face))
+    throw InvalidArgument("face switch: faces " + std::to_string(r.from_face) + " and " +
+                          std::to_string(r.to_face) + " do not share an edge");
+  const auto positive = [](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw InvalidArgument(std::string("face_switch.") + name + " must be finite and > 0, got " +
+                            std::to_string(v));
+  };
+  const auto non_negative = [](double v, const char* name) {
+    if (!(v >= 0.0) || !std::isfinite(v))
+      throw InvalidArgument(std::string("face_switch.") + name + " must be finite and >= 0, got " +
+                            std::to_string(v));
+  };
+  positive(o.retract_m, "retract_m");
+  positive(o.start_from_edge_m, "start_from_edge_m");
+  non_negative(o.edge_margin_m, "edge_margin_m");
+  non_negative(o.overshoot_m, "overshoot_m");
+  non_negative(o.roll_on_new_face_m, "roll_on_new_face_m");
+  positive(o.rolling_speed_m_s, "rolling_speed_m_s");
+  positive(o.pivot_rate_rad_s, "pivot_rate_rad_s");
+  positive(o.move_speed_m_s, "move_speed_m_s");
+  non_negative(o.min_leg_s, "min_leg_s");
+  if (!(o.start_from_edge_m < cube.half_width()))
+    throw InvalidArgument("face_switch.start_from_edge_m must be under the half-width");
+}
+
+}  // namespace
+
+FaceSwitchOptions LoadFaceSwitchConfig(const std::string& path, double* cube_half_width_m) {
+  const config::Field root = config::Field::LoadFile(path);
+  FaceSwitchOptions o;
+  const auto found = root.Find("face_switch");
+  if (!found) {  // an older file: the defaults, on the seed's cube
+    *cube_half_width_m = CubeHold{}.half_width_m;
+    return o;
+  }
+  const config::Field f = *found;
+  const auto length = [&](const char* stem, bool positive) {
+    const double v = config::ReadLength(f, stem);
+    if (!(v >= 0.0) || (positive && !(v > 0.0)) || !(v < 0.5))
+      f.Fail(std::string(stem) + ": must be in " + (positive ? "(0" : "[0") +
+             ", 0.5) m, got " + std::to_string(v));
+    return v;
+  };
+  const auto speed = [&](const char* key) {
+    const double v = f[key].NumberIn(1e-6, 10.0);
+    return v;
+  };
+  *cube_half_width_m = length("cube_half_width", true);
+  o.retract_m = length("retract", true);
+  o.start_from_edge_m = length("start_from_edge", true);
+  o.edge_margin_m = length("edge_margin", false);
+  o.overshoot_m = length("overshoot", false);
+  o.roll_on_new_face_m = length("roll_on_new_face", false);
+  o.rolling_speed_m_s = speed("rolling_speed_m_s");
+  o.pivot_rate_rad_s = f["pivot_rate_deg_s"].NumberIn(0.01, 180.0) * kPi / 180.0;
+  o.move_speed_m_s = speed("move_speed_m_s");
+  o.min_leg_s = f["min_leg_s"].NumberIn(0.0, 60.0);
+  if (const auto y = f.Find("placement_yaw_deg"))
+    o.placement_yaw_rad = y->NumberIn(-45.0, 45.0) * kPi / 180.0;
+  if (const auto ap = f.Find("approach"))
+    o.approach = ap->OneOf({"slide", "roll"}) == "roll" ? FaceSwitchOptions::Approach::kRoll
+                                                         : FaceSwitchOptions::Approach::kSlide;
+  if (!(o.start_from_edge_m < *cube_half_width_m))
+    f["start_from_edge_in"].Fail("must be under the cube's half-width");
+  return o;
+}
+
+const char* FaceSwitchLegName(FaceSwitchLeg leg) {
+  switch (leg) {
+    case FaceSwitchLeg::kPlace:
+      return "place";
+    case FaceSwitchLeg::kToEdge:
+      return "to the edge";
+    case FaceSwitchLeg::kPivot:
+      return "pivot";
+    case FaceSwitchLeg::kRollOnFace:
+      return "roll on the new face";
+  }
+  return "unknown";
+}
+
+int FaceUnderFinger(const CubeGeometry& cube, const Pose& X_PO, const Vector3& p_PF) {
+  const Vector3 p_O = X_PO.inverse() * p_PF;
+  int best = 1;
+  double best_along = -1e300;
+  for (int f = 1; f <= kCubeFaceCount; ++f) {
+    const double along = cube.face(f).normal_out_O.dot(p_O);
+    if (along > best_along) {
+      best_along = along;
+      best = f;
+    }
+  }
+  return best;
+}
+
+ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, const CubeHold& hold,
+                                   const FaceSwitchRequest& r, const FaceSwitchOptions& o,
+                                   const ManipulationOptions& options) {
+  const CubeGeometry cube(hold.half_width_m);
+  Validate(cube, r, o);
+  const double a = cube.half_width();
+  const double r_f = bench.tip_radius_m[U(r.finger)];
+  if (!(hold.squeeze_m >= 0.0 && hold.squeeze_m < r_f))
+    throw InvalidArgument("face switch: squeeze " + std::to_string(hold.squeeze_m) +
+                          " m outside [0, r_f)");
+  const double rho = r_f - hold.squeeze_m;  // finger centre to the contact plane
+  const Matrix3& R_PO = hold.X_PO.linear();
+  const Vector3 c = hold.X_PO.translation();
+  const Vector3 n_a = R_PO * cube.face(r.from_face).normal_out_O;
+  const Vector3 n_b = R_PO * cube.face(r.to_face).normal_out_O;
+  const Vector3 e = n_a.cross(n_b);  // edge axis: rolling toward b turns the finger about +e
+
+  const Pose X_fF = bench.X_fF(r.finger);
+  const Pose X_PF0 = bench.X_PS[U(r.finger)] *
+                     kinematics::ForwardKinematics(bench.model, r.q[U(r.finger)], X_fF);
+  const Vector3 F0 = X_PF0.translation();
+  const Matrix3 R0 = X_PF0.linear();
+
+  const auto pose = [](const Matrix3& R, const Vector3& p) {
+    Pose X = Pose::Identity();
+    X.linear() = R;
+    X.translation() = p;
+    return X;
+  };
+  // Expected contact of a finger centre on face f's plane (chart of f).
+  const auto on_face = [&](int f, const Pose& X_PF) {
+    const Pose X_PC = hold.X_PO * cube.face(f).X_OC;
+    return std::make_pair(f, contact::ContactFromPoses(X_PC.inverse() * X_PF, r_f,
+                                                       contact::ObjectSurface::Plane()));
+  };
+  const auto free_duration = [&](double distance_m, double angle_rad) {
+    return std::max({o.min_leg_s, distance_m / o.move_speed_m_s, angle_rad / o.pivot_rate_rad_s});
+  };
+
+  std::vector<Piece> pieces;
+  switch (r.leg) {
+    case FaceSwitchLeg::kPlace: {
+      // Back off along n_a, go to the start backed off, press in.
+      const double tilt = o.approach == FaceSwitchOptions::Approach::kRoll
+                              ? (o.start_from_edge_m + o.edge_margin_m) / r_f
+                              : 0.0;
+      const Matrix3 R_start = Rot(e, -tilt) * Rot(n_b, o.placement_yaw_rad) * R0;
+      const Vector3 F_start = c + (a + rho) * n_a + (a - o.start_from_edge_m) * n_b +
+                              e * e.dot(F0 - c);  // keeps its place along the edge
+      const Vector3 back = o.retract_m * n_a;
+      const Eigen::Quaterniond q0(R0), q1(R_start);
+      const Vector3 A = F0 + back, B = F_start + back;
+      pieces.push_back({free_duration(o.retract_m, 0.0),
+                        [=](double p) { return pose(R0, F0 + p * back); },
+                        [=](double p) { return on_face(r.from_face, pose(R0, F0 + p * back)); }});
+      pieces.push_back({free_duration((B - A).norm(), tilt),
+                        [=](double p) {
+                          return pose(q0.slerp(p, q1).toRotationMatrix(), A + p * (B - A));
+                        },
+                        [=](double p) {
+                          return on_face(r.from_face, pose(q0.slerp(p, q1).toRotationMatrix(),
+                                                           A + p * (B - A)));
+                        }});
+      pieces.push_back({free_duration(o.retract_m, 0.0),
+                        [=](double p) { return pose(R_start, B - p * back); },
+                        [=](double p) { return on_face(r.from_face, pose(R_start, B - p * back)); }});
+      break;
+    }
+    case FaceSwitchLeg::kToEdge: {
+      // Roll without slip along n_b (toward the edge): the centre moves s, the
+      // finger turns s/r_f about e; past the nominal edge by the overshoot.
+      // kSlide: the same path with the orientation held.
+      const double s_end = std::max(0.0, a - (F0 - c).dot(n_b)) + o.overshoot_m;
+      const double turn = o.approach == FaceSwitchOptions::Approach::kRoll ? s_end / r_f : 0.0;
+      const auto X = [=](double p) { return pose(Rot(e, p * turn) * R0, F0 + p * s_end * n_b); };
+      pieces.push_back({std::max(o.min_leg_s, s_end / o.rolling_speed_m_s), X,
+                        [=](double p) { return on_face(r.from_face, X(p)); }});
+      break;
+    }
+    case FaceSwitchLeg::kPivot: {
+      // π/2 about the edge line through the contact point: both contact
+      // points stay, the finger centre swings on a circle of radius ρ.
+      const Vector3 p_c = F0 - rho * n_a;
+      const auto X = [=](double p) {
+        const Matrix3 R = Rot(e, p * kPi / 2);
+        return pose(R * R0, p_c + R * (F0 - p_c));
+      };
+      const std::pair<int, ContactCoords> before = on_face(r.from_face, X_PF0);
+      const ContactCoords after = cube.ChangeChart(r.from_face, r.to_face, before.second);
+      pieces.push_back({std::max(o.min_leg_s, (kPi / 2) / o.pivot_rate_rad_s), X,
+                        [=](double p) {
+                          // unfolded coordinates do not change during a pivot
+                          return p < 1.0 ? before : std::make_pair(r.to_face, after);
+                        }});
+      break;
+    }
+    case FaceSwitchLeg::kRollOnFace: {
+      // The same rotation about e continued: on face b the centre moves along −n_a.
+      const double s_end = o.roll_on_new_face_m;
+      const auto X = [=](double p) { return pose(Rot(e, p * s_end / r_f) * R0, F0 - p * s_end * n_a); };
+      pieces.push_back({std::max(o.min_leg_s, s_end / o.rolling_speed_m_s), X,
+                        [=](double p) { return on_face(r.to_face, X(p)); }});
+      break;
+    }
+  }
+
+  ManipulationPlan plan;
+  plan.kind = PlanKind::kFaceSwitch;
+  plan.sample_period_s = options.sample_period_s;
+  int moving_index = -1;
+  for (int f = 0; f < kinematics::kNumFingers; ++f) {
+    if (((r.hand >> f) & 1u) == 0) continue;
+    FingerTrajectory tr;
+    tr.finger = f;
+    tr.model = contact::FingerModel::kPointWithFriction;
+    tr.moving = f == r.finger;
+    tr.q.push_back(r.q[U(f)]);
+    const Pose X_PF =
+        bench.X_PS[U(f)] * kinematics::ForwardKinematics(bench.model, r.q[U(f)], bench.X_fF(f));
+    const auto contact = on_face(FaceUnderFinger(cube, hold.X_PO, X_PF.translation()), X_PF);
+    tr.face.push_back(contact.first);
+    tr.contact.push_back(contact.second);
+    if (tr.moving) moving_index = static_cast<int>(plan.fingers.size());
+    plan.fingers.push_back(std::move(tr));
+  }
+  plan.moving_contact = moving_index;
+  plan.X_PO.push_back(hold.X_PO);
+  FingerTrajectory& moving = plan.fingers[U(moving_index)];
+  const Pose X_Ff = X_fF.inverse();
+  const Pose X_SP = bench.X_PS[U(r.finger)].inverse();
+  const double dt = options.sample_period_s;
+  int k = 0;
+  for (const Piece& piece : pieces) {
+    const int n = std::max(1, static_cast<int>(std::ceil(piece.duration_s / dt)));
+    for (int i = 1; i <= n; ++i) {
+      ++k;
+      const double p = MinimumJerk(static_cast<double>(i) / n);
+      const Pose X_PF = piece.X_PF(p);
+      JointVector q;
+      double value = 0.0;
+      const PlanStatus st =
+          detail::SolveSample(bench, X_SP * X_PF * X_Ff, moving.q.back(), &q, &value);
+      if (st != PlanStatus::kOk) {
+        plan.build = {st, k, r.finger, -1, value,
+                      std::string(FaceSwitchLegName(r.leg)) + ": " + detail::SampleDetail(st)};
+        return plan;
+      }
+      moving.q.push_back(q);
+      const auto contact = piece.contact(p);
+      moving.face.push_back(contact.first);
+      moving.contact.push_back(contact.second);
+      plan.X_PO.push_back(hold.X_PO);
+      for (FingerTrajectory& other : plan.fingers)
+        if (!other.moving) {
+          other.q.push_back(other.q.back());
+          other.face.push_back(other.face.back());
+          other.contact.push_back(other.contact.back());
+        }
+    }
+  }
+  const ContactCoords& end = moving.contact.back();
+  plan.target = end;
+  return plan;
+}
+
+}  // namespace tactus::planning

@@ -1,0 +1,178 @@
+// Face switching on the held cube (seed 6.3.2): the legs of PlanFaceSwitchLeg
+// from the seed's face grasp, run through FK — place, roll to the edge,
+// pivot, roll on the new face — and their expected contacts.
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tactus/core/error.h"
+#include "tactus/kinematics/forward_kinematics.h"
+#include "tactus/planning/face_switch.h"
+
+namespace tactus::planning {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kInch = 0.0254;
+
+const kinematics::BenchKinematics& Bench() {
+  static const kinematics::BenchKinematics b =
+      kinematics::LoadBenchKinematics(std::string(TACTUS_SOURCE_DIR) + "/config/testbed.yaml");
+  return b;
+}
+
+std::string ManipulationFile() {
+  return std::string(TACTUS_SOURCE_DIR) + "/config/manipulation.yaml";
+}
+
+// The cube held on its faces after the lift (centre 13.5 in up at the
+// platform centre, seed C.8), every finger on a face centre, squeezed 2 mm.
+struct Setup {
+  CubeHold hold;
+  FaceSwitchRequest request;
+  FaceSwitchOptions options;
+  ManipulationOptions manipulation;
+};
+
+Setup CubeGrasp() {
+  Setup s;
+  double a = 0.0;
+  s.options = LoadFaceSwitchConfig(ManipulationFile(), &a);
+  s.manipulation = LoadManipulationConfig(ManipulationFile());
+  s.manipulation.sample_period_s = 0.008;  // the streamer's DT 3
+  s.hold.half_width_m = a;
+  s.hold.X_PO.translation() = Vector3(47, 47, 13.5) * kInch;
+  s.hold.squeeze_m = 0.002;
+  // Table 6.3's v_o on the inscribed sphere put each finger on its face centre.
+  const Grasp g = SeedBallGrasp({0, 1, 2, 3}, a, s.hold.X_PO.translation(), s.hold.squeeze_m,
+                                contact::FingerModel::kPointWithFriction);
+  for (const GraspContact& c : g.contacts) {
+    const auto q = GraspJoints(Bench(), g, c);
+    EXPECT_TRUE(q.has_value()) << "finger " << c.finger + 1;
+    if (q) s.request.q[static_cast<std::size_t>(c.finger)] = *q;
+  }
+  s.request.finger = 2;  // finger 3 holds face 2 (+x)
+  s.request.from_face = 2;
+  s.request.to_face = 5;
+  return s;
+}
+
+Pose FingerCentre(int finger, const JointVector& q) {
+  return Bench().X_PS[static_cast<std::size_t>(finger)] *
+         kinematics::ForwardKinematics(Bench().model, q, Bench().X_fF(finger));
+}
+
+ManipulationPlan Leg(Setup& s, FaceSwitchLeg leg) {
+  s.request.leg = leg;
+  const ManipulationPlan p =
+      PlanFaceSwitchLeg(Bench(), s.hold, s.request, s.options, s.manipulation);
+  EXPECT_TRUE(p.build.ok()) << FaceSwitchLegName(leg) << ": " << p.build.detail;
+  Grasp g;
+  g.object = contact::ObjectSurface::Plane();
+  const PlanCheck c = CheckPlan(Bench(), g, p, s.manipulation.checks);
+  EXPECT_TRUE(c.ok()) << FaceSwitchLegName(leg) << ": " << PlanStatusName(c.status) << " at "
+                      << c.sample << ": " << c.detail;
+  // The next leg starts where this one ends.
+  for (const FingerTrajectory& tr : p.fingers)
+    s.request.q[static_cast<std::size_t>(tr.finger)] = tr.q.back();
+  return p;
+}
+
+TEST(FaceSwitchTest, FingerThreeGoesFromFaceTwoOverTheEdgeOntoFaceFiveAndPassesTheChecks) {
+  Setup s = CubeGrasp();
+  const double a = s.hold.half_width_m;
+  const double r_f = Bench().tip_radius_m[2];
+  const double rho = r_f - s.hold.squeeze_m;
+  const Vector3 c = s.hold.X_PO.translation();
+
+  // Place: on face 2, start_from_edge below the edge, at the squeeze.
+  const ManipulationPlan place = Leg(s, FaceSwitchLeg::kPlace);
+  const Pose F_placed = FingerCentre(2, s.request.q[2]);
+  EXPECT_NEAR(F_placed.translation().x() - c.x(), a + rho, 1e-9);
+  EXPECT_NEAR(F_placed.translation().z() - c.z(), a - s.options.start_from_edge_m, 1e-9);
+  EXPECT_EQ(place.fingers[2].face.back(), 2);
+  // The holders do not move.
+  for (const FingerTrajectory& tr : place.fingers)
+    if (!tr.moving) EXPECT_EQ(tr.q.front(), tr.q.back());
+
+  // Roll to the edge: the centre rises at rho from the face, the finger turns
+  // about e = n2 x n5 = -y by the distance over r_f: pure rolling, so the
+  // material point of the tip at the contact stays where it is on the face.
+  const ManipulationPlan roll = Leg(s, FaceSwitchLeg::kToEdge);
+  const FingerTrajectory& rt = roll.fingers[2];
+  const Vector3 e(0, -1, 0);
+  double worst_x = 0.0, worst_slip = 0.0;
+  for (std::size_t k = 1; k < rt.q.size(); ++k) {
+    const Pose F0 = FingerCentre(2, rt.q[k - 1]), F1 = FingerCentre(2, rt.q[k]);
+    worst_x = std::max(worst_x, std::abs(F1.translation().x() - c.x() - (a + rho)));
+    // The finger's point at the contact (r_f along -x in the palm) before and after.
+    const Vector3 body = F0.linear().transpose() * Vector3(-r_f, 0, 0);
+    const Vector3 moved = F1 * body - F0 * body;
+    worst_slip = std::max(worst_slip, moved.norm() /
+                                          std::max(1e-12, (F1.translation() - F0.translation()).norm()));
+  }
+  EXPECT_LT(worst_x, 1e-9);
+  EXPECT_LT(worst_slip, 0.02);  // first order in the step: a fraction of the centre's travel
+  const Pose F_edge = FingerCentre(2, rt.q.back());
+  EXPECT_NEAR(F_edge.translation().z() - c.z(), a + s.options.overshoot_m, 1e-9);
+  EXPECT_GT(rt.contact.back()[2], a);  // x_o on face 2 (= +z) past the edge: the unfolded face
+  const double turned =
+      Eigen::AngleAxisd(F_edge.linear() * F_placed.linear().transpose()).angle();
+  EXPECT_NEAR(turned, (a - (F_placed.translation().z() - c.z()) + s.options.overshoot_m) / r_f,
+              1e-9);
+
+  // Pivot: π/2 about the edge line through the contact; the centre stays at
+  // rho from it and ends above the top face; the contact goes to face 5.
+  const Vector3 p_c = F_edge.translation() - rho * Vector3::UnitX();
+  const ManipulationPlan pivot = Leg(s, FaceSwitchLeg::kPivot);
+  for (const JointVector& q : pivot.fingers[2].q)
+    EXPECT_NEAR((FingerCentre(2, q).translation() - p_c).norm(), rho, 1e-9);
+  const Pose F_top = FingerCentre(2, s.request.q[2]);
+  EXPECT_NEAR((F_top.translation() - (p_c + rho * Vector3::UnitZ())).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(Eigen::AngleAxisd(F_top.linear() * F_edge.linear().transpose()).angle(), kPi / 2,
+              1e-9);
+  EXPECT_NEAR((Eigen::AngleAxisd(F_top.linear() * F_edge.linear().transpose()).axis() - e).norm(),
+              0.0, 1e-9);
+  EXPECT_EQ(pivot.fingers[2].face.front(), 2);
+  EXPECT_EQ(pivot.fingers[2].face.back(), 5);
+
+  // On face 5 the same flow now moves the contact along -x (seed 6.3.2's
+  // "increasing z in the net ... decreasing x on the actual face").
+  const ManipulationPlan on = Leg(s, FaceSwitchLeg::kRollOnFace);
+  const Pose F_end = FingerCentre(2, s.request.q[2]);
+  EXPECT_NEAR(F_end.translation().x() - F_top.translation().x(), -s.options.roll_on_new_face_m,
+              1e-9);
+  EXPECT_NEAR(F_end.translation().z(), F_top.translation().z(), 1e-9);
+  EXPECT_EQ(on.fingers[2].face.back(), 5);
+  // In face 5's chart x_o = -x_O: the contact's x_o grows by the roll.
+  EXPECT_NEAR(on.fingers[2].contact.back()[2] - on.fingers[2].contact.front()[2],
+              s.options.roll_on_new_face_m, 1e-9);
+}
+
+TEST(FaceSwitchTest, RefusesFacesWithoutACommonEdgeAndFingersOutsideTheHand) {
+  Setup s = CubeGrasp();
+  s.request.to_face = 4;  // opposite face 2
+  EXPECT_THROW(PlanFaceSwitchLeg(Bench(), s.hold, s.request, s.options, s.manipulation),
+               InvalidArgument);
+  s.request.to_face = 5;
+  s.request.hand = 0x0B;  // fingers 1, 2, 4
+  EXPECT_THROW(PlanFaceSwitchLeg(Bench(), s.hold, s.request, s.options, s.manipulation),
+               InvalidArgument);
+}
+
+TEST(FaceSwitchTest, FaceUnderFingerNamesTheFaceAFingerCentreIsOver) {
+  const CubeGeometry cube(0.073);
+  Pose X_PO = Pose::Identity();
+  X_PO.translation() = Vector3(1, 1, 0.3);
+  EXPECT_EQ(FaceUnderFinger(cube, X_PO, X_PO * Vector3(0.1, 0.01, 0.02)), 2);
+  EXPECT_EQ(FaceUnderFinger(cube, X_PO, X_PO * Vector3(-0.1, 0.01, 0.02)), 4);
+  EXPECT_EQ(FaceUnderFinger(cube, X_PO, X_PO * Vector3(0.01, -0.1, 0.02)), 1);
+  EXPECT_EQ(FaceUnderFinger(cube, X_PO, X_PO * Vector3(0.01, 0.1, 0.02)), 3);
+  EXPECT_EQ(FaceUnderFinger(cube, X_PO, X_PO * Vector3(0.07, 0.01, 0.1)), 5);
+  EXPECT_EQ(FaceUnderFinger(cube, X_PO, X_PO * Vector3(0.01, 0.01, -0.1)), 6);
+}
+
+}  // namespace
+}  // namespace tactus::planning
