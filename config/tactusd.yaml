@@ -46,6 +46,8 @@ supervisor:
 acquire:                  # after the approach: close under the slip controller, then lift (seed C.8, 5.3)
   close: true             # false: acquire is the approach only
   controller: fuzzy/slip_ball.yaml  # relative to this file
+  object_controllers:     # per object (supervisor.acquire_object, or a scenario's object), instead of controller
+    cube: fuzzy/slip_cube.yaml
   tolerance_in: 0.05      # stop closing when every |delta| is below this (seed 5.3)
   gain: 0.3               # fraction of delta applied per step; the seed's 1.0 limit-cycles on a stiff ball
   max_iterations: 25

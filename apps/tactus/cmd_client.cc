@@ -128,6 +128,9 @@ void RunSend(const GlobalOptions& g, const SendArgs& a) {
                                                    : control::FingerModelCode::kCf;
   for (std::size_t i = 0; i < a.name.size() && i + 1 < c.name.size(); ++i) c.name[i] = a.name[i];
   c.value = a.value;
+  // switch-face: --fingers is the one finger's bit, --value the face it goes to.
+  if (c.kind == CommandKind::kSwitchFace && a.value >= 1.0 && a.value <= 6.0)
+    c.to_face = static_cast<std::uint8_t>(a.value);
 
   comms::LcmNode node(a.lcm.url);
   const comms::Channels ch = comms::Channels::WithPrefix(a.lcm.prefix);

@@ -105,12 +105,12 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
   supervisor_ =
       std::make_unique<control::Supervisor>(sc, streamer_.get(), &map_, &bench_.drive, boards_);
   if (config_.acquire_close) {
-    slip_ =
-        std::make_unique<fuzzy::Controller>(fuzzy::LoadController(config_.acquire_controller_file));
+    const std::string& controller_file = config_.ControllerFileFor(config_.acquire_object);
+    slip_ = std::make_unique<fuzzy::Controller>(fuzzy::LoadController(controller_file));
     const auto force = slip_->InputIndex("force");
     const auto x = slip_->InputIndex("x");
     if (!force || !x || *force != 0 || *x != 1)
-      throw ConfigError(config_.acquire_controller_file +
+      throw ConfigError(controller_file +
                         ": inputs: the slip controller needs inputs 'force' then 'x'");
     slip_ws_ = std::make_unique<fuzzy::Workspace>(*slip_);
     control::AcquireConfig acq;
@@ -126,6 +126,7 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
     supervisor_->SetAcquisition(acq);
   }
   supervisor_->SetManipulation(config_.manipulate);
+  face_switch_ = planning::LoadFaceSwitchConfig(config.manipulation_file, &cube_half_width_m_);
   // Prime the supervisor with the boards' first records, so that a command
   // in the very first tick already knows where the arms are.
   control::Supervisor::Records records{};
@@ -212,7 +213,7 @@ void Daemon::ControlTick() {
   map_.GatherPads(volts, pads);
   // Haptics: the pads of each fingertip (allocation-free), then the force limit.
   std::array<double, 4> max_force{}, max_volts{};
-  std::array<bool, 4> in_contact{};
+  std::array<bool, 4> in_contact{}, at_edge{}, on_face{};
   for (std::size_t f = 0; f < 4; ++f) {
     haptics::PadVolts v{};
     for (std::size_t p = 0; p < 6; ++p) v[p] = pads[f][p];
@@ -221,6 +222,8 @@ void Daemon::ControlTick() {
     max_force[f] = reading.max_force_n;
     max_volts[f] = reading.max_volts;
     in_contact[f] = reading.in_contact;
+    at_edge[f] = reading.edge == haptics::EdgeState::kEdge;
+    on_face[f] = reading.edge == haptics::EdgeState::kFace;
     pod.max_force_n[f] = reading.max_force_n;
     pod.in_contact[f] = reading.in_contact;
     pod.centroid_m[f][0] = reading.in_contact ? reading.centroid_m.x() : 0.0;
@@ -228,6 +231,7 @@ void Daemon::ControlTick() {
   }
   supervisor_->ObservePadVolts(max_volts);
   if (!lost) supervisor_->ObserveContacts(in_contact, now);
+  if (!lost) supervisor_->ObserveEdges(at_edge, on_face, now);
   if (!lost) supervisor_->ObserveForces(max_force, now);
   for (int f = 0; f < 4; ++f)
     for (int j = 0; j < 6; ++j) {
@@ -246,7 +250,7 @@ void Daemon::ControlTick() {
 
 std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control::PlanRequest& r,
                                                                    std::string* why) {
-  const contact::ObjectSurface object = contact::ObjectSurface::Sphere(manip_.ball_radius_m);
+  const contact::ObjectSurface object = HeldObjectSurface();
   // The object's centre. Four fingers: the mean of the finger centres (the
   // seed's grasps are symmetric). Fewer: the least-squares point c and
   // distance k with c = F_i + k x_i for every finger of the hand (each
@@ -359,6 +363,95 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
   return traj;
 }
 
+contact::ObjectSurface Daemon::HeldObjectSurface() const {
+  return contact::ObjectSurface::Sphere(config_.acquire_object == "cube" ? cube_half_width_m_
+                                                                         : manip_.ball_radius_m);
+}
+
+std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceSwitch(const control::PlanRequest& r,
+                                                                 std::string* why) {
+  if (config_.acquire_object != "cube") {
+    *why = "face switch: the held object is not the cube";
+    return nullptr;
+  }
+  const auto leg = static_cast<planning::FaceSwitchLeg>(r.face_leg);
+  const planning::CubeGeometry cube(cube_half_width_m_);
+  if (leg == planning::FaceSwitchLeg::kPlace) {
+    // The cube as the four fingers hold it now: centre = mean of the finger
+    // centres (decision 27), orientation dead-reckoned; squeeze = the mean
+    // depth of the finger centres under their faces.
+    std::array<Vector3, 4> F;
+    Vector3 centre = Vector3::Zero();
+    int n = 0;
+    for (int f = 0; f < 4; ++f) {
+      if (((r.fingers >> f) & 1u) == 0) continue;
+      const auto fi = static_cast<std::size_t>(f);
+      F[fi] = (bench_.X_PS[fi] * kinematics::ForwardKinematics(bench_.model, r.from[fi],
+                                                              bench_.X_fF(f)))
+                  .translation();
+      centre += F[fi];
+      ++n;
+    }
+    centre /= static_cast<double>(n);
+    cube_hold_.half_width_m = cube_half_width_m_;
+    cube_hold_.X_PO = Pose::Identity();
+    cube_hold_.X_PO.linear() = R_PO_estimate_;
+    cube_hold_.X_PO.translation() = centre;
+    double depth = 0.0;
+    for (int f = 0; f < 4; ++f) {
+      if (((r.fingers >> f) & 1u) == 0) continue;
+      const auto fi = static_cast<std::size_t>(f);
+      const int face = planning::FaceUnderFinger(cube, cube_hold_.X_PO, F[fi]);
+      const double out =
+          (R_PO_estimate_ * cube.face(face).normal_out_O).dot(F[fi] - centre) - cube_half_width_m_;
+      depth += bench_.tip_radius_m[fi] - out;
+    }
+    cube_hold_.squeeze_m = std::max(0.0, depth / static_cast<double>(n));
+    switch_from_face_ = planning::FaceUnderFinger(
+        cube, cube_hold_.X_PO, F[static_cast<std::size_t>(r.face_finger)]);
+  }
+  planning::FaceSwitchRequest q;
+  q.leg = leg;
+  q.finger = r.face_finger;
+  q.from_face = switch_from_face_;
+  q.to_face = r.to_face;
+  q.hand = r.fingers;
+  for (std::size_t f = 0; f < 4; ++f) q.q[f] = r.from[f];
+  planning::ManipulationOptions options = manip_;
+  options.sample_period_s = config_.streamer.segment_time_s();
+  planning::ManipulationPlan plan;
+  try {
+    plan = planning::PlanFaceSwitchLeg(bench_, cube_hold_, q, face_switch_, options);
+  } catch (const std::exception& e) {
+    *why = e.what();
+    return nullptr;
+  }
+  planning::Grasp grasp;  // CheckPlan needs the object's surface only: a face (no ball check)
+  grasp.object = contact::ObjectSurface::Plane();
+  grasp.X_PO = cube_hold_.X_PO;
+  const planning::PlanCheck check = planning::CheckPlan(bench_, grasp, plan, options.checks);
+  if (!check.ok()) {
+    *why = std::string("face switch ") + planning::FaceSwitchLegName(leg) + ": " +
+           planning::PlanStatusName(check.status) + ": " + check.detail;
+    return nullptr;
+  }
+  auto traj = std::make_unique<control::BenchTrajectory>();
+  const int n = plan.samples();
+  for (int k = 0; k < n; ++k) {
+    control::BenchJoints qk = r.from;
+    for (const auto& ft : plan.fingers)
+      qk[static_cast<std::size_t>(ft.finger)] = ft.q[static_cast<std::size_t>(k)];
+    traj->time_s.push_back(k * options.sample_period_s);
+    traj->q.push_back(qk);
+  }
+  const std::string problem = streamer_->Validate(*traj, r.start_counts);
+  if (!problem.empty()) {
+    *why = problem;
+    return nullptr;
+  }
+  return traj;
+}
+
 std::uint64_t Daemon::plan_refusals() const {
   const std::lock_guard<std::mutex> lock(refusal_mutex_);
   return plan_refusals_;
@@ -376,7 +469,8 @@ void Daemon::PlannerStep() {
     std::unique_ptr<control::BenchTrajectory> traj =
         (req.kind == control::CommandKind::kRotate || req.kind == control::CommandKind::kTranslate)
             ? PlanObjectMotion(req, &why)
-            : planner_->Plan(req, &why);
+        : req.kind == control::CommandKind::kSwitchFace ? PlanFaceSwitch(req, &why)
+                                                         : planner_->Plan(req, &why);
     control::PlanReply reply{req.id, traj.get()};
     if (traj) {
       plan_ids_[traj.get()] = req.id;

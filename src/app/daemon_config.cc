@@ -97,6 +97,14 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
   const Field acq = root["acquire"];
   c.acquire_close = acq["close"].Bool();
   c.acquire_controller_file = Resolve(path, acq["controller"]);
+  if (const auto per = acq.Find("object_controllers")) {
+    if (!per->IsMap()) per->Fail("expected a map object: controller file");
+    for (const std::string& object : per->Keys()) {
+      if (object != "ball" && object != "cube")
+        (*per)[object].Fail("unknown object '" + object + "' (ball | cube)");
+      c.acquire_object_controller_files[object] = Resolve(path, (*per)[object]);
+    }
+  }
   c.acquire_tolerance_m = config::ReadLength(acq, "tolerance");
   c.acquire_gain = acq["gain"].NumberIn(0.01, 1.0);
   c.acquire_max_iterations = static_cast<int>(acq["max_iterations"].NumberIn(1, 1000));

@@ -19,6 +19,7 @@
 #include "tactus/comms/command_codec.h"
 #include "tactus/comms/wire.h"
 #include "tactus/core/error.h"
+#include "tactus/planning/face_switch.h"
 #include "tactus/sim/sim_model.h"
 
 namespace tactus::app {
@@ -174,6 +175,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   // The simulated bench as the scenario wants it; the controller keeps the file's calibration.
   sim::SimModel model = sim::LoadSimModel(cfg.bench_file);
   sim::SelectObject(model, sc.object);
+  if (sc.finger_type) sim::SelectFingerType(model, *sc.finger_type);
   if (sc.pad_noise_sigma_v) model.pads.noise_sigma_v = *sc.pad_noise_sigma_v;
   // Perturbation: true joint = believed + δ, so the true motors are C⁻¹δ further
   // along than the encoders say; the fixed `zero_offset_error` reads the other way.
@@ -508,6 +510,28 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   }
   if (r.rotation_commanded_rad)
     r.rotation_error_rad = rotation_integral - *r.rotation_commanded_rad;
+  // Face switches, from ground truth: the face each fingertip touches now
+  // (the face whose outward normal is most along the contact point in O).
+  if (model.object.shape != sim::ObjectShape::kSphere) {
+    const planning::CubeGeometry cube(model.object.half_extents_m.x());
+    for (std::size_t f = 0; f < 4; ++f) {
+      const auto& ft = bench.truth().fingers[f];
+      r.final_contact_faces[f] =
+          ft.touching_object ? planning::FaceUnderFinger(cube, X_PO, ft.p_contact_P) : 0;
+    }
+  }
+  for (const auto& st : sc.steps)
+    if (!st.is_wait && st.command.kind == CommandKind::kSwitchFace) {
+      ScenarioResult::FaceSwitchOutcome o;
+      int f = 0;
+      while (f < 3 && ((st.command.finger_mask >> f) & 1u) == 0) ++f;
+      o.finger = f + 1;
+      o.to_face = st.command.to_face;
+      o.final_face = r.final_contact_faces[static_cast<std::size_t>(f)];
+      o.completed = o.final_face == o.to_face && !r.dropped;
+      o.edge_felt = daemon.supervisor().edge_detected();
+      r.face_switches.push_back(o);
+    }
   // The scenario's success criterion (docs/scenarios.md "Success").
   r.success = true;
   auto unmet = [&](const std::string& why) {
@@ -516,6 +540,10 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   };
   if (sc.success.completed && r.outcome != "completed") unmet("outcome " + r.outcome);
   if (sc.success.not_dropped && r.dropped) unmet("dropped (" + r.drop_cause + ")");
+  for (const auto& o : r.face_switches)
+    if (!o.completed)
+      unmet("finger " + std::to_string(o.finger) + " is on face " + std::to_string(o.final_face) +
+            ", not face " + std::to_string(o.to_face));
   if (r.rotation_error_rad && !(std::abs(*r.rotation_error_rad) <= sc.success.max_error_rad))
     unmet("rotation error " + std::to_string(*r.rotation_error_rad) + " rad over " +
           std::to_string(sc.success.max_error_rad) + " rad");
@@ -549,12 +577,21 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
     }
     steps.push_back(j);
   }
+  json face_switches = json::array();
+  for (const auto& o : r.face_switches)
+    face_switches.push_back({{"finger", o.finger},
+                             {"to_face", o.to_face},
+                             {"final_face", o.final_face},
+                             {"completed", o.completed},
+                             {"edge_felt", o.edge_felt}});
   json faults = json::array();
   const std::pair<std::uint32_t, const char*> kFaultNames[] = {
       {control::kFaultEStop, "e-stop"},      {control::kFaultBoardLost, "board-lost"},
       {control::kFaultStreamer, "streamer"}, {control::kFaultPositionError, "position-error"},
       {control::kFaultAbort, "abort"},       {control::kFaultPlan, "plan"},
-      {control::kFaultOverrun, "overrun"}};
+      {control::kFaultOverrun, "overrun"},   {control::kFaultForce, "force"},
+      {control::kFaultAcquire, "acquire"},   {control::kFaultDrop, "drop"},
+      {control::kFaultEdge, "edge"}};
   for (const auto& [bit, name] : kFaultNames)
     if ((r.faults & bit) != 0) faults.push_back(name);
   json files =
@@ -596,7 +633,11 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
         {"dropped_at_s", r.dropped ? json(r.dropped_at_s) : json(nullptr)},
         {"drop_cause", r.dropped ? json(r.drop_cause) : json(nullptr)},
         {"drop_reason", r.drop_reason},
-        {"drop_below_m", drop_below_m}}},
+        {"drop_below_m", drop_below_m},
+        {"contact_faces", model.object.shape == sim::ObjectShape::kSphere
+                              ? json(nullptr)
+                              : json(r.final_contact_faces)},
+        {"face_switches", face_switches}}},
       {"definitions",
        {{"rotation",
          {{"measure",

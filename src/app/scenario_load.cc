@@ -93,6 +93,8 @@ ScenarioStep ReadStep(const Field& item) {
     item.Fail("translate: needs {displacement_in: [x, y, z]} (or displacement_m)");
   if (s.command.kind == CommandKind::kRotate && !opts)
     item.Fail("rotate: needs {axis: [...], angle_deg: ...}");
+  if (s.command.kind == CommandKind::kSwitchFace && !opts)
+    item.Fail("switch-face: needs {finger: 1..4, to_face: 1..6}");
   if (!opts) return s;
 
   const Field& o = *opts;
@@ -111,6 +113,8 @@ ScenarioStep ReadStep(const Field& item) {
                   "after", "timeout_s", "expect"});
   } else if (s.command.kind == CommandKind::kAcquire) {
     CheckKeys(o, {"fingers", "at_s", "when_state", "after", "timeout_s", "expect"});
+  } else if (s.command.kind == CommandKind::kSwitchFace) {
+    CheckKeys(o, {"finger", "to_face", "at_s", "when_state", "after", "timeout_s", "expect"});
   } else {
     CheckKeys(o, {"at_s", "when_state", "after", "timeout_s", "expect"});
   }
@@ -168,6 +172,17 @@ ScenarioStep ReadStep(const Field& item) {
                                         : std::abs(s.command.rotate.angle_rad);
     if (const auto f = o.Find("closed_loop")) s.command.rotate.closed_loop = f->Bool();
   }
+  if (s.command.kind == CommandKind::kSwitchFace) {
+    // One finger over an edge onto the next face of the held cube (seed 6.3.2).
+    const Field f = o["finger"];
+    const int n = static_cast<int>(f.NumberIn(1, 4));
+    if (f.Number() != n) f.Fail("expected a finger number 1..4");
+    s.command.finger_mask = static_cast<std::uint8_t>(1u << (n - 1));
+    const Field t = o["to_face"];
+    const int face = static_cast<int>(t.NumberIn(1, 6));
+    if (t.Number() != face) t.Fail("expected a face number 1..6 (planning/cube.h)");
+    s.command.to_face = static_cast<std::uint8_t>(face);
+  }
   if (s.command.kind == CommandKind::kTranslate) {
     // One fixed-point translation of the held object, in the palm frame.
     s.command.displacement_m = config::ReadLength3(o, "displacement");
@@ -212,7 +227,8 @@ Scenario LoadScenario(const std::string& path) {
 
   if (const auto sim = root.Find("sim")) {
     CheckKeys(*sim, {"pad_noise_sigma_v", "pad_noise_sigma_mv", "zero_offset_error_deg",
-                     "zero_offset_error_rad"});
+                     "zero_offset_error_rad", "finger_type"});
+    if (const auto f = sim->Find("finger_type")) sc.finger_type = f->OneOf({"compliant", "rigid"});
     if (const auto q = config::FindQuantity(*sim, "pad_noise_sigma", {config::kVoltageUnits})) {
       sc.pad_noise_sigma_v = q->to_si * q->field.Number();
       if (!(*sc.pad_noise_sigma_v >= 0.0 && *sc.pad_noise_sigma_v <= 1.0))

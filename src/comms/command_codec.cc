@@ -132,6 +132,18 @@ Verdict CheckCommand(const tactus_lcm::command_t& w, const CommandLimits& lim,
                   w.closed_loop != 0};
       break;
     }
+    case CommandKind::kSwitchFace: {
+      // One finger (finger_mask, a single bit) and the face it goes to (value).
+      const unsigned m = c.finger_mask;
+      if (m == 0 || (m & (m - 1)) != 0)
+        return Reject(RejectCode::kOutOfRange, "finger_mask %u must select exactly one finger", m);
+      if (!std::isfinite(w.value))
+        return Reject(RejectCode::kNotFinite, "value (face) %g is not finite", w.value);
+      if (w.value != std::floor(w.value) || w.value < 1.0 || w.value > 6.0)
+        return Reject(RejectCode::kOutOfRange, "value (face) %g is not a face 1..6", w.value);
+      c.to_face = static_cast<std::uint8_t>(w.value);
+      break;
+    }
     case CommandKind::kSetParameter: {
       std::size_t n = 0;
       for (; n < c.name.size() - 1 && w.name[n] != 0; ++n) {
@@ -191,7 +203,7 @@ tactus_lcm::command_t ToWire(const control::Command& c, std::int64_t utime) {
   w.finger_model = static_cast<std::int8_t>(c.rotate.finger_model);
   w.closed_loop = c.rotate.closed_loop;
   SetText(w.name, c.name.data());
-  w.value = c.value;
+  w.value = c.kind == CommandKind::kSwitchFace ? static_cast<double>(c.to_face) : c.value;
   return w;
 }
 

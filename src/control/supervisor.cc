@@ -206,7 +206,7 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
     case CommandKind::kResume:
       if (s != SupervisorState::kHolding) return RejectCode::kIllegalInState;
       if (motion_kind_ == CommandKind::kRotate || motion_kind_ == CommandKind::kTranslate ||
-          motion_kind_ == CommandKind::kRelease)
+          motion_kind_ == CommandKind::kRelease || motion_kind_ == CommandKind::kSwitchFace)
         return RejectCode::kIllegalInState;  // object motions are re-commanded, not resumed
       if (lease_client_ != 0 && lease_client_ != c.client_id) return RejectCode::kLeaseHeld;
       if (!RequestPlan(motion_kind_, target_)) return RejectCode::kBusy;
@@ -288,10 +288,94 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
       // Enter(kMoving) keeps the phase just set.
       return RejectCode::kNone;
     }
+    case CommandKind::kSwitchFace: {
+      // One finger of the hand goes over an edge onto the next face of the
+      // held cube while the other three hold (seed 6.3.2): the perpendicular
+      // pair presses in, then the planner's legs (place, roll to the edge,
+      // pivot, roll on the new face) with the roll stopped by the pads.
+      if (s == SupervisorState::kFault || s == SupervisorState::kAborted)
+        return RejectCode::kFaultLatched;
+      if (s != SupervisorState::kIdle || !holding_object_) return RejectCode::kIllegalInState;
+      if (!have_records_ || acquire_.model == nullptr) return RejectCode::kBusy;
+      std::size_t f = 0;
+      while (f < kFingers && ((c.finger_mask >> f) & 1u) == 0) ++f;
+      if (f >= kFingers || ((hand_mask_ >> f) & 1u) == 0) return RejectCode::kOutOfRange;
+      int hand = 0;
+      for (std::size_t g = 0; g < kFingers; ++g) hand += (hand_mask_ >> g) & 1u;
+      if (hand < 4) return RejectCode::kUnsupported;  // three must hold while one moves
+      target_ = joints_;
+      motion_kind_ = c.kind;
+      acquire_phase_ = AcquirePhase::kNone;
+      rotate_ = RotateArgs{};  // closed loop, CF: the drop check expects the holders' pads
+      regrasp_finger_ = f;
+      switch_to_face_ = c.to_face;
+      edge_detected_ = false;
+      edge_detected_s_ = -1.0;
+      const std::uint32_t pair =
+          static_cast<std::uint32_t>(hand_mask_) & ~((1u << f) | (1u << manipulate_.opposite[f]));
+      if (manipulate_.regrasp_squeeze_m > 0.0 && pair != 0) {
+        BenchJoints target = joints_;
+        if (!OffsetFingertips(pair, Vector3::Zero(), manipulate_.regrasp_squeeze_m, &target, now_s,
+                              "face switch: the squeeze pose is unreachable"))
+          return RejectCode::kNone;  // latched, the event says why
+        if (!RequestPlan(CommandKind::kMove, target)) return RejectCode::kBusy;
+        manip_phase_ = ManipPhase::kSwitchSqueeze;
+      } else {
+        if (!RequestFaceSwitchLeg(0)) return RejectCode::kBusy;
+        manip_phase_ = ManipPhase::kSwitchPlace;
+      }
+      lease_client_ = c.client_id;
+      lease_seen_s_ = now_s;
+      Enter(SupervisorState::kMoving, now_s, CommandKindName(c.kind));
+      Event(now_s, "face switch: finger %zu to face %u", f + 1, static_cast<unsigned>(c.to_face));
+      return RejectCode::kNone;
+    }
     case CommandKind::kNone:
       break;
   }
   return RejectCode::kUnknownKind;
+}
+
+bool Supervisor::RequestFaceSwitchLeg(std::uint8_t leg) {
+  if (!have_records_) return false;
+  PlanRequest r;
+  r.id = next_plan_id_++;
+  r.kind = CommandKind::kSwitchFace;
+  r.from = joints_;
+  r.to = joints_;
+  r.start_counts = counts_;
+  r.fingers = hand_mask_;
+  r.face_leg = leg;
+  r.face_finger = static_cast<std::uint8_t>(regrasp_finger_);
+  r.to_face = switch_to_face_;
+  if (!plan_requests_.TryPush(r)) return false;
+  pending_plan_ = r.id;
+  pending_kind_ = CommandKind::kSwitchFace;
+  return true;
+}
+
+void Supervisor::ObserveEdges(const std::array<bool, kFingers>& at_edge,
+                              const std::array<bool, kFingers>& on_face, double now_s) {
+  if (state_ != SupervisorState::kMoving || manip_phase_ != ManipPhase::kSwitchRoll ||
+      edge_detected_ || active_plan_ == nullptr)
+    return;
+  const std::size_t f = regrasp_finger_;
+  if (on_face[f]) {  // the top row carries load: not at the edge yet
+    edge_armed_ = true;
+    edge_since_s_ = -1.0;
+    return;
+  }
+  if (!edge_armed_ || !at_edge[f]) {
+    edge_since_s_ = -1.0;
+    return;
+  }
+  if (edge_since_s_ < 0.0) edge_since_s_ = now_s;
+  if (now_s - edge_since_s_ < manipulate_.edge_confirm_s) return;
+  edge_detected_ = true;
+  edge_detected_s_ = now_s;
+  if (streamer_->state() == StreamState::kStreaming) streamer_->RequestStop();
+  Event(now_s, "face switch finger %zu: the pads feel the edge (top row unloaded): stop, pivot",
+        f + 1);
 }
 
 void Supervisor::OnPlan(const PlanReply& reply) {
@@ -496,9 +580,11 @@ void Supervisor::ObserveContacts(const std::array<bool, kFingers>& in_contact, d
     too_few_since_s_ = -1.0;
     return;
   }
-  const bool regrasping = manip_phase_ == ManipPhase::kRetract ||
-                          manip_phase_ == ManipPhase::kReturn ||
-                          manip_phase_ == ManipPhase::kRegraspClose;
+  const bool regrasping =
+      manip_phase_ == ManipPhase::kRetract || manip_phase_ == ManipPhase::kReturn ||
+      manip_phase_ == ManipPhase::kRegraspClose || manip_phase_ == ManipPhase::kSwitchPlace ||
+      manip_phase_ == ManipPhase::kSwitchRoll || manip_phase_ == ManipPhase::kSwitchPivot ||
+      manip_phase_ == ManipPhase::kSwitchRollOn;
   int expected = 0, felt = 0;
   for (std::size_t f = 0; f < kFingers; ++f) {
     if (((hand_mask_ >> f) & 1u) == 0 || (regrasping && f == regrasp_finger_)) continue;
@@ -783,6 +869,68 @@ void Supervisor::NextManipulationStep(double now_s) {
     case ManipPhase::kOpen:
       holding_object_ = false;
       finish("released");
+      return;
+    case ManipPhase::kSwitchSqueeze:
+      if (!RequestFaceSwitchLeg(0)) {
+        HaltAllBoards();
+        Latch(kFaultPlan, now_s, "manipulation: plan queue full");
+        return;
+      }
+      manip_phase_ = ManipPhase::kSwitchPlace;
+      return;
+    case ManipPhase::kSwitchPlace:
+      edge_armed_ = false;
+      edge_since_s_ = -1.0;
+      edge_detected_ = false;
+      Event(now_s, "face switch finger %zu: placed near the edge, going to it",
+            regrasp_finger_ + 1);
+      if (!RequestFaceSwitchLeg(1)) {
+        HaltAllBoards();
+        Latch(kFaultPlan, now_s, "manipulation: plan queue full");
+        return;
+      }
+      manip_phase_ = ManipPhase::kSwitchRoll;
+      return;
+    case ManipPhase::kSwitchRoll:
+      if (!edge_detected_) {
+        HaltAllBoards();
+        Latch(kFaultEdge, now_s, "face switch: the approach ended and the pads never felt the edge");
+        return;
+      }
+      if (!RequestFaceSwitchLeg(2)) {
+        HaltAllBoards();
+        Latch(kFaultPlan, now_s, "manipulation: plan queue full");
+        return;
+      }
+      manip_phase_ = ManipPhase::kSwitchPivot;
+      return;
+    case ManipPhase::kSwitchPivot:
+      Event(now_s, "face switch finger %zu: over the edge, rolling on face %u", regrasp_finger_ + 1,
+            static_cast<unsigned>(switch_to_face_));
+      if (!RequestFaceSwitchLeg(3)) {
+        HaltAllBoards();
+        Latch(kFaultPlan, now_s, "manipulation: plan queue full");
+        return;
+      }
+      manip_phase_ = ManipPhase::kSwitchRollOn;
+      return;
+    case ManipPhase::kSwitchRollOn: {
+      ++face_switches_;
+      const std::uint32_t pair =
+          static_cast<std::uint32_t>(hand_mask_) &
+          ~((1u << regrasp_finger_) | (1u << manipulate_.opposite[regrasp_finger_]));
+      if (manipulate_.regrasp_squeeze_m > 0.0 && pair != 0) {
+        BenchJoints relaxed = joints_;
+        if (!OffsetFingertips(pair, Vector3::Zero(), -manipulate_.regrasp_squeeze_m, &relaxed,
+                              now_s, "face switch: the relaxed pose is unreachable"))
+          return;
+        request(relaxed, ManipPhase::kSwitchRelax);
+        return;
+      }
+    }
+      [[fallthrough]];
+    case ManipPhase::kSwitchRelax:
+      finish("face switch complete");
       return;
     case ManipPhase::kNone:
       return;

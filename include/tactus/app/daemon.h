@@ -34,6 +34,7 @@
 #include "tactus/fuzzy/load.h"
 #include "tactus/haptics/load.h"
 #include "tactus/kinematics/bench.h"
+#include "tactus/planning/face_switch.h"
 #include "tactus/planning/manipulation.h"
 #include "tactus/sim/sim_board.h"
 
@@ -111,6 +112,14 @@ class Daemon {
   // from the measured grasp; null with *why set when it cannot be done.
   std::unique_ptr<control::BenchTrajectory> PlanObjectMotion(const control::PlanRequest& r,
                                                              std::string* why);
+  // A face switch's leg (planner thread): the planning layer's plan from the
+  // current joints, checked, as a trajectory; null with `why` when refused.
+  std::unique_ptr<control::BenchTrajectory> PlanFaceSwitch(const control::PlanRequest& r,
+                                                           std::string* why);
+  // The planner's contact surface for the held object: the ball, or the
+  // cube's inscribed sphere (fixed-point plans keep the finger centres in
+  // the object frame; decisions.md).
+  contact::ObjectSurface HeldObjectSurface() const;
   void OnCommandBytes(const void* data, std::size_t size);
   void PublishAck(std::int64_t client, std::int64_t seq, std::int8_t kind, const comms::Verdict& v);
   void PublishStatus();
@@ -123,6 +132,10 @@ class Daemon {
   board::AxisMap map_;
   haptics::HapticsConfig haptics_;
   planning::ManipulationOptions manip_;  // fixed-point plans (planner thread)
+  planning::FaceSwitchOptions face_switch_;  // face switches on the cube (planner thread)
+  double cube_half_width_m_ = 0.0;           // as the planner believes it (manipulation.yaml)
+  planning::CubeHold cube_hold_;             // the cube at the start of the current face switch
+  int switch_from_face_ = 0;                 // the face the switching finger leaves
   Matrix3 R_PO_estimate_ =
       Matrix3::Identity();                   // dead-reckoned object orientation (planner thread)
   std::unique_ptr<fuzzy::Controller> slip_;  // the acquisition's slip controller

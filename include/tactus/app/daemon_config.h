@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "tactus/comms/command_codec.h"
@@ -36,6 +37,15 @@ struct DaemonConfig {
   std::string acquire_object = "ball";
   bool acquire_close = true;
   std::string acquire_controller_file;  ///< resolved path of the slip controller
+  /// Per object (`acquire.object_controllers`, e.g. cube: fuzzy/slip_cube.yaml):
+  /// the slip controller used when `acquire_object` names that object,
+  /// instead of `acquire_controller_file` (seed 5.3: one controller per object).
+  std::map<std::string, std::string> acquire_object_controller_files;
+  /// The slip controller for `object`: its entry, else `acquire_controller_file`.
+  const std::string& ControllerFileFor(const std::string& object) const {
+    const auto it = acquire_object_controller_files.find(object);
+    return it != acquire_object_controller_files.end() ? it->second : acquire_controller_file;
+  }
   double acquire_tolerance_m = 0.00127;
   double acquire_gain = 1.0;
   int acquire_max_iterations = 25;

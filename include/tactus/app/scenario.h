@@ -62,6 +62,8 @@ struct Scenario {
   std::string object = "ball";        ///< ball | cube (testbed.yaml `sim.objects`)
   std::optional<std::uint64_t> seed;  ///< overrides the daemon config's `seed`
   std::optional<double> pad_noise_sigma_v;  ///< overrides `sim.pads.noise_sigma_v` [V]
+  /// Overrides `sim.finger_type` (testbed.yaml `sim.finger_types`: compliant | rigid).
+  std::optional<std::string> finger_type;
   /// Zero-offset (homing) error of every motor, at joint scale [rad]: the
   /// simulated encoders read as if each motor were this much further along
   /// than it is, so the controller believes m + δ where the motor is at m.
@@ -141,6 +143,21 @@ struct ScenarioResult {
     for (auto& q : zero) q.setZero();
     return zero;
   }();
+  /// Cube only: the face (1..6, planning/cube.h) each fingertip touches at
+  /// the end, from the ground-truth contact point; 0 when it touches nothing.
+  std::array<int, 4> final_contact_faces{};
+  /// One per `switch-face` step, judged at the end from ground truth: the
+  /// finger touches the cube on `to_face` and the cube was not dropped.
+  struct FaceSwitchOutcome {
+    int finger = 0;  ///< 1-based
+    int to_face = 0;
+    int final_face = 0;  ///< 0: not touching
+    bool completed = false;
+    /// The supervisor stopped the roll because the pads felt the edge (the
+    /// last face switch of the run; what the controller saw, not ground truth).
+    bool edge_felt = false;
+  };
+  std::vector<FaceSwitchOutcome> face_switches;
   double max_pad_force_n = 0.0;            ///< largest true load on one pad
   double max_finger_normal_force_n = 0.0;  ///< largest object normal force on a tip
   Vector3 final_object_position_m = Vector3::Zero();

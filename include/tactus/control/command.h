@@ -28,8 +28,9 @@ enum class CommandKind : std::uint8_t {
   kReset,         ///< clear a latched fault
   kSetParameter,  ///< change a runtime parameter
   kHeartbeat,     ///< keeps the motion lease alive
+  kSwitchFace,    ///< one finger of the hand holding the cube goes over an edge to the next face
 };
-inline constexpr int kCommandKindCount = 15;
+inline constexpr int kCommandKindCount = 16;
 
 /// Name as used on the CLI and in the docs ("enable", "e-stop", ...).
 const char* CommandKindName(CommandKind kind);
@@ -59,6 +60,9 @@ struct Command {
   std::uint8_t finger_mask = 0x0F;
   Vector3 displacement_m = Vector3::Zero();  ///< kTranslate
   RotateArgs rotate;                         ///< kRotate
+  /// kSwitchFace: the face (1..6, planning/cube.h numbering) the finger in
+  /// `finger_mask` (exactly one) goes to; adjacent to the face it is on.
+  std::uint8_t to_face = 0;
   std::array<char, 32> name{};               ///< kSetParameter, NUL-terminated
   double value = 0.0;
   /// CLOCK_MONOTONIC time the comms thread decoded it [ns] (0: unknown); the

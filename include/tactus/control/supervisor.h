@@ -72,6 +72,7 @@ enum FaultBit : std::uint32_t {
   kFaultAcquire = 1u << 8,  ///< nothing touched within the travel limit, or IK failed while closing
   kFaultDrop =
       1u << 9,  ///< the held object is no longer felt by two of the fingers expected to hold it
+  kFaultEdge = 1u << 10,  ///< face switch: the pads did not feel the edge within the roll
 };
 
 struct SupervisorConfig {
@@ -138,6 +139,10 @@ struct ManipulateConfig {
   /// the regrasps (seed 5.13's slip check). Off by default: on the simulated
   /// bench it left lighter grips and more drops (docs/results.md).
   bool slip_check_after_step = false;
+  /// Face switch (seed 6.3.2): the rolling finger's pads must read "edge"
+  /// (top row unloaded, bottom row loaded) this long in a row, after they
+  /// have read "face" in the same roll, before the roll stops for the pivot [s].
+  double edge_confirm_s = 0.02;
 };
 const char* ReconfigureName(ManipulateConfig::Reconfigure r);
 
@@ -151,6 +156,11 @@ struct PlanRequest {
   RotateArgs rotate;                         ///< kRotate: axis, angle, finger model
   Vector3 displacement_m = Vector3::Zero();  ///< kTranslate
   std::uint8_t fingers = 0x0F;  ///< kRotate / kTranslate: the hand holding the object (bits)
+  /// kSwitchFace: which leg (planning::FaceSwitchLeg: 0 place, 1 roll to the
+  /// edge, 2 pivot, 3 roll on the new face), the finger (0-based), the face it goes to.
+  std::uint8_t face_leg = 0;
+  std::uint8_t face_finger = 0;
+  std::uint8_t to_face = 0;
 };
 
 /// The planner's answer: a trajectory it owns until it is handed back.
@@ -189,6 +199,11 @@ class Supervisor {
   /// Which fingertips feel contact this tick (pads): the drop check while an
   /// object is held. Real-time safe.
   void ObserveContacts(const std::array<bool, kFingers>& in_contact, double now_s);
+  /// The pads' edge detection this tick (haptics EdgeState): `at_edge` when a
+  /// finger feels the object through its bottom pad row only, `on_face` when
+  /// its top row is loaded. A face switch's roll stops on the edge. Real-time safe.
+  void ObserveEdges(const std::array<bool, kFingers>& at_edge,
+                    const std::array<bool, kFingers>& on_face, double now_s);
   /// Turns on closing and lifting after the acquire approach (set-up).
   void SetAcquisition(const AcquireConfig& acquire) { acquire_ = acquire; }
   /// How rotations beyond one step and release are sequenced (set-up).
@@ -211,6 +226,10 @@ class Supervisor {
   /// Completed fixed-point steps and finger regrasps of the current (or last) rotate command.
   int rotation_steps() const { return rotation_steps_; }
   int regrasps() const { return regrasps_; }
+  /// Face switches completed since start-up, and whether the last face
+  /// switch's roll was stopped by the pads feeling the edge.
+  int face_switches() const { return face_switches_; }
+  bool edge_detected() const { return edge_detected_; }
   /// The fingers that acquired (and hold) the object, as bits (finger 1 = bit 0).
   std::uint8_t hand() const { return hand_mask_; }
   /// Joint angles from the latest records [rad].
@@ -288,7 +307,13 @@ class Supervisor {
     kRegraspClose,
     kRelax,
     kLower,
-    kOpen
+    kOpen,
+    kSwitchSqueeze,  // face switch: the perpendicular pair presses in
+    kSwitchPlace,    // back off, to the start near the edge, press in
+    kSwitchRoll,     // roll toward the edge until the pads feel it
+    kSwitchPivot,    // over the edge
+    kSwitchRollOn,   // roll on the new face
+    kSwitchRelax,    // the pair relaxes
   };
   ManipulateConfig manipulate_;
   ManipPhase manip_phase_ = ManipPhase::kNone;
@@ -304,6 +329,14 @@ class Supervisor {
   BenchJoints home_grasp_{};       // the joints at the end of acquire: every finger's home contact
   double too_few_since_s_ = -1.0;  // drop check: fewer than two expected contacts since then
   bool drop_check_armed_ = false;
+  // Face switch.
+  std::uint8_t switch_to_face_ = 0;
+  bool edge_armed_ = false;     // the rolling finger's top row was loaded in this roll
+  double edge_since_s_ = -1.0;  // the pads have read "edge" since then
+  bool edge_detected_ = false;
+  double edge_detected_s_ = -1.0;
+  int face_switches_ = 0;
+  bool RequestFaceSwitchLeg(std::uint8_t leg);
   BenchJoints joints_{};
   board::BenchCounts counts_{};
 
