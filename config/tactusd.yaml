@@ -62,6 +62,7 @@ manipulate:               # rotations beyond one step, and release (seed 5.13, F
   regrasp_squeeze_in: 0.1   # the regrasping finger's perpendicular pair presses this much further in meanwhile (2.5 mm)
   regrasp_relieve_in: 0     # ... and its opposite backs off this much meanwhile
   slip_check_after_step: false  # seed 5.13's slip check of every finger after a step; lighter grips and more drops here
+  edge_confirm_s: 0.02      # switch-face: the pads must read "edge" this long (after "face") before the approach stops
 
 lcm:
   url: "udpm://239.255.76.67:7667?ttl=0"  # ttl=0: never leaves this host (LCM has no authentication)

@@ -251,6 +251,38 @@ INSTANTIATE_TEST_SUITE_P(
                           30.0, 4.0, false}),
     [](const ::testing::TestParamInfo<ShortManipulation>& p) { return p.param.name; });
 
+// Issue 7's cube items in CI (config/scenarios/ci/cube_face_switch_2_to_5.yaml):
+// the cube acquired on its faces, a 15° fixed-point turn about z (Table 6.2's
+// kind of trial, PCwF), then finger 3 from face 2 over the edge onto face 5
+// with the edge felt by its pads (seed 6.3.2). Judged from ground truth.
+TEST(ScenarioTest, CubeFaceSwitchFromFaceTwoToFiveCompletesWithTheCubeHeld) {
+  const ScenarioResult r =
+      RunScenario(LoadScenario(Source("config/scenarios/ci/cube_face_switch_2_to_5.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad * 180.0 / 3.141592653589793;
+  std::printf("cube: commanded 15 deg about z, measured %.2f deg\n", got);
+  // PCwF over-rotates by about (a + r_f)/a on this bench (docs/results.md).
+  EXPECT_GT(got, 12.0);
+  EXPECT_LT(got, 25.0);
+  ASSERT_EQ(r.face_switches.size(), 1u);
+  const auto& s = r.face_switches[0];
+  EXPECT_EQ(s.finger, 3);
+  EXPECT_EQ(s.final_face, 5);
+  EXPECT_TRUE(s.completed);
+  EXPECT_TRUE(s.edge_felt);  // the pads, not the nominal geometry, stopped the approach
+  // The other fingers still hold their faces: 1 = -y, 3 = +y, 4 = -x.
+  EXPECT_EQ(r.final_contact_faces[0], 1);
+  EXPECT_EQ(r.final_contact_faces[1], 3);
+  EXPECT_EQ(r.final_contact_faces[3], 4);
+  EXPECT_TRUE(r.success) << r.success_detail;
+  const json j = json::parse(r.json);
+  EXPECT_EQ(j["object"]["face_switches"][0]["final_face"], 5);
+  EXPECT_EQ(j["object"]["contact_faces"], json::array({1, 3, 5, 4}));
+}
+
 TEST(ScenarioTest, IllegalCommandIsReportedAsTheFailedStep) {
   const ScenarioResult r =
       RunScenario(LoadScenario(Source("config/scenarios/illegal_acquire.yaml")), {});
@@ -400,6 +432,11 @@ TEST(ScenarioTest, MalformedFilesAreRefusedWithLineAndField) {
        "0.5 rad"},
       {"negative_noise", "sim: {pad_noise_sigma_v: -1}\nsteps: [enable]\n", "pad_noise_sigma_v"},
       {"zero_axis", "report: {rotation_axis: [0, 0, 0]}\nsteps: [enable]\n", "nonzero length"},
+      {"switch_face_no_options", "steps:\n  - switch-face\n", "finger: 1..4"},
+      {"switch_face_bad_face", "steps:\n  - switch-face: {finger: 3, to_face: 7}\n", "to_face"},
+      {"switch_face_half_finger", "steps:\n  - switch-face: {finger: 2.5, to_face: 5}\n",
+       "finger number"},
+      {"bad_finger_type", "sim: {finger_type: wooden}\nsteps: [enable]\n", "wooden"},
   };
   testing_files::ExpectRefused(cases);
   // A daemon config that does not exist, relative to the scenario.

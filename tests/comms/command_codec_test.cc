@@ -45,6 +45,36 @@ const Case kCases[] = {
     {"valid_estop", CommandKind::kEStop, [](tactus_lcm::command_t&) {}, RejectCode::kNone},
     {"valid_set_parameter", CommandKind::kSetParameter, [](tactus_lcm::command_t&) {},
      RejectCode::kNone},
+    {"valid_switch_face", CommandKind::kSwitchFace,
+     [](tactus_lcm::command_t& w) {
+       w.finger_mask = 0x04;
+       w.value = 5;
+     },
+     RejectCode::kNone},
+    {"switch_face_two_fingers", CommandKind::kSwitchFace,
+     [](tactus_lcm::command_t& w) {
+       w.finger_mask = 0x06;
+       w.value = 5;
+     },
+     RejectCode::kOutOfRange},
+    {"switch_face_no_face", CommandKind::kSwitchFace,
+     [](tactus_lcm::command_t& w) {
+       w.finger_mask = 0x04;
+       w.value = 7;
+     },
+     RejectCode::kOutOfRange},
+    {"switch_face_fractional_face", CommandKind::kSwitchFace,
+     [](tactus_lcm::command_t& w) {
+       w.finger_mask = 0x04;
+       w.value = 4.5;
+     },
+     RejectCode::kOutOfRange},
+    {"switch_face_nan", CommandKind::kSwitchFace,
+     [](tactus_lcm::command_t& w) {
+       w.finger_mask = 0x04;
+       w.value = std::nan("");
+     },
+     RejectCode::kNotFinite},
     {"client_zero", CommandKind::kHold, [](tactus_lcm::command_t& w) { w.client_id = 0; },
      RejectCode::kBadClient},
     {"unknown_kind", CommandKind::kHold, [](tactus_lcm::command_t& w) { w.kind = 99; },

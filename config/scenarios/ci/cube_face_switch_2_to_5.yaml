@@ -11,6 +11,11 @@ seed: 1
 report:
   rotation_axis: [0, 0, 1]
 
+success:
+  # PCwF turns the cube by about (a + r_f)/a = 1.48 of the command on this
+  # bench (docs/results.md, Table 6.2): 15 deg reads about 22.7 deg.
+  max_error_deg: 10
+
 limits:
   max_time_s: 150
   heartbeat_period_s: 0.1
