@@ -131,7 +131,8 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
     if (!(c.manipulate.regrasp_relieve_m >= 0.0 && c.manipulate.regrasp_relieve_m <= 0.0127))
       (*man).Fail("regrasp_relieve must be in [0, 0.5] in");
     c.manipulate.slip_check_after_step = (*man)["slip_check_after_step"].Bool();
-    if (const auto f = man->Find("edge_confirm_s")) c.manipulate.edge_confirm_s = f->NumberIn(0.0, 1.0);
+    if (const auto f = man->Find("edge_confirm_s"))
+      c.manipulate.edge_confirm_s = f->NumberIn(0.0, 1.0);
   }
 
   const Field lcm = root["lcm"];

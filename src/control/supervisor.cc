@@ -894,7 +894,8 @@ void Supervisor::NextManipulationStep(double now_s) {
     case ManipPhase::kSwitchRoll:
       if (!edge_detected_) {
         HaltAllBoards();
-        Latch(kFaultEdge, now_s, "face switch: the approach ended and the pads never felt the edge");
+        Latch(kFaultEdge, now_s,
+              "face switch: the approach ended and the pads never felt the edge");
         return;
       }
       if (!RequestFaceSwitchLeg(2)) {

@@ -200,7 +200,9 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
                         }});
       pieces.push_back({free_duration(o.retract_m, 0.0),
                         [=](double p) { return pose(R_start, B - p * back); },
-                        [=](double p) { return on_face(r.from_face, pose(R_start, B - p * back)); }});
+                        [=](double p) {
+                          return on_face(r.from_face, pose(R_start, B - p * back));
+                        }});
       break;
     }
     case FaceSwitchLeg::kToEdge: {
@@ -234,7 +236,9 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
     case FaceSwitchLeg::kRollOnFace: {
       // The same rotation about e continued: on face b the centre moves along −n_a.
       const double s_end = o.roll_on_new_face_m;
-      const auto X = [=](double p) { return pose(Rot(e, p * s_end / r_f) * R0, F0 - p * s_end * n_a); };
+      const auto X = [=](double p) {
+        return pose(Rot(e, p * s_end / r_f) * R0, F0 - p * s_end * n_a);
+      };
       pieces.push_back({std::max(o.min_leg_s, s_end / o.rolling_speed_m_s), X,
                         [=](double p) { return on_face(r.to_face, X(p)); }});
       break;

@@ -19,8 +19,8 @@ namespace tactus::planning {
 namespace detail {
 
 // IK of one sample's fingertip pose, nearest q_prev; a status when it fails.
-PlanStatus SolveSample(const kinematics::BenchKinematics& bench, const Pose& X_Sf, const JointVector& q_prev,
-                       JointVector* q, double* value,
+PlanStatus SolveSample(const kinematics::BenchKinematics& bench, const Pose& X_Sf,
+                       const JointVector& q_prev, JointVector* q, double* value,
                        const ReconfigurationOptions* fast) {
   if (fast != nullptr && fast->single_branch_ik) {
     // The previous sample's branch alone; accepted when it is clearly the

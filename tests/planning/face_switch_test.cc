@@ -97,31 +97,23 @@ TEST(FaceSwitchTest, FingerThreeGoesFromFaceTwoOverTheEdgeOntoFaceFiveAndPassesT
   for (const FingerTrajectory& tr : place.fingers)
     if (!tr.moving) EXPECT_EQ(tr.q.front(), tr.q.back());
 
-  // Roll to the edge: the centre rises at rho from the face, the finger turns
-  // about e = n2 x n5 = -y by the distance over r_f: pure rolling, so the
-  // material point of the tip at the contact stays where it is on the face.
-  const ManipulationPlan roll = Leg(s, FaceSwitchLeg::kToEdge);
-  const FingerTrajectory& rt = roll.fingers[2];
-  const Vector3 e(0, -1, 0);
-  double worst_x = 0.0, worst_slip = 0.0;
-  for (std::size_t k = 1; k < rt.q.size(); ++k) {
-    const Pose F0 = FingerCentre(2, rt.q[k - 1]), F1 = FingerCentre(2, rt.q[k]);
-    worst_x = std::max(worst_x, std::abs(F1.translation().x() - c.x() - (a + rho)));
-    // The finger's point at the contact (r_f along -x in the palm) before and after.
-    const Vector3 body = F0.linear().transpose() * Vector3(-r_f, 0, 0);
-    const Vector3 moved = F1 * body - F0 * body;
-    worst_slip = std::max(worst_slip, moved.norm() /
-                                          std::max(1e-12, (F1.translation() - F0.translation()).norm()));
+  // To the edge (slide, the default): the centre rises at rho from the face
+  // with the orientation held, to the overshoot past the nominal edge.
+  const ManipulationPlan slide = Leg(s, FaceSwitchLeg::kToEdge);
+  double worst_x = 0.0, worst_turn = 0.0;
+  for (const JointVector& q : slide.fingers[2].q) {
+    const Pose F = FingerCentre(2, q);
+    worst_x = std::max(worst_x, std::abs(F.translation().x() - c.x() - (a + rho)));
+    worst_turn = std::max(
+        worst_turn, Eigen::AngleAxisd(F.linear() * F_placed.linear().transpose()).angle());
   }
   EXPECT_LT(worst_x, 1e-9);
-  EXPECT_LT(worst_slip, 0.02);  // first order in the step: a fraction of the centre's travel
-  const Pose F_edge = FingerCentre(2, rt.q.back());
+  EXPECT_LT(worst_turn, 1e-9);
+  const Pose F_edge = FingerCentre(2, s.request.q[2]);
   EXPECT_NEAR(F_edge.translation().z() - c.z(), a + s.options.overshoot_m, 1e-9);
-  EXPECT_GT(rt.contact.back()[2], a);  // x_o on face 2 (= +z) past the edge: the unfolded face
-  const double turned =
-      Eigen::AngleAxisd(F_edge.linear() * F_placed.linear().transpose()).angle();
-  EXPECT_NEAR(turned, (a - (F_placed.translation().z() - c.z()) + s.options.overshoot_m) / r_f,
-              1e-9);
+  EXPECT_GT(slide.fingers[2].contact.back()[2], a);  // x_o (= +z) past the edge: the unfolded face
+  EXPECT_EQ(slide.fingers[2].face.back(), 2);
+  const Vector3 e(0, -1, 0);
 
   // Pivot: π/2 about the edge line through the contact; the centre stays at
   // rho from it and ends above the top face; the contact goes to face 5.
@@ -149,6 +141,40 @@ TEST(FaceSwitchTest, FingerThreeGoesFromFaceTwoOverTheEdgeOntoFaceFiveAndPassesT
   // In face 5's chart x_o = -x_O: the contact's x_o grows by the roll.
   EXPECT_NEAR(on.fingers[2].contact.back()[2] - on.fingers[2].contact.front()[2],
               s.options.roll_on_new_face_m, 1e-9);
+}
+
+// approach: roll. Pure rolling from the tilted start: the centre rises at rho
+// from the face, the finger turns about e = n2 × n5 = −y by the distance over
+// r_f, and the tip's material point at the contact stays put on the face.
+TEST(FaceSwitchTest, RollingApproachRollsWithoutSlipToTheEdge) {
+  Setup s = CubeGrasp();
+  s.options.approach = FaceSwitchOptions::Approach::kRoll;
+  const double a = s.hold.half_width_m;
+  const double r_f = Bench().tip_radius_m[2];
+  const double rho = r_f - s.hold.squeeze_m;
+  const Vector3 c = s.hold.X_PO.translation();
+  Leg(s, FaceSwitchLeg::kPlace);
+  const Pose F_placed = FingerCentre(2, s.request.q[2]);
+  const ManipulationPlan roll = Leg(s, FaceSwitchLeg::kToEdge);
+  const FingerTrajectory& rt = roll.fingers[2];
+  double worst_x = 0.0, worst_slip = 0.0;
+  for (std::size_t k = 1; k < rt.q.size(); ++k) {
+    const Pose F0 = FingerCentre(2, rt.q[k - 1]), F1 = FingerCentre(2, rt.q[k]);
+    worst_x = std::max(worst_x, std::abs(F1.translation().x() - c.x() - (a + rho)));
+    // The finger's point at the contact (r_f along -x in the palm) before and after.
+    const Vector3 body = F0.linear().transpose() * Vector3(-r_f, 0, 0);
+    const Vector3 moved = F1 * body - F0 * body;
+    const double travel = std::max(1e-12, (F1.translation() - F0.translation()).norm());
+    worst_slip = std::max(worst_slip, moved.norm() / travel);
+  }
+  EXPECT_LT(worst_x, 1e-9);
+  EXPECT_LT(worst_slip, 0.02);  // second order in the step: a fraction of the centre's travel
+  const Pose F_edge = FingerCentre(2, rt.q.back());
+  const double rolled = F_edge.translation().z() - F_placed.translation().z();
+  EXPECT_NEAR(rolled, s.options.start_from_edge_m + s.options.overshoot_m, 1e-9);
+  const Eigen::AngleAxisd turn(F_edge.linear() * F_placed.linear().transpose());
+  EXPECT_NEAR(turn.angle(), rolled / r_f, 1e-9);
+  EXPECT_NEAR((turn.axis() - Vector3(0, -1, 0)).norm(), 0.0, 1e-9);
 }
 
 TEST(FaceSwitchTest, RefusesFacesWithoutACommonEdgeAndFingersOutsideTheHand) {

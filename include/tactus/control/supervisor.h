@@ -23,6 +23,10 @@
 ///   hold ends them: `resume` is refused, the client re-commands what is left.
 ///   A rotation is done in fixed-point steps with every finger reconfigured
 ///   between them (ManipulateConfig).
+/// - switch-face is legal in `idle` while the cube is held by four fingers:
+///   one finger goes over an edge onto the next face while three hold, the
+///   approach stopped by its pads feeling the edge (docs/manipulation.md
+///   "Face switching on the cube"); like the object motions, not resumable.
 /// - e-stop: controlled stop (the streamer ramps to rest within its stop
 ///   time), then `fault` with servos on; the fault latches until reset.
 /// - abort: every board aborts and turns its motors off at once; latched.

@@ -9,15 +9,16 @@
 /// one from where the finger really is:
 ///
 ///  - kPlace: back off `retract` along the face normal, go to the start
-///    point `start_from_edge` short of the edge (the finger tilted back by
+///    point `start_from_edge` short of the edge (turned by `placement_yaw`
+///    about the edge-ward direction; with approach kRoll also tilted back by
 ///    (start_from_edge + edge_margin)/r_f about the edge axis), press in
 ///    again to the hold's squeeze. Nominal geometry, as the seed acquired.
-///  - kToEdge: roll without slip toward the edge, on the unfolded face:
-///    the plan continues `overshoot` past the nominal edge. Rolling turns the
-///    finger about the edge axis e = n_a × n_b by s/r_f, so the contact
-///    reaches the edge `edge_margin` below the fingertip's tip point and the
-///    top pad row (1, 2, 6) lies beyond the edge: the pads see the edge
-///    (seed 6.3.2, Fig. 6.18) and the daemon stops the leg there.
+///  - kToEdge: toward the edge on the unfolded face, `overshoot` past the
+///    nominal edge. kSlide (default) holds the orientation: the contact stays
+///    near the tip point, the top pad row (1, 2, 6) runs off the face with the
+///    contact patch's upper half and the pads read "edge" (seed 6.3.2, Fig.
+///    6.18); the daemon stops the leg there. kRoll rolls without slip (the
+///    finger turns about e = n_a × n_b by s/r_f).
 ///  - kPivot: turn π/2 about the edge line through the contact point
 ///    (both contact points stay; docs/planning.md "The edge is sharp").
 ///  - kRollOnFace: roll `roll_on_new_face` further on face b, the same
@@ -48,11 +49,11 @@ namespace tactus::planning {
 struct FaceSwitchOptions {
   double retract_m = 0.0254;            ///< place: back off this far along the face normal (1 in)
   double start_from_edge_m = 0.00635;   ///< place: the contact this far short of the edge (0.25 in)
-  double edge_margin_m = 0.001;         ///< the contact reaches the edge this far below the tip point
-  double overshoot_m = 0.00508;         ///< roll-to-edge: continue this far past the nominal edge
-  double roll_on_new_face_m = 0.00635;  ///< after the pivot, roll this far on the new face
+  double edge_margin_m = 0.001;         ///< kRoll: contact meets the edge this far below the tip
+  double overshoot_m = 0.00508;         ///< to the edge: continue this far past the nominal edge
+  double roll_on_new_face_m = 0.00254;  ///< after the pivot, roll this far on the new face (0.1 in)
   double rolling_speed_m_s = 0.0025;    ///< finger-centre speed while rolling (mean)
-  double pivot_rate_rad_s = 0.2;        ///< finger turning rate over the edge (mean)
+  double pivot_rate_rad_s = 0.02618;    ///< finger turning rate over the edge (mean; 1.5°/s)
   double move_speed_m_s = 0.02;         ///< place: fingertip speed of the free moves (mean)
   double min_leg_s = 0.5;               ///< no leg is shorter than this
   /// Place: the finger is also turned by this about n_b (the edge-ward
@@ -60,7 +61,7 @@ struct FaceSwitchOptions {
   /// during the pivot (the wrist singularity of the PUMA: joints 4 and 6
   /// would flip) [rad]. The contact then sits yaw·r_f to the side of the tip
   /// point, still between the pad rows' top and bottom.
-  double placement_yaw_rad = 0.0;
+  double placement_yaw_rad = -0.2007;  // −11.5° (config/manipulation.yaml says why)
   /// How the finger goes to the edge. kSlide (default): straight up the face
   /// with its orientation held, so the contact stays at the tip point and the
   /// top pad row passes the edge with the contact — the pads' edge signature
