@@ -128,6 +128,7 @@ TEST(SupervisorTest, IllegalCommandsAreRejectedAndMoveNothing) {
   EXPECT_EQ(rig.Send(CommandKind::kEnable), RejectCode::kIllegalInState);
   EXPECT_EQ(rig.Send(CommandKind::kResume), RejectCode::kIllegalInState);
   EXPECT_EQ(rig.Send(CommandKind::kRotate), RejectCode::kIllegalInState);  // nothing is held
+  EXPECT_EQ(rig.Send(CommandKind::kSwitchFace), RejectCode::kIllegalInState);  // no cube held
   EXPECT_EQ(rig.Send(CommandKind::kRelease), RejectCode::kIllegalInState);  // nothing is held
   for (int k = 0; k < 200; ++k) rig.Tick();
   EXPECT_EQ(rig.sup_->counts(), before);
