@@ -29,15 +29,15 @@ std::string ManipulationFile() {
 
 // The cube held on its faces after the lift (centre 13.5 in up at the
 // platform centre, seed C.8), every finger on a face centre, squeezed 2 mm.
-struct Setup {
+struct CubeCase {
   CubeHold hold;
   FaceSwitchRequest request;
   FaceSwitchOptions options;
   ManipulationOptions manipulation;
 };
 
-Setup CubeGrasp() {
-  Setup s;
+CubeCase CubeGrasp() {
+  CubeCase s;
   double a = 0.0;
   s.options = LoadFaceSwitchConfig(ManipulationFile(), &a);
   s.manipulation = LoadManipulationConfig(ManipulationFile());
@@ -64,7 +64,7 @@ Pose FingerCentre(int finger, const JointVector& q) {
          kinematics::ForwardKinematics(Bench().model, q, Bench().X_fF(finger));
 }
 
-ManipulationPlan Leg(Setup& s, FaceSwitchLeg leg) {
+ManipulationPlan Leg(CubeCase& s, FaceSwitchLeg leg) {
   s.request.leg = leg;
   const ManipulationPlan p =
       PlanFaceSwitchLeg(Bench(), s.hold, s.request, s.options, s.manipulation);
@@ -81,7 +81,7 @@ ManipulationPlan Leg(Setup& s, FaceSwitchLeg leg) {
 }
 
 TEST(FaceSwitchTest, FingerThreeGoesFromFaceTwoOverTheEdgeOntoFaceFiveAndPassesTheChecks) {
-  Setup s = CubeGrasp();
+  CubeCase s = CubeGrasp();
   const double a = s.hold.half_width_m;
   const double r_f = Bench().tip_radius_m[2];
   const double rho = r_f - s.hold.squeeze_m;
@@ -94,8 +94,11 @@ TEST(FaceSwitchTest, FingerThreeGoesFromFaceTwoOverTheEdgeOntoFaceFiveAndPassesT
   EXPECT_NEAR(F_placed.translation().z() - c.z(), a - s.options.start_from_edge_m, 1e-9);
   EXPECT_EQ(place.fingers[2].face.back(), 2);
   // The holders do not move.
-  for (const FingerTrajectory& tr : place.fingers)
-    if (!tr.moving) EXPECT_EQ(tr.q.front(), tr.q.back());
+  for (const FingerTrajectory& tr : place.fingers) {
+    if (!tr.moving) {
+      EXPECT_EQ(tr.q.front(), tr.q.back());
+    }
+  }
 
   // To the edge (slide, the default): the centre rises at rho from the face
   // with the orientation held, to the overshoot past the nominal edge.
@@ -147,7 +150,7 @@ TEST(FaceSwitchTest, FingerThreeGoesFromFaceTwoOverTheEdgeOntoFaceFiveAndPassesT
 // from the face, the finger turns about e = n2 × n5 = −y by the distance over
 // r_f, and the tip's material point at the contact stays put on the face.
 TEST(FaceSwitchTest, RollingApproachRollsWithoutSlipToTheEdge) {
-  Setup s = CubeGrasp();
+  CubeCase s = CubeGrasp();
   s.options.approach = FaceSwitchOptions::Approach::kRoll;
   const double a = s.hold.half_width_m;
   const double r_f = Bench().tip_radius_m[2];
@@ -178,7 +181,7 @@ TEST(FaceSwitchTest, RollingApproachRollsWithoutSlipToTheEdge) {
 }
 
 TEST(FaceSwitchTest, RefusesFacesWithoutACommonEdgeAndFingersOutsideTheHand) {
-  Setup s = CubeGrasp();
+  CubeCase s = CubeGrasp();
   s.request.to_face = 4;  // opposite face 2
   EXPECT_THROW(PlanFaceSwitchLeg(Bench(), s.hold, s.request, s.options, s.manipulation),
                InvalidArgument);
