@@ -38,6 +38,10 @@ const Bad kBad[] = {
     {"negative_speed", "[10000, 17000,", "[-10000, 17000,",
      "max_velocity_counts_s[0]: must be positive"},
     {"missing_bench", "bench: testbed.yaml", "bench: nowhere.yaml", "does not exist"},
+    {"controller_for_a_teapot", "    cube: fuzzy/slip_cube.yaml", "    teapot: fuzzy/slip_cube.yaml",
+     "unknown object 'teapot'"},
+    {"missing_cube_controller", "cube: fuzzy/slip_cube.yaml", "cube: fuzzy/none.yaml",
+     "does not exist"},
 };
 
 class BadDaemonConfigTest : public ::testing::TestWithParam<Bad> {};
