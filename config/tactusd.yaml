@@ -46,6 +46,8 @@ supervisor:
 acquire:                  # after the approach: close under the slip controller, then lift (seed C.8, 5.3)
   close: true             # false: acquire is the approach only
   controller: fuzzy/slip_ball.yaml  # relative to this file
+  object_controllers:     # per object (supervisor.acquire_object, or a scenario's object), instead of controller
+    cube: fuzzy/slip_cube.yaml
   tolerance_in: 0.05      # stop closing when every |delta| is below this (seed 5.3)
   gain: 0.3               # fraction of delta applied per step; the seed's 1.0 limit-cycles on a stiff ball
   max_iterations: 25
@@ -60,6 +62,7 @@ manipulate:               # rotations beyond one step, and release (seed 5.13, F
   regrasp_squeeze_in: 0.1   # the regrasping finger's perpendicular pair presses this much further in meanwhile (2.5 mm)
   regrasp_relieve_in: 0     # ... and its opposite backs off this much meanwhile
   slip_check_after_step: false  # seed 5.13's slip check of every finger after a step; lighter grips and more drops here
+  edge_confirm_s: 0.02      # switch-face: the pads must read "edge" this long (after "face") before the approach stops
 
 lcm:
   url: "udpm://239.255.76.67:7667?ttl=0"  # ttl=0: never leaves this host (LCM has no authentication)

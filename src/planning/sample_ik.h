@@ -1,0 +1,26 @@
+#pragma once
+// Internal to tactus::planning: the per-sample IK the plan builders share
+// (manipulation.cc, face_switch.cc).
+
+#include <cstdint>
+
+#include "tactus/kinematics/bench.h"
+#include "tactus/planning/manipulation.h"
+
+namespace tactus::planning::detail {
+
+// IK of one sample's fingertip pose X_Sf, nearest q_prev within the bench's
+// continuity guard; kUnreachable, kDiscontinuous (value: the joint jump) or
+// kJointLimit when it fails. `fast`: the single-branch shortcut of
+// ReconfigurationOptions (null: all eight branches). `branch` (single-branch
+// IK only, may be null): in, the branch of q_prev (> 7: unknown, computed
+// from q_prev); out, the branch of *q.
+PlanStatus SolveSample(const kinematics::BenchKinematics& bench, const Pose& X_Sf,
+                       const JointVector& q_prev, JointVector* q, double* value,
+                       const ReconfigurationOptions* fast = nullptr,
+                       std::uint8_t* branch = nullptr);
+
+// Text for a SolveSample failure.
+const char* SampleDetail(PlanStatus s);
+
+}  // namespace tactus::planning::detail
