@@ -264,9 +264,9 @@ TEST(ScenarioTest, CubeFaceSwitchFromFaceTwoToFiveCompletesWithTheCubeHeld) {
   ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
   const double got = *r.rotation_about_axis_rad * 180.0 / 3.141592653589793;
   std::printf("cube: commanded 15 deg about z, measured %.2f deg\n", got);
-  // PCwF over-rotates by about (a + r_f)/a on this bench (docs/results.md).
-  EXPECT_GT(got, 12.0);
-  EXPECT_LT(got, 25.0);
+  // The no-rolling PCwF plan turns the cube as commanded (15.0° measured; the
+  // seed's least-norm plan rolled it along to 22.7°, docs/results.md).
+  EXPECT_NEAR(got, 15.0, 1.0);
   ASSERT_EQ(r.face_switches.size(), 1u);
   const auto& s = r.face_switches[0];
   EXPECT_EQ(s.finger, 3);

@@ -12,9 +12,9 @@ report:
   rotation_axis: [0, 0, 1]
 
 success:
-  # PCwF turns the cube by about (a + r_f)/a = 1.48 of the command on this
-  # bench (docs/results.md, Table 6.2): 15 deg reads about 22.7 deg.
-  max_error_deg: 10
+  # 15.0 deg with the no-rolling PCwF plan (decision 40; the seed's plan read
+  # 22.7 deg here). The rigid-tip rotation of Table 6.2 is 15 % over.
+  max_error_deg: 2
 
 limits:
   max_time_s: 150
