@@ -61,6 +61,41 @@ manipulate:               # rotations beyond one step, and release (seed 5.13, F
   regrasp_relieve_in: 0     # ... and its opposite backs off this much meanwhile
   slip_check_after_step: false  # seed 5.13's slip check of every finger after a step; lighter grips and more drops here
 
+calibration:              # joint zero offsets by touch (`calibrate`, docs/calibration.md; seed 3.7)
+  load: ""                # offsets to apply at start (a file `calibrate` saved, relative to this file); "" none
+  save: ""                # `calibrate` writes its offsets here (relative to this file); "" nowhere
+  ball_centre_in: [47, 47, 8.5]  # nominal centre of the ball on its stand, palm frame (the bench's layout, seed 5.1/C.8)
+  standoff_in: 0.5        # a probe starts this far off the nominal sphere ...
+  transit_in: 1.0         # ... and moves between touches this far off it
+  coarse_step_in: 0.06    # 1.5 mm steps along the fingertip x axis until the pads feel the ball,
+  fine_step_in: 0.008     # then one coarse step back and 0.2 mm steps
+  max_travel_in: 1.0      # past the start with nothing felt: the touch is skipped
+  threshold_v: 0.1        # felt: the finger's largest pad voltage at or above this (0.07 N)
+  settle_s: 0.05          # after each step, before the pads are read
+  offset_sigma_deg: 0.5   # prior per joint (the homing error's bound); holds what touches cannot see (joint 6)
+  centre_sigma_in: 0.2    # prior on the ball centre (5 mm)
+  distance_sigma_in: 0.1  # prior on the centre distance at first feel, r_o + r_f less a squeeze
+  touch_sigma_in: 0.004   # one touch's distance error (0.1 mm: the fine step's quantisation, the pad noise)
+  max_rms_residual_in: 0.02   # touches fitting worse (0.5 mm) are refused, not applied
+  max_iterations: 20
+  # Touches, the same for every arm in its station frame: [azimuth, elevation,
+  # roll] in degrees -- where on the ball (azimuth about the station z from its
+  # x axis, elevation above the horizontal through the centre), the fingertip
+  # aimed at the centre, rolled about its own x axis. Spread over the ball and
+  # the wrist so that every joint but the roll (joint 6, on the finger's axis)
+  # moves the fingertip; by the bench's symmetry the four fingers' pushes
+  # cancel sideways. Ordered so that consecutive touches are near each other.
+  touches_deg:
+    - [0, 0, 0]
+    - [0, 30, 0]
+    - [-30, 25, 30]
+    - [-35, 0, 0]
+    - [-30, -10, -30]
+    - [0, -15, 0]
+    - [30, -10, 30]
+    - [35, 0, 0]
+    - [30, 25, -30]
+
 lcm:
   url: "udpm://239.255.76.67:7667?ttl=0"  # ttl=0: never leaves this host (LCM has no authentication)
   channel_prefix: ""

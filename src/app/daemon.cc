@@ -37,6 +37,12 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
       haptics_(haptics::LoadHapticsConfig(config.haptics_file)),
       manip_(planning::LoadManipulationConfig(config.manipulation_file)),
       period_s_(1.0 / config.rate_hz) {
+  // The controller's calibration: the start-up zero offsets (a calibration
+  // file, or the scenario runner's test-only oracle) shift its encoder zeros
+  // before anything converts counts.
+  calibration_.applied_rad = config_.calibration.initial_offsets_rad;
+  for (std::size_t a = 0; a < bench_.drive.size(); ++a)
+    kinematics::ApplyJointZeroOffsets(&bench_.drive[a], config_.calibration.initial_offsets_rad[a]);
   const auto tm_us = static_cast<std::int32_t>(std::lround(period_s_ * 1e6));
   if (config.backend == "sim") {
     // One board sample per control tick: the bench's TM must be the control period.
@@ -124,6 +130,39 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
     acq.travel_limit_m = config_.acquire_travel_limit_m;
     acq.lift_m = config_.acquire_lift_m;
     supervisor_->SetAcquisition(acq);
+    // Calibration by touch: each touch pose's probe start for every arm,
+    // the fingertip aimed at the nominal ball centre from
+    // (azimuth, elevation) in its station frame, rolled about its x axis.
+    const CalibrationSettings& cal = config_.calibration;
+    control::CalibrateConfig routine = cal.routine;
+    routine.touches = static_cast<int>(cal.touches_rad.size());
+    control::BenchJoints previous = sc.acquire;
+    for (std::size_t k = 0; k < cal.touches_rad.size(); ++k) {
+      const Vector3& t = cal.touches_rad[k];
+      const Matrix3 R = (Eigen::AngleAxisd(t[0], Vector3::UnitZ()) *
+                         Eigen::AngleAxisd(t[1], Vector3::UnitY()) *
+                         Eigen::AngleAxisd(t[2], Vector3::UnitX()))
+                            .toRotationMatrix();
+      for (std::size_t f = 0; f < 4; ++f) {
+        const Vector3 c_S = bench_.X_PS[f].inverse() * cal.ball_centre_P_m;
+        const double r_f = bench_.tip_radius_m[f];
+        const Vector3 F_S = c_S - (manip_.ball_radius_m + r_f + cal.standoff_m) * R.col(0);
+        Pose X_Sf = Pose::Identity();
+        X_Sf.linear() = R;
+        X_Sf.translation() = F_S + r_f * R.col(0);  // f = F + r_f x (seed 5.4)
+        kinematics::IkOptions ik = bench_.ik;
+        ik.theta4_if_singular = previous[f][3];
+        JointVector qk;
+        if (!kinematics::NearestSolution(bench_.model, kinematics::SolveIk(bench_.model, X_Sf, ik),
+                                         previous[f], {}, &qk))
+          throw ConfigError(config.file + ": calibration.touches_deg[" + std::to_string(k) +
+                            "]: arm " + std::to_string(f + 1) +
+                            " cannot reach this touch continuously from the previous one");
+        routine.start[k][f] = qk;
+        previous[f] = qk;
+      }
+    }
+    supervisor_->SetCalibration(routine);
   }
   supervisor_->SetManipulation(config_.manipulate);
   // Prime the supervisor with the boards' first records, so that a command
@@ -195,7 +234,10 @@ void Daemon::ControlTick() {
     acks_.TryPush({c.client_id, c.seq, static_cast<std::int8_t>(c.kind), code});
   }
   control::PlanReply reply;
-  while (plan_replies_.TryPop(&reply)) supervisor_->OnPlan(reply);
+  while (plan_replies_.TryPop(&reply)) {
+    if (reply.zero_offsets != nullptr) ApplyZeroOffsets(*reply.zero_offsets);
+    supervisor_->OnPlan(reply);
+  }
   if (!lost) supervisor_->Tick(now, records);
 
   StatusPod pod;
@@ -369,10 +411,89 @@ std::string Daemon::last_plan_refusal() const {
   return last_plan_refusal_;
 }
 
+void Daemon::ApplyZeroOffsets(const control::BenchJoints& delta_rad) {
+  // The supervisor waits for this reply with nothing streaming, and the
+  // planner thread touches the drives only for a request the supervisor has
+  // not sent yet: no copy is in use. Allocation-free.
+  for (std::size_t a = 0; a < bench_.drive.size(); ++a)
+    kinematics::ApplyJointZeroOffsets(&bench_.drive[a], delta_rad[a]);
+  streamer_->SetDrives(bench_.drive);
+  planner_->SetDrives(bench_.drive);
+}
+
+Daemon::CalibrationReport Daemon::calibration() const {
+  const std::lock_guard<std::mutex> lock(refusal_mutex_);
+  return calibration_;
+}
+
+const control::BenchJoints* Daemon::EstimateCalibration(std::string* why) {
+  const CalibrationSettings& cal = config_.calibration;
+  std::vector<kinematics::SphereTouch> touches;
+  for (int i = 0; i < supervisor_->calibration_touch_count(); ++i) {
+    const control::CalibrationTouch& t = supervisor_->calibration_touch(i);
+    touches.push_back({t.finger, t.q_rad});
+  }
+  kinematics::ZeroOffsetPrior prior = cal.prior;
+  prior.centre_P = cal.ball_centre_P_m;
+  prior.distance_m = manip_.ball_radius_m + bench_.tip_radius_m[0];
+  kinematics::ZeroOffsetEstimate est;
+  try {
+    est = kinematics::EstimateZeroOffsets(bench_, touches, prior, cal.max_iterations);
+  } catch (const std::exception& e) {
+    *why = std::string("calibration: ") + e.what();
+    return nullptr;
+  }
+  // A touch that does not fit (the ball pushed off its seat, a pad misread)
+  // shows as a large residual: refuse rather than apply a bad estimate.
+  if (!est.converged || !(est.rms_residual_m <= cal.max_rms_residual_m)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "calibration: the touches do not fit (rms residual %.3f mm over %.3f mm%s)",
+                  est.rms_residual_m * 1e3, cal.max_rms_residual_m * 1e3,
+                  est.converged ? "" : ", not converged");
+    *why = buf;
+    return nullptr;
+  }
+  const std::lock_guard<std::mutex> lock(refusal_mutex_);
+  calibration_.touches = touches;
+  calibration_.estimate = est;
+  for (std::size_t a = 0; a < 4; ++a) {
+    calibration_delta_[a] = est.offsets_rad[a];
+    calibration_.applied_rad[a] += est.offsets_rad[a];
+  }
+  ++calibration_.runs;
+  if (!cal.save_file.empty()) {
+    try {
+      char head[200];
+      std::snprintf(head, sizeof head,
+                    "tactusd calibrate: %zu touches, rms residual %.4f mm (%.4f mm before), "
+                    "ball centre [%.5f, %.5f, %.5f] m",
+                    touches.size(), est.rms_residual_m * 1e3, est.rms_residual_before_m * 1e3,
+                    est.centre_P.x(), est.centre_P.y(), est.centre_P.z());
+      SaveZeroOffsetsFile(cal.save_file, calibration_.applied_rad, head);
+      calibration_.saved_to = cal.save_file;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "tactusd: %s\n", e.what());  // applied all the same
+    }
+  }
+  return &calibration_delta_;
+}
+
 void Daemon::PlannerStep() {
   control::PlanRequest req;
   while (supervisor_->plan_requests().TryPop(&req)) {
     std::string why;
+    if (req.kind == control::CommandKind::kCalibrate) {
+      control::PlanReply reply{req.id, nullptr, EstimateCalibration(&why)};
+      if (reply.zero_offsets == nullptr) {
+        std::fprintf(stderr, "tactusd: %s\n", why.c_str());
+        const std::lock_guard<std::mutex> lock(refusal_mutex_);
+        ++plan_refusals_;
+        last_plan_refusal_ = why;
+      }
+      while (!plan_replies_.TryPush(reply)) std::this_thread::yield();
+      continue;
+    }
     std::unique_ptr<control::BenchTrajectory> traj =
         (req.kind == control::CommandKind::kRotate || req.kind == control::CommandKind::kTranslate)
             ? PlanObjectMotion(req, &why)

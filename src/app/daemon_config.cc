@@ -1,6 +1,10 @@
 #include "tactus/app/daemon_config.h"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "tactus/config/yaml.h"
 #include "tactus/core/error.h"
@@ -17,7 +21,116 @@ std::string Resolve(const std::string& base_file, const Field& f) {
   return p.string();
 }
 
+// A path relative to `base_file` that need not exist yet (a file to write).
+std::string ResolveOut(const std::string& base_file, const Field& f) {
+  const std::string v = f.String();
+  if (v.empty()) return v;
+  const auto p = (std::filesystem::path(base_file).parent_path() / v).lexically_normal();
+  if (!std::filesystem::is_directory(p.parent_path().empty() ? "." : p.parent_path()))
+    f.Fail("directory '" + p.parent_path().string() + "' does not exist");
+  return p.string();
+}
+
+constexpr double kMaxZeroOffsetRad = 0.1;  // 5.73°: far beyond a homing error
+
+void ReadCalibration(const std::string& path, const Field& cal, CalibrationSettings* c) {
+  if (const std::string load = cal["load"].String(); !load.empty()) {
+    c->load_file = Resolve(path, cal["load"]);
+    c->initial_offsets_rad = LoadZeroOffsetsFile(c->load_file);
+  }
+  c->save_file = ResolveOut(path, cal["save"]);
+  c->ball_centre_P_m = config::ReadLength3(cal, "ball_centre");
+  c->standoff_m = config::ReadLength(cal, "standoff");
+  c->transit_m = config::ReadLength(cal, "transit");
+  if (!(c->standoff_m > 0.0 && c->standoff_m <= 0.0508)) cal.Fail("standoff must be in (0, 2] in");
+  if (!(c->transit_m > c->standoff_m && c->transit_m <= 0.1016))
+    cal.Fail("transit must exceed standoff and be at most 4 in");
+  control::CalibrateConfig& r = c->routine;
+  r.transit_back_m = c->transit_m - c->standoff_m;
+  r.coarse_step_m = config::ReadLength(cal, "coarse_step");
+  r.fine_step_m = config::ReadLength(cal, "fine_step");
+  r.max_travel_m = config::ReadLength(cal, "max_travel");
+  if (!(r.coarse_step_m > 0.0 && r.coarse_step_m <= 0.00635))
+    cal.Fail("coarse_step must be in (0, 0.25] in");
+  if (!(r.fine_step_m > 0.0 && r.fine_step_m <= r.coarse_step_m))
+    cal.Fail("fine_step must be positive and at most coarse_step");
+  if (!(r.max_travel_m > r.coarse_step_m && r.max_travel_m <= 0.0762))
+    cal.Fail("max_travel must exceed coarse_step and be at most 3 in");
+  r.threshold_v = cal["threshold_v"].NumberIn(0.01, 9.0);
+  r.settle_s = cal["settle_s"].NumberIn(0.0, 5.0);
+  c->prior.offset_sigma_rad = config::ReadAngle(cal, "offset_sigma");
+  if (!(c->prior.offset_sigma_rad > 0.0 && c->prior.offset_sigma_rad <= kMaxZeroOffsetRad))
+    cal.Fail("offset_sigma must be in (0, 5.73] degrees");
+  c->prior.centre_sigma_m = config::ReadLength(cal, "centre_sigma");
+  c->prior.distance_sigma_m = config::ReadLength(cal, "distance_sigma");
+  c->prior.touch_sigma_m = config::ReadLength(cal, "touch_sigma");
+  if (!(c->prior.centre_sigma_m >= 0.0)) cal.Fail("centre_sigma must be >= 0 (0: held)");
+  if (!(c->prior.distance_sigma_m >= 0.0)) cal.Fail("distance_sigma must be >= 0 (0: held)");
+  if (!(c->prior.touch_sigma_m > 0.0)) cal.Fail("touch_sigma must be positive");
+  c->max_iterations = static_cast<int>(cal["max_iterations"].NumberIn(1, 1000));
+  c->max_rms_residual_m = config::ReadLength(cal, "max_rms_residual");
+  if (!(c->max_rms_residual_m > 0.0)) cal.Fail("max_rms_residual must be positive");
+  const Field touches = cal["touches_deg"];
+  if (!touches.IsSequence() || touches.Size() > static_cast<std::size_t>(control::kMaxCalibrationTouches))
+    touches.Fail("expected a list of at most " + std::to_string(control::kMaxCalibrationTouches) +
+                 " [azimuth, elevation, roll] triples");
+  for (std::size_t k = 0; k < touches.Size(); ++k) {
+    const auto t = touches.At(k).Numbers<3>();
+    for (std::size_t i = 0; i < 3; ++i)
+      if (!(std::abs(t[i]) <= 90.0)) touches.At(k).At(i).Fail("must be within +-90 degrees");
+    c->touches_rad.emplace_back(units::DegreesToRadians(t[0]), units::DegreesToRadians(t[1]),
+                                units::DegreesToRadians(t[2]));
+  }
+}
+
 }  // namespace
+
+kinematics::BenchZeroOffsets LoadZeroOffsetsFile(const std::string& path) {
+  const Field root = Field::LoadFile(path);
+  const auto q = config::FindQuantity(root, "zero_offsets", {config::kAngleUnits});
+  if (!q) root.Fail("missing 'zero_offsets_rad' or 'zero_offsets_deg'");
+  const std::vector<double> v = q->field.NumberList();
+  if (v.size() != 24)
+    q->field.Fail("expected 24 angles (arm by arm, joints 1..6), got " + std::to_string(v.size()));
+  kinematics::BenchZeroOffsets out;
+  for (std::size_t a = 0; a < 4; ++a)
+    for (int j = 0; j < 6; ++j) {
+      const std::size_t i = a * 6 + static_cast<std::size_t>(j);
+      const double x = q->to_si * v[i];
+      if (!(std::abs(x) <= kMaxZeroOffsetRad))
+        q->field.At(i).Fail("arm " + std::to_string(a + 1) + " joint " + std::to_string(j + 1) +
+                            ": a zero offset must be within +-5.73 degrees");
+      out[a][j] = x;
+    }
+  return out;
+}
+
+void SaveZeroOffsetsFile(const std::string& path, const kinematics::BenchZeroOffsets& offsets,
+                         const std::string& comment) {
+  std::ostringstream out;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) out << "# " << line << '\n';
+  out << "# Joint zero offsets, true - believed joint, arm by arm (joints 1..6); tactusd\n"
+         "# applies them to its encoder zeros at start (config/tactusd.yaml calibration.load).\n"
+         "zero_offsets_rad: [\n";
+  char buf[64];
+  for (std::size_t a = 0; a < offsets.size(); ++a) {
+    out << "  ";
+    for (int j = 0; j < 6; ++j) {
+      std::snprintf(buf, sizeof buf, "%.17g%s", offsets[a][j],
+                    a + 1 == offsets.size() && j == 5 ? "" : ", ");
+      out << buf;
+    }
+    out << "   # arm " << a + 1 << '\n';
+  }
+  out << "]\n";
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!(f << out.str())) throw Error("cannot write the calibration file '" + tmp + "'");
+  }
+  std::filesystem::rename(tmp, path);  // whole or not at all
+}
 
 DaemonConfig LoadDaemonConfig(const std::string& path) {
   const Field root = Field::LoadFile(path);
@@ -124,6 +237,8 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
       (*man).Fail("regrasp_relieve must be in [0, 0.5] in");
     c.manipulate.slip_check_after_step = (*man)["slip_check_after_step"].Bool();
   }
+
+  if (const auto cal = root.Find("calibration")) ReadCalibration(path, *cal, &c.calibration);
 
   const Field lcm = root["lcm"];
   c.lcm_url = lcm["url"].String();

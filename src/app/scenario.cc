@@ -19,6 +19,8 @@
 #include "tactus/comms/command_codec.h"
 #include "tactus/comms/wire.h"
 #include "tactus/core/error.h"
+#include "tactus/kinematics/inverse_kinematics.h"
+#include "tactus/kinematics/zero_offset_calibration.h"
 #include "tactus/sim/sim_model.h"
 
 namespace tactus::app {
@@ -190,6 +192,11 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
     }
   }
 
+  // TEST-ONLY (feasibility): the controller is told a fraction of the truth.
+  if (sc.oracle_zero_offset_fraction)
+    for (std::size_t a = 0; a < offsets.size(); ++a)
+      cfg.calibration.initial_offsets_rad[a] += *sc.oracle_zero_offset_fraction * offsets[a];
+
   auto node = std::make_shared<comms::LcmNode>("memq://");
   Daemon daemon(cfg, node, &model);
   const sim::SimBench& bench = daemon.sim()->bench();
@@ -271,6 +278,11 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
     r.rotation_commanded_rad = commanded;
   }
   double unsupported_since_s = -1.0;
+  // Ground truth while a calibrate step is in flight: how far the touches
+  // moved the ball on its stand.
+  bool calibrating = false;
+  Vector3 calibrate_start_P = Vector3::Zero();
+  double calibrate_max_displacement_m = 0.0;
   double rotation_integral = 0.0;
   Vector3 off_axis_integral = Vector3::Zero();
   Vector3 w_prev = bench.truth().V_PO.tail<3>();
@@ -395,6 +407,10 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
         sr.sent = true;
         sr.refusals_at_send = daemon.plan_refusals();
         if (st.command.kind == CommandKind::kRelease) releasing = true;
+        if (!st.is_wait && st.command.kind == CommandKind::kCalibrate) {
+          calibrating = true;
+          calibrate_start_P = bench.truth().X_PO.translation();
+        }
         r.steps[next].sent_s = now;
         if (!st.is_wait) r.steps[next].seq = publish(st.command);
         progress(now,
@@ -446,6 +462,15 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
 
     // Ground truth after the step.
     const sim::GroundTruth& truth = bench.truth();
+    if (calibrating) {
+      calibrate_max_displacement_m = std::max(
+          calibrate_max_displacement_m, (truth.X_PO.translation() - calibrate_start_P).norm());
+      bool in_flight = false;
+      for (std::size_t i = 0; i < next; ++i)
+        in_flight |= !run[i].finished && !sc.steps[i].is_wait &&
+                     sc.steps[i].command.kind == CommandKind::kCalibrate;
+      calibrating = in_flight;
+    }
     const Vector3 w = truth.V_PO.tail<3>();
     if (axis_P) {
       const Vector3 dtheta = 0.5 * (w + w_prev) * period_s;  // trapezoid over the tick
@@ -525,6 +550,9 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   r.faults = daemon.supervisor().faults();
   r.ode_messages = bench.ode_message_count();
   r.loop = control::Summarize(daemon.loop_stats());
+  const Daemon::CalibrationReport calibration = daemon.calibration();
+  r.controller_zero_offsets_rad = calibration.applied_rad;
+  r.calibrations = calibration.runs;
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
@@ -567,6 +595,70 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
     for (const auto& q : b) a.push_back(std::vector<double>(q.data(), q.data() + 6));
     return a;
   };
+  // The controller's calibration against the truth (docs/calibration.md):
+  // only when it has one (a calibration file, calibrate, or the oracle).
+  json calibration_json = nullptr;
+  bool has_calibration = r.calibrations > 0;
+  for (const auto& q : r.controller_zero_offsets_rad) has_calibration |= !q.isZero();
+  if (has_calibration) {
+    const kinematics::BenchKinematics kin = kinematics::LoadBenchKinematics(cfg.bench_file);
+    const kinematics::FingertipTarget& acq = kin.Acquisition(sc.object);
+    JointVector q_acq = JointVector::Zero();
+    kinematics::NearestSolution(kin.model, kinematics::SolveIk(kin.model, acq.X_Sf, kin.ik),
+                                JointVector::Zero(), {}, &q_acq);
+    control::BenchJoints error{};
+    double sum_err = 0.0, sum_unc = 0.0, sum_all = 0.0, max_err = 0.0;
+    json tip_err = json::array(), tip_unc = json::array();
+    for (std::size_t a = 0; a < 4; ++a) {
+      error[a] = offsets[a] - r.controller_zero_offsets_rad[a];
+      for (int j = 0; j < 6; ++j) {
+        sum_all += error[a][j] * error[a][j];
+        if (j == 5) continue;  // the tool roll does not move the fingertip
+        sum_err += error[a][j] * error[a][j];
+        sum_unc += offsets[a][j] * offsets[a][j];
+        max_err = std::max(max_err, std::abs(error[a][j]));
+      }
+      // Where the finger centre truly is at the acquisition pose, against
+      // where the controller believes it: before and after.
+      const auto tip = [&](const JointVector& q) {
+        return kinematics::FingerCentreInPalm(kin, static_cast<int>(a), q);
+      };
+      const Vector3 truth = tip(q_acq + offsets[a]);
+      tip_err.push_back((truth - tip(q_acq + r.controller_zero_offsets_rad[a])).norm());
+      tip_unc.push_back((truth - tip(q_acq)).norm());
+    }
+    auto joints_json = [](const control::BenchJoints& b) {
+      json arr = json::array();
+      for (const auto& q : b) arr.push_back(std::vector<double>(q.data(), q.data() + 6));
+      return arr;
+    };
+    const kinematics::ZeroOffsetEstimate& est = calibration.estimate;
+    calibration_json = {
+        {"source", r.calibrations > 0 ? "calibrate"
+                   : sc.oracle_zero_offset_fraction ? "oracle (test only)"
+                                                    : "file"},
+        {"oracle_fraction", sc.oracle_zero_offset_fraction ? json(*sc.oracle_zero_offset_fraction)
+                                                           : json(nullptr)},
+        {"runs", r.calibrations},
+        {"touches", calibration.touches.size()},
+        {"iterations", est.iterations},
+        {"rms_residual_m", est.rms_residual_m},
+        {"rms_residual_before_m", est.rms_residual_before_m},
+        {"centre_estimate_m", r.calibrations > 0 ? Vec(est.centre_P) : json(nullptr)},
+        {"centre_truth_m", Vec(model.object.p_PoOo_P)},
+        {"distance_estimate_m", r.calibrations > 0 ? json(est.distance_m) : json(nullptr)},
+        {"controller_zero_offsets_rad", joints_json(r.controller_zero_offsets_rad)},
+        {"sigma_rad", r.calibrations > 0 ? joints_json(est.sigma_rad) : json(nullptr)},
+        {"error_rad", joints_json(error)},
+        {"rms_error_j1_5_rad", std::sqrt(sum_err / 20.0)},
+        {"max_abs_error_j1_5_rad", max_err},
+        {"rms_uncalibrated_j1_5_rad", std::sqrt(sum_unc / 20.0)},
+        {"rms_error_all_rad", std::sqrt(sum_all / 24.0)},
+        {"fingertip_error_m", tip_err},
+        {"fingertip_error_uncalibrated_m", tip_unc},
+        {"max_object_displacement_m", calibrate_max_displacement_m},
+        {"saved_to", calibration.saved_to.empty() ? json(nullptr) : json(calibration.saved_to)}};
+  }
   json summary = {
       {"scenario", sc.name},
       {"outcome", r.outcome},
@@ -618,6 +710,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
          {{"completed", sc.success.completed},
           {"not_dropped", sc.success.not_dropped},
           {"max_error_rad", sc.success.max_error_rad}}}}},
+      {"calibration", calibration_json},
       {"max_pad_force_n", r.max_pad_force_n},
       {"max_finger_normal_force_n", r.max_finger_normal_force_n},
       {"sim_time_s", r.sim_time_s},

@@ -109,7 +109,8 @@ ScenarioStep ReadStep(const Field& item) {
   } else if (s.command.kind == CommandKind::kTranslate) {
     CheckKeys(o, {"displacement_m", "displacement_in", "finger_model", "at_s", "when_state",
                   "after", "timeout_s", "expect"});
-  } else if (s.command.kind == CommandKind::kAcquire) {
+  } else if (s.command.kind == CommandKind::kAcquire ||
+             s.command.kind == CommandKind::kCalibrate) {
     CheckKeys(o, {"fingers", "at_s", "when_state", "after", "timeout_s", "expect"});
   } else {
     CheckKeys(o, {"at_s", "when_state", "after", "timeout_s", "expect"});
@@ -139,7 +140,7 @@ ScenarioStep ReadStep(const Field& item) {
     if (const auto f = o.Find("fingers"))
       s.command.finger_mask = static_cast<std::uint8_t>(f->NumberIn(1, 15));
   }
-  if (s.command.kind == CommandKind::kAcquire) {
+  if (s.command.kind == CommandKind::kAcquire || s.command.kind == CommandKind::kCalibrate) {
     if (const auto f = o.Find("fingers")) {
       // The hand, as 1-based finger numbers (the seed ran most trials with 1, 3, 4).
       if (!f->IsSequence()) f->Fail("expected a list of finger numbers, e.g. [1, 3, 4]");
@@ -152,7 +153,9 @@ ScenarioStep ReadStep(const Field& item) {
       }
       int count = 0;
       for (int b = 0; b < 4; ++b) count += (mask >> b) & 1;
-      if (count < 3) f->Fail("a hand needs at least three different fingers");
+      if (count < 3 && s.command.kind == CommandKind::kAcquire)
+        f->Fail("a hand needs at least three different fingers");
+      if (count < 1) f->Fail("expected at least one finger");
       s.command.finger_mask = mask;
     }
   }
@@ -212,7 +215,9 @@ Scenario LoadScenario(const std::string& path) {
 
   if (const auto sim = root.Find("sim")) {
     CheckKeys(*sim, {"pad_noise_sigma_v", "pad_noise_sigma_mv", "zero_offset_error_deg",
-                     "zero_offset_error_rad"});
+                     "zero_offset_error_rad", "oracle_zero_offset_fraction"});
+    if (const auto f = sim->Find("oracle_zero_offset_fraction"))
+      sc.oracle_zero_offset_fraction = f->NumberIn(0.0, 1.0);
     if (const auto q = config::FindQuantity(*sim, "pad_noise_sigma", {config::kVoltageUnits})) {
       sc.pad_noise_sigma_v = q->to_si * q->field.Number();
       if (!(*sc.pad_noise_sigma_v >= 0.0 && *sc.pad_noise_sigma_v <= 1.0))

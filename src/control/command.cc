@@ -7,7 +7,7 @@ namespace {
 
 constexpr const char* kKindNames[kCommandKindCount] = {
     "none", "enable", "home",   "move",  "acquire", "translate",     "rotate",   "release",
-    "hold", "resume", "e-stop", "abort", "reset",   "set-parameter", "heartbeat"};
+    "hold", "resume", "e-stop", "abort", "reset",   "set-parameter", "heartbeat", "calibrate"};
 
 }  // namespace
 
@@ -61,7 +61,7 @@ const char* RejectCodeName(RejectCode code) {
 bool IsMotion(CommandKind k) {
   return k == CommandKind::kHome || k == CommandKind::kMove || k == CommandKind::kAcquire ||
          k == CommandKind::kResume || k == CommandKind::kRotate || k == CommandKind::kTranslate ||
-         k == CommandKind::kRelease;
+         k == CommandKind::kRelease || k == CommandKind::kCalibrate;
 }
 
 }  // namespace tactus::control

@@ -62,8 +62,10 @@ void Supervisor::Enter(SupervisorState next, double now_s, const char* why) {
   std::snprintf(e.text.data(), e.text.size(), "%s -> %s: %s", SupervisorStateName(state_),
                 SupervisorStateName(next), why);
   state_ = next;
-  if (next != SupervisorState::kMoving)
+  if (next != SupervisorState::kMoving) {
     manip_phase_ = ManipPhase::kNone;  // a stop ends the sequence
+    calib_phase_ = CalibPhase::kNone;
+  }
   events_.TryPush(e);                  // a full event queue drops the event, never blocks
 }
 
@@ -206,7 +208,7 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
     case CommandKind::kResume:
       if (s != SupervisorState::kHolding) return RejectCode::kIllegalInState;
       if (motion_kind_ == CommandKind::kRotate || motion_kind_ == CommandKind::kTranslate ||
-          motion_kind_ == CommandKind::kRelease)
+          motion_kind_ == CommandKind::kRelease || motion_kind_ == CommandKind::kCalibrate)
         return RejectCode::kIllegalInState;  // object motions are re-commanded, not resumed
       if (lease_client_ != 0 && lease_client_ != c.client_id) return RejectCode::kLeaseHeld;
       if (!RequestPlan(motion_kind_, target_)) return RejectCode::kBusy;
@@ -288,6 +290,30 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
       // Enter(kMoving) keeps the phase just set.
       return RejectCode::kNone;
     }
+    case CommandKind::kCalibrate: {
+      // Touch the ball on its stand (not while an object is held).
+      if (s == SupervisorState::kFault || s == SupervisorState::kAborted)
+        return RejectCode::kFaultLatched;
+      if (s != SupervisorState::kIdle || holding_object_) return RejectCode::kIllegalInState;
+      if (calibrate_.touches <= 0 || acquire_.model == nullptr) return RejectCode::kUnsupported;
+      if (!have_records_) return RejectCode::kBusy;
+      calib_mask_ = static_cast<std::uint8_t>(c.finger_mask & 0x0Fu);
+      if (calib_mask_ == 0) return RejectCode::kOutOfRange;
+      BenchJoints target = joints_;
+      if (!CalibrationPose(0, true, &target, now_s)) return RejectCode::kNone;  // latched
+      if (!RequestPlan(CommandKind::kMove, target)) return RejectCode::kBusy;
+      motion_kind_ = CommandKind::kCalibrate;
+      target_ = joints_;
+      acquire_phase_ = AcquirePhase::kNone;
+      manip_phase_ = ManipPhase::kNone;
+      calib_pose_ = 0;
+      touch_count_ = 0;
+      lease_client_ = c.client_id;
+      lease_seen_s_ = now_s;
+      Enter(SupervisorState::kMoving, now_s, "calibrate: touching the ball on its stand");
+      calib_phase_ = CalibPhase::kTransit;
+      return RejectCode::kNone;
+    }
     case CommandKind::kNone:
       break;
   }
@@ -300,6 +326,13 @@ void Supervisor::OnPlan(const PlanReply& reply) {
     return;
   }
   pending_plan_ = 0;
+  if (calib_phase_ == CalibPhase::kSolve) {  // the estimate, not a motion
+    lease_client_ = 0;
+    Enter(SupervisorState::kIdle, now_s_,
+          reply.zero_offsets != nullptr ? "calibrated: zero offsets estimated and applied"
+                                        : "calibration failed: the estimate was refused");
+    return;
+  }
   if (reply.trajectory == nullptr) {
     lease_client_ = 0;
     Enter(SupervisorState::kIdle, now_s_, "planning failed");
@@ -326,6 +359,18 @@ void Supervisor::Tick(double now_s, const Records& records) {
     joints_[f] = (*drives_)[f].JointsFromCounts(c);
   }
   have_records_ = true;
+  if (calib_phase_ != CalibPhase::kNone) {  // a touch is recorded where the encoders are
+    board::BoardCounts position{};
+    for (std::size_t b = 0; b < records.size(); ++b)
+      for (std::size_t a = 0; a < 8; ++a) position[b][a] = records[b].axes[a].position_counts;
+    board::BenchCounts bench{};
+    map_->Gather(position, bench);
+    for (std::size_t f = 0; f < kFingers; ++f) {
+      Vector6 c;
+      for (int j = 0; j < 6; ++j) c[j] = bench[f][static_cast<std::size_t>(j)];
+      measured_joints_[f] = (*drives_)[f].JointsFromCounts(c);
+    }
+  }
 
   const bool enabled = state_ != SupervisorState::kDisabled && state_ != SupervisorState::kAborted;
   if (enabled && state_ != SupervisorState::kFault) {
@@ -364,6 +409,8 @@ void Supervisor::Tick(double now_s, const Records& records) {
           NextAcquireStep(now_s);
         } else if (manip_phase_ != ManipPhase::kNone) {
           NextManipulationStep(now_s);
+        } else if (calib_phase_ != CalibPhase::kNone) {
+          NextCalibrationStep(now_s);
         } else {
           lease_client_ = 0;
           Enter(SupervisorState::kIdle, now_s, "motion complete");
@@ -371,6 +418,9 @@ void Supervisor::Tick(double now_s, const Records& records) {
       }
     }
   }
+  if (state_ == SupervisorState::kMoving && calib_phase_ == CalibPhase::kSettle &&
+      active_plan_ == nullptr && pending_plan_ == 0 && now_s >= settle_until_s_)
+    NextCalibrationStep(now_s);
   if (state_ == SupervisorState::kStopping && active_plan_ == nullptr) {
     if (hold_after_stop_) {
       Enter(SupervisorState::kHolding, now_s, "stopped, holding");
@@ -785,6 +835,115 @@ void Supervisor::NextManipulationStep(double now_s) {
       finish("released");
       return;
     case ManipPhase::kNone:
+      return;
+  }
+}
+
+bool Supervisor::CalibrationPose(int pose, bool transit, BenchJoints* target, double now_s) {
+  const std::uint32_t mask = calib_mask_;
+  for (std::size_t f = 0; f < kFingers; ++f)
+    if ((mask >> f) & 1u) (*target)[f] = calibrate_.start[static_cast<std::size_t>(pose)][f];
+  return !transit || OffsetFingertips(mask, Vector3::Zero(), -calibrate_.transit_back_m, target,
+                                      now_s, "calibrate: a transit pose is unreachable");
+}
+
+void Supervisor::NextCalibrationStep(double now_s) {
+  const auto request = [&](const BenchJoints& target, CalibPhase next) {
+    if (!RequestPlan(CommandKind::kMove, target)) {
+      HaltAllBoards();
+      Latch(kFaultPlan, now_s, "calibrate: plan queue full");
+      return;
+    }
+    calib_phase_ = next;
+  };
+  switch (calib_phase_) {
+    case CalibPhase::kTransit: {  // at the transit point: on to the start
+      BenchJoints target = joints_;
+      if (!CalibrationPose(calib_pose_, false, &target, now_s)) return;
+      request(target, CalibPhase::kStart);
+      return;
+    }
+    case CalibPhase::kStart:
+      for (std::size_t f = 0; f < kFingers; ++f) {
+        probe_stage_[f] = ((calib_mask_ >> f) & 1u) ? ProbeStage::kCoarse : ProbeStage::kSkipped;
+        probe_travel_m_[f] = 0.0;
+      }
+      [[fallthrough]];
+    case CalibPhase::kProbe:  // a step done: let the arms settle before reading the pads
+      calib_phase_ = CalibPhase::kSettle;
+      settle_until_s_ = now_s + calibrate_.settle_s;
+      return;
+    case CalibPhase::kSettle: {
+      // Each finger still probing: felt at a coarse step → one step back and
+      // go on finely; felt at a fine step → record, back off; else step on.
+      BenchJoints target = joints_;
+      bool probing = false;
+      for (std::size_t f = 0; f < kFingers; ++f) {
+        const ProbeStage stage = probe_stage_[f];
+        if (stage == ProbeStage::kFelt || stage == ProbeStage::kSkipped) continue;
+        const bool felt = max_volts_[f] >= calibrate_.threshold_v;
+        double along_x = 0.0;
+        if (stage == ProbeStage::kCoarse && felt) {
+          probe_stage_[f] = ProbeStage::kFine;
+          along_x = -calibrate_.coarse_step_m;
+          probe_travel_m_[f] -= calibrate_.coarse_step_m;
+        } else if (felt) {
+          if (touch_count_ < static_cast<int>(touches_.size())) {
+            CalibrationTouch& t = touches_[static_cast<std::size_t>(touch_count_++)];
+            t.finger = static_cast<std::uint8_t>(f);
+            t.pose = static_cast<std::uint8_t>(calib_pose_);
+            t.q_rad = measured_joints_[f];
+            t.max_volts = max_volts_[f];
+          }
+          probe_stage_[f] = ProbeStage::kFelt;
+          along_x = -calibrate_.coarse_step_m;  // off the ball while the others go on
+        } else if (probe_travel_m_[f] >= calibrate_.max_travel_m) {
+          probe_stage_[f] = ProbeStage::kSkipped;
+          Event(now_s, "calibrate: finger %zu felt nothing at touch %d", f + 1, calib_pose_ + 1);
+        } else {
+          along_x = stage == ProbeStage::kCoarse ? calibrate_.coarse_step_m : calibrate_.fine_step_m;
+          probe_travel_m_[f] += along_x;
+        }
+        probing |= probe_stage_[f] == ProbeStage::kCoarse || probe_stage_[f] == ProbeStage::kFine;
+        if (along_x != 0.0 &&
+            !OffsetFingertips(1u << f, Vector3::Zero(), along_x, &target, now_s,
+                              "calibrate: a probe pose is unreachable"))
+          return;
+      }
+      if (probing) {
+        request(target, CalibPhase::kProbe);
+        return;
+      }
+      if (!CalibrationPose(calib_pose_, true, &target, now_s)) return;
+      Event(now_s, "calibrate: touch %d of %d done (%d recorded)", calib_pose_ + 1,
+            calibrate_.touches, touch_count_);
+      request(target, CalibPhase::kBack);
+      return;
+    }
+    case CalibPhase::kBack: {  // at the transit point of this touch: the next, or home
+      BenchJoints target = joints_;
+      const bool last = calib_pose_ + 1 >= calibrate_.touches;
+      if (!last) ++calib_pose_;
+      if (!CalibrationPose(last ? 0 : calib_pose_, true, &target, now_s)) return;
+      request(target, last ? CalibPhase::kHome : CalibPhase::kTransit);
+      return;
+    }
+    case CalibPhase::kHome:
+      if (touch_count_ == 0) {
+        lease_client_ = 0;
+        Enter(SupervisorState::kIdle, now_s, "calibration failed: no touch was felt");
+        return;
+      }
+      if (!RequestPlan(CommandKind::kCalibrate, joints_)) {
+        HaltAllBoards();
+        Latch(kFaultPlan, now_s, "calibrate: plan queue full");
+        return;
+      }
+      calib_phase_ = CalibPhase::kSolve;
+      Event(now_s, "calibrate: %d touches recorded, estimating the zero offsets", touch_count_);
+      return;
+    case CalibPhase::kSolve:
+    case CalibPhase::kNone:
       return;
   }
 }

@@ -18,6 +18,7 @@
 #include "scenario_files.h"
 
 #include "tactus/core/error.h"
+#include "tactus/app/daemon_config.h"
 
 namespace tactus::app {
 namespace {
@@ -250,6 +251,87 @@ INSTANTIATE_TEST_SUITE_P(
         ShortManipulation{"Z30OpenLoop", "config/scenarios/ci/rotate_ball_z_30_open_loop.yaml",
                           30.0, 4.0, false}),
     [](const ::testing::TestParamInfo<ShortManipulation>& p) { return p.param.name; });
+
+// Calibration by touch (docs/calibration.md): the estimate must be much
+// nearer the simulator's true offsets than the uncalibrated model (zero), at
+// the joints that move the fingertip and at the fingertips themselves, and the
+// touches must leave the ball on its stand.
+TEST(ScenarioTest, CalibrateByTouchEstimatesTheZeroOffsets) {
+  const ScenarioResult r =
+      RunScenario(LoadScenario(Source("config/scenarios/ci/calibrate_ball.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_EQ(r.calibrations, 1);
+  const json c = json::parse(r.json)["calibration"];
+  ASSERT_TRUE(c.is_object());
+  EXPECT_EQ(c["source"], "calibrate");
+  EXPECT_EQ(c["touches"].get<int>(), 36);  // 9 poses, 4 fingers, each felt
+  const double rms = c["rms_error_j1_5_rad"].get<double>();
+  const double before = c["rms_uncalibrated_j1_5_rad"].get<double>();
+  std::printf("calibrate: joints 1-5 rms error %.4f deg (uncalibrated %.4f deg), residual %.3f mm\n",
+              rms * 180 / M_PI, before * 180 / M_PI, c["rms_residual_m"].get<double>() * 1e3);
+  EXPECT_GT(before, 0.004);  // ±0.5° uniform: 0.29° rms
+  EXPECT_LT(rms, 0.5 * before);
+  for (int a = 0; a < 4; ++a) {
+    const double after = c["fingertip_error_m"][a].get<double>();
+    const double unc = c["fingertip_error_uncalibrated_m"][a].get<double>();
+    std::printf("  finger %d: fingertip error %.3f mm (uncalibrated %.3f mm)\n", a + 1,
+                after * 1e3, unc * 1e3);
+    EXPECT_LT(after, 0.3 * unc) << "finger " << a + 1;
+  }
+  EXPECT_LT(c["max_object_displacement_m"].get<double>(), 0.001);  // the ball stays on its seat
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+}
+
+// The calibration the daemon saves is the one it loads: the same offsets
+// and, applied at start, the same joints for the same counts.
+TEST(ScenarioTest, CalibrationFileRoundTripsAndIsValidated) {
+  const std::string path = ::testing::TempDir() + "/zero_offsets.yaml";
+  kinematics::BenchZeroOffsets offsets;
+  for (std::size_t a = 0; a < 4; ++a)
+    for (int j = 0; j < 6; ++j) offsets[a][j] = 1e-3 * (static_cast<double>(a) - j / 7.0);
+  SaveZeroOffsetsFile(path, offsets, "test\ntwo lines");
+  const kinematics::BenchZeroOffsets back = LoadZeroOffsetsFile(path);
+  for (std::size_t a = 0; a < 4; ++a) EXPECT_EQ(back[a], offsets[a]);
+  std::ofstream(path) << "zero_offsets_deg: [1, 2, 3]\n";
+  try {
+    LoadZeroOffsetsFile(path);
+    ADD_FAILURE() << "a short list was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("zero_offsets_deg"));
+    EXPECT_THAT(e.what(), HasSubstr("expected 24 angles"));
+  }
+  {
+    std::ofstream out(path);
+    out << "zero_offsets_deg: [";
+    for (int i = 0; i < 24; ++i) out << (i == 7 ? "9" : "0") << (i < 23 ? ", " : "]\n");
+  }
+  try {
+    LoadZeroOffsetsFile(path);
+    ADD_FAILURE() << "a 9-degree offset was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("arm 2 joint 2"));
+    EXPECT_THAT(e.what(), HasSubstr("9"));
+  }
+}
+
+// Feasibility knob (test only): told the whole truth, the controller believes
+// the true joints — the CSV's joints at rest equal the sim's within a count.
+TEST(ScenarioTest, OracleFractionIsAppliedToTheControllersEncoders) {
+  const ScenarioResult with = RunScenario(LoadScenario(WriteScenario("oracle", R"(seed: 5
+sim: {oracle_zero_offset_fraction: 0.75}
+perturb: {zero_offset_deg: 0.5}
+steps:
+  - wait: {duration_s: 0.01}
+limits: {settle_s: 0}
+)")),
+                                          {});
+  for (std::size_t a = 0; a < 4; ++a)
+    EXPECT_LT((with.controller_zero_offsets_rad[a] - 0.75 * with.zero_offsets_rad[a])
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-15);
+  EXPECT_EQ(json::parse(with.json)["calibration"]["source"], "oracle (test only)");
+}
 
 TEST(ScenarioTest, IllegalCommandIsReportedAsTheFailedStep) {
   const ScenarioResult r =

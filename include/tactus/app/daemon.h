@@ -19,6 +19,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "tactus/app/daemon_config.h"
 #include "tactus/board/axis_map.h"
@@ -98,6 +99,19 @@ class Daemon {
   std::string last_plan_refusal() const;
   const control::RealtimeReport& realtime_report() const { return rt_report_; }
 
+  /// The latest `calibrate` (docs/calibration.md): what was estimated from
+  /// which touches, and the offsets the controller applies since.
+  struct CalibrationReport {
+    int runs = 0;                           ///< calibrations estimated and applied so far
+    std::vector<kinematics::SphereTouch> touches;  ///< of the latest
+    kinematics::ZeroOffsetEstimate estimate;       ///< the latest correction
+    /// Applied to the encoders now: the config's start-up offsets plus every
+    /// correction since (true − believed joint) [rad].
+    kinematics::BenchZeroOffsets applied_rad{};
+    std::string saved_to;  ///< file written, or empty
+  };
+  CalibrationReport calibration() const;
+
  private:
   struct AckItem {
     std::int64_t client_id, seq;
@@ -107,6 +121,12 @@ class Daemon {
   void ControlTick();              // control thread
   void CommsStep(int timeout_ms);  // comms thread
   void PlannerStep();              // planner thread
+  // Planner thread: the zero-offset estimate from the supervisor's touches;
+  // the correction to apply, or null with *why set.
+  const control::BenchJoints* EstimateCalibration(std::string* why);
+  // Control thread, between plans: a correction of the zero offsets into
+  // every copy of the drive trains.
+  void ApplyZeroOffsets(const control::BenchJoints& delta_rad);
   // Planner thread: a fixed-point rotation/translation of the held object
   // from the measured grasp; null with *why set when it cannot be done.
   std::unique_ptr<control::BenchTrajectory> PlanObjectMotion(const control::PlanRequest& r,
@@ -149,6 +169,8 @@ class Daemon {
   mutable std::mutex refusal_mutex_;  // planner thread writes, clients read
   std::uint64_t plan_refusals_ = 0;
   std::string last_plan_refusal_;
+  CalibrationReport calibration_;            // planner thread writes (under refusal_mutex_)
+  control::BenchJoints calibration_delta_{};  // the correction handed to the control thread
   std::int64_t event_seq_ = 0;
   double next_status_s_ = 0.0;
 

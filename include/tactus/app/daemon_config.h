@@ -5,13 +5,48 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "tactus/comms/command_codec.h"
 #include "tactus/control/move_planner.h"
 #include "tactus/control/supervisor.h"
 #include "tactus/control/timing.h"
+#include "tactus/kinematics/zero_offset_calibration.h"
 
 namespace tactus::app {
+
+/// Section `calibration` (optional): the arms' joint zero offsets, loaded at
+/// start and estimated by touch with the `calibrate` command (docs/calibration.md).
+struct CalibrationSettings {
+  std::string load_file;  ///< resolved; applied at start ("" none)
+  std::string save_file;  ///< resolved; `calibrate` writes its result here ("" nowhere)
+  /// Applied to the controller's encoders at start: true − believed joint [rad]
+  /// (from `load_file`; zero without one).
+  kinematics::BenchZeroOffsets initial_offsets_rad = [] {
+    kinematics::BenchZeroOffsets z;
+    for (auto& q : z) q.setZero();
+    return z;
+  }();
+  Vector3 ball_centre_P_m = Vector3::Zero();  ///< nominal centre on its stand, palm frame
+  /// The touches: contact direction on the ball (azimuth about the station's
+  /// z from its x axis, elevation above the station's x–y plane) and the
+  /// fingertip's roll about its x axis, per arm in its station frame [rad].
+  std::vector<Vector3> touches_rad;
+  double standoff_m = 0.0127;  ///< a probe starts this far off the nominal sphere
+  double transit_m = 0.0254;   ///< moves between touches at this distance off it
+  kinematics::ZeroOffsetPrior prior;  ///< centre, distance filled at start
+  int max_iterations = 20;
+  double max_rms_residual_m = 0.0005;  ///< touches that fit worse are refused, not applied
+  control::CalibrateConfig routine;  ///< steps, threshold, travel (start poses filled at start)
+};
+
+/// Reads a calibration file (`zero_offsets_rad` or `_deg`: 24 numbers, arm by
+/// arm). @throws ConfigError naming the file, the field and the value.
+kinematics::BenchZeroOffsets LoadZeroOffsetsFile(const std::string& path);
+/// Writes one (what LoadZeroOffsetsFile reads), with `comment` lines on top.
+/// @throws Error when the file cannot be written.
+void SaveZeroOffsetsFile(const std::string& path, const kinematics::BenchZeroOffsets& offsets,
+                         const std::string& comment);
 
 struct DaemonConfig {
   std::string file;
@@ -42,6 +77,7 @@ struct DaemonConfig {
   double acquire_travel_limit_m = 0.0508;
   double acquire_lift_m = 0.127;
   control::ManipulateConfig manipulate;  ///< section `manipulate`
+  CalibrationSettings calibration;       ///< section `calibration`
   std::string lcm_url;
   std::string channel_prefix;
   double status_rate_hz = 20.0;

@@ -75,6 +75,13 @@ struct Scenario {
   /// (`DrawZeroOffsets`), and the simulated arm's true joint is what the
   /// controller believes + δ. Unset: none. [rad]
   std::optional<double> perturb_zero_offset_rad;
+  /// TEST-ONLY feasibility knob (`sim.oracle_zero_offset_fraction`): the
+  /// controller starts with this fraction of the simulator's true `perturb`
+  /// offsets as its calibration, i.e. a residual error of (1 − f)·δ. It reads
+  /// ground truth, so it answers "how good must a calibration be", never
+  /// calibrates; `calibrate` never sees it. Unset: the controller keeps the
+  /// daemon config's calibration.
+  std::optional<double> oracle_zero_offset_fraction;
   /// Measurement axis (unit, palm frame). Unset: the axis of the scenario's
   /// `rotate` steps when they share one (docs/scenarios.md "Measurements").
   std::optional<Vector3> rotation_axis_P;
@@ -141,6 +148,14 @@ struct ScenarioResult {
     for (auto& q : zero) q.setZero();
     return zero;
   }();
+  /// The controller's zero offsets at the end (its start-up calibration plus
+  /// every `calibrate`), and how many `calibrate` estimates were applied.
+  control::BenchJoints controller_zero_offsets_rad = [] {
+    control::BenchJoints zero;
+    for (auto& q : zero) q.setZero();
+    return zero;
+  }();
+  int calibrations = 0;
   double max_pad_force_n = 0.0;            ///< largest true load on one pad
   double max_finger_normal_force_n = 0.0;  ///< largest object normal force on a tip
   Vector3 final_object_position_m = Vector3::Zero();

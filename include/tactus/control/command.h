@@ -28,8 +28,9 @@ enum class CommandKind : std::uint8_t {
   kReset,         ///< clear a latched fault
   kSetParameter,  ///< change a runtime parameter
   kHeartbeat,     ///< keeps the motion lease alive
+  kCalibrate,     ///< estimate the joint zero offsets by touching the ball on its stand
 };
-inline constexpr int kCommandKindCount = 15;
+inline constexpr int kCommandKindCount = 16;
 
 /// Name as used on the CLI and in the docs ("enable", "e-stop", ...).
 const char* CommandKindName(CommandKind kind);

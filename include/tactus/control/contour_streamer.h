@@ -68,6 +68,11 @@ class ContourStreamer {
   ContourStreamer(const StreamerConfig& config, const board::AxisMap& map,
                   const std::array<kinematics::ArmDrive, kFingers>& drives);
 
+  /// Replaces the drive trains (a new zero-offset calibration). Only while
+  /// nothing streams and no plan is being validated (the daemon calls it on
+  /// the control thread between a calibration reply and the next request).
+  void SetDrives(const std::array<kinematics::ArmDrive, kFingers>& drives) { drives_ = drives; }
+
   /// Checks a trajectory against the limits before it is accepted: it must
   /// start at `start_counts` (within one count), end at rest, and keep every
   /// segment's velocity, acceleration and CD increment within bounds.

@@ -28,6 +28,8 @@ class MovePlanner {
   /// Builds and validates the trajectory for a request; null with `*why` set
   /// when it cannot be streamed.
   std::unique_ptr<BenchTrajectory> Plan(const PlanRequest& request, std::string* why) const;
+  /// Replaces the drive trains (a new zero-offset calibration), between plans.
+  void SetDrives(const std::array<kinematics::ArmDrive, kFingers>& drives) { drives_ = drives; }
 
  private:
   MovePlannerConfig config_;

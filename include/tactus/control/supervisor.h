@@ -141,6 +141,43 @@ struct ManipulateConfig {
 };
 const char* ReconfigureName(ManipulateConfig::Reconfigure r);
 
+/// Touch poses per finger that `calibrate` can visit.
+inline constexpr int kMaxCalibrationTouches = 16;
+
+/// Joint zero-offset calibration by touch (`calibrate`, docs/calibration.md;
+/// seed 3.7 and its conclusion): before acquiring, the ball on its stand is
+/// touched by every finger of the command's mask at each touch pose in turn.
+/// Per touch: all those fingers move to the pose's transit point (off the
+/// ball), then to its start (nearer, the fingertip aimed at the nominal
+/// centre), then step along their x axes — coarse steps, one step back at
+/// the first feel, then fine steps — each stopping where its pads first feel
+/// the ball (a guarded move, like acquire's closing); the joints measured by
+/// the encoders there are recorded and the finger backs off. After the last
+/// touch the fingers return to the first transit point and the planner
+/// thread estimates the offsets (kinematics::EstimateZeroOffsets); the
+/// daemon applies them to the drives before the supervisor hears back.
+struct CalibrateConfig {
+  int touches = 0;  ///< touch poses (0: calibrate is not available)
+  /// Probe start joints of every finger, per touch pose (from config at set-up).
+  std::array<BenchJoints, kMaxCalibrationTouches> start{};
+  double transit_back_m = 0.0127;  ///< transit point: this far back from the start along −x
+  double coarse_step_m = 0.0015;
+  double fine_step_m = 0.0002;
+  /// A finger that has stepped this far past its start without feeling
+  /// anything skips this touch (the touch is not recorded).
+  double max_travel_m = 0.025;
+  double threshold_v = 0.1;  ///< felt: the finger's largest pad voltage at or above this
+  double settle_s = 0.05;    ///< after each step, wait this long before reading the pads
+};
+
+/// One recorded touch.
+struct CalibrationTouch {
+  std::uint8_t finger = 0;  ///< 0-based
+  std::uint8_t pose = 0;    ///< index of the touch pose
+  JointVector q_rad = JointVector::Zero();  ///< joints from the encoders' positions when felt
+  double max_volts = 0.0;                   ///< the finger's largest pad voltage then
+};
+
 /// What the supervisor asks the planner for.
 struct PlanRequest {
   std::int64_t id = 0;
@@ -157,6 +194,10 @@ struct PlanRequest {
 struct PlanReply {
   std::int64_t id = 0;
   const BenchTrajectory* trajectory = nullptr;  ///< null: planning failed
+  /// kCalibrate: the estimated zero-offset correction (true − believed joint,
+  /// rad), already applied to the drives when the supervisor sees it; null:
+  /// the estimate was refused.
+  const BenchJoints* zero_offsets = nullptr;
 };
 
 /// A state change or notable event, for TACTUS_EVENT.
@@ -193,6 +234,15 @@ class Supervisor {
   void SetAcquisition(const AcquireConfig& acquire) { acquire_ = acquire; }
   /// How rotations beyond one step and release are sequenced (set-up).
   void SetManipulation(const ManipulateConfig& manipulate) { manipulate_ = manipulate; }
+  /// Turns on `calibrate` (set-up; needs SetAcquisition's model).
+  void SetCalibration(const CalibrateConfig& calibrate) { calibrate_ = calibrate; }
+  /// The touches recorded by the latest `calibrate`. The planner thread reads
+  /// them after the kCalibrate request, while the supervisor waits for the
+  /// estimate and writes none (the request queue orders the two).
+  int calibration_touch_count() const { return touch_count_; }
+  const CalibrationTouch& calibration_touch(int i) const {
+    return touches_[static_cast<std::size_t>(i)];
+  }
 
   /// The caller could not read a board this tick: stop everything, latch.
   void ReportBoardLost(double now_s);
@@ -247,6 +297,12 @@ class Supervisor {
   // After a manipulation motion (rotation step, regrasp phase, release phase).
   void NextManipulationStep(double now_s);
   bool RequestRotationStep(double now_s);
+  // After a calibration motion (transit, start, probe step, back off), or
+  // when a probe step has settled: the next motion of the touch sequence.
+  void NextCalibrationStep(double now_s);
+  // Fingers in the calibration mask to the transit point (back > 0) or the
+  // start of touch pose `pose`; false after latching a fault.
+  bool CalibrationPose(int pose, bool transit, BenchJoints* target, double now_s);
   // The first finger of the hand at or after `from` (kFingers: none).
   std::size_t NextHandFinger(std::size_t from) const;
   void Event(double now_s, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
@@ -306,6 +362,19 @@ class Supervisor {
   bool drop_check_armed_ = false;
   BenchJoints joints_{};
   board::BenchCounts counts_{};
+  // Calibration by touch.
+  enum class CalibPhase : std::uint8_t { kNone, kTransit, kStart, kProbe, kSettle, kBack, kHome, kSolve };
+  enum class ProbeStage : std::uint8_t { kCoarse, kFine, kFelt, kSkipped };
+  CalibrateConfig calibrate_;
+  CalibPhase calib_phase_ = CalibPhase::kNone;
+  int calib_pose_ = 0;
+  std::uint8_t calib_mask_ = 0;
+  std::array<ProbeStage, kFingers> probe_stage_{};
+  std::array<double, kFingers> probe_travel_m_{};
+  double settle_until_s_ = 0.0;
+  std::array<CalibrationTouch, kFingers * kMaxCalibrationTouches> touches_{};
+  int touch_count_ = 0;
+  BenchJoints measured_joints_{};  // from the encoders' positions (not the references)
 
   SpscQueue<PlanRequest, 8> plan_requests_;
   SpscQueue<const BenchTrajectory*, 8> retired_;
