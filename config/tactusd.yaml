@@ -66,7 +66,8 @@ calibration:              # joint zero offsets by touch (`calibrate`, docs/calib
   save: ""                # `calibrate` writes its offsets here (relative to this file); "" nowhere
   ball_centre_in: [47, 47, 8.5]  # nominal centre of the ball on its stand, palm frame (the bench's layout, seed 5.1/C.8)
   standoff_in: 0.5        # a probe starts this far off the nominal sphere ...
-  transit_in: 1.0         # ... and moves between touches this far off it
+  transit_in: 1.0         # ... and moves between touches this far off it;
+  return_in: 3.0          # after the last, back in front of the ball this far off it (clear of it on the way)
   coarse_step_in: 0.06    # 1.5 mm steps along the fingertip x axis until the pads feel the ball,
   fine_step_in: 0.008     # then one coarse step back and 0.2 mm steps
   max_travel_in: 1.0      # past the start with nothing felt: the touch is skipped

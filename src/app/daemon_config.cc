@@ -47,6 +47,10 @@ void ReadCalibration(const std::string& path, const Field& cal, CalibrationSetti
     cal.Fail("transit must exceed standoff and be at most 4 in");
   control::CalibrateConfig& r = c->routine;
   r.transit_back_m = c->transit_m - c->standoff_m;
+  const double return_m = config::ReadLength(cal, "return");
+  if (!(return_m >= c->transit_m && return_m <= 0.1524))
+    cal.Fail("return must be at least transit and at most 6 in");
+  r.return_back_m = return_m - c->standoff_m;
   r.coarse_step_m = config::ReadLength(cal, "coarse_step");
   r.fine_step_m = config::ReadLength(cal, "fine_step");
   r.max_travel_m = config::ReadLength(cal, "max_travel");
@@ -99,7 +103,8 @@ kinematics::BenchZeroOffsets LoadZeroOffsetsFile(const std::string& path) {
       const double x = q->to_si * v[i];
       if (!(std::abs(x) <= kMaxZeroOffsetRad))
         q->field.At(i).Fail("arm " + std::to_string(a + 1) + " joint " + std::to_string(j + 1) +
-                            ": a zero offset must be within +-5.73 degrees");
+                            ": a zero offset must be within +-5.73 degrees, got " +
+                            std::to_string(x * 180.0 / 3.14159265358979323846) + " degrees");
       out[a][j] = x;
     }
   return out;

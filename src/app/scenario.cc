@@ -609,6 +609,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
     control::BenchJoints error{};
     double sum_err = 0.0, sum_unc = 0.0, sum_all = 0.0, max_err = 0.0;
     json tip_err = json::array(), tip_unc = json::array();
+    std::array<Vector3, 4> p_true, e_after, e_before;
     for (std::size_t a = 0; a < 4; ++a) {
       error[a] = offsets[a] - r.controller_zero_offsets_rad[a];
       for (int j = 0; j < 6; ++j) {
@@ -623,10 +624,16 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
       const auto tip = [&](const JointVector& q) {
         return kinematics::FingerCentreInPalm(kin, static_cast<int>(a), q);
       };
-      const Vector3 truth = tip(q_acq + offsets[a]);
-      tip_err.push_back((truth - tip(q_acq + r.controller_zero_offsets_rad[a])).norm());
-      tip_unc.push_back((truth - tip(q_acq)).norm());
+      p_true[a] = tip(q_acq + offsets[a]);
+      e_after[a] = p_true[a] - tip(q_acq + r.controller_zero_offsets_rad[a]);
+      e_before[a] = p_true[a] - tip(q_acq);
+      tip_err.push_back(e_after[a].norm());
+      tip_unc.push_back(e_before[a].norm());
     }
+    // Less the rigid motion of the whole hand, which touches cannot see and
+    // which does not change the grasp (docs/calibration.md).
+    const auto shape_after = kinematics::GraspShapeErrors(p_true, e_after);
+    const auto shape_before = kinematics::GraspShapeErrors(p_true, e_before);
     auto joints_json = [](const control::BenchJoints& b) {
       json arr = json::array();
       for (const auto& q : b) arr.push_back(std::vector<double>(q.data(), q.data() + 6));
@@ -656,6 +663,8 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
         {"rms_error_all_rad", std::sqrt(sum_all / 24.0)},
         {"fingertip_error_m", tip_err},
         {"fingertip_error_uncalibrated_m", tip_unc},
+        {"grasp_shape_error_m", shape_after},
+        {"grasp_shape_error_uncalibrated_m", shape_before},
         {"max_object_displacement_m", calibrate_max_displacement_m},
         {"saved_to", calibration.saved_to.empty() ? json(nullptr) : json(calibration.saved_to)}};
   }

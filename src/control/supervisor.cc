@@ -300,7 +300,8 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
       calib_mask_ = static_cast<std::uint8_t>(c.finger_mask & 0x0Fu);
       if (calib_mask_ == 0) return RejectCode::kOutOfRange;
       BenchJoints target = joints_;
-      if (!CalibrationPose(0, true, &target, now_s)) return RejectCode::kNone;  // latched
+      if (!CalibrationPose(0, calibrate_.transit_back_m, &target, now_s))
+        return RejectCode::kNone;  // latched
       if (!RequestPlan(CommandKind::kMove, target)) return RejectCode::kBusy;
       motion_kind_ = CommandKind::kCalibrate;
       target_ = joints_;
@@ -839,12 +840,12 @@ void Supervisor::NextManipulationStep(double now_s) {
   }
 }
 
-bool Supervisor::CalibrationPose(int pose, bool transit, BenchJoints* target, double now_s) {
+bool Supervisor::CalibrationPose(int pose, double back_m, BenchJoints* target, double now_s) {
   const std::uint32_t mask = calib_mask_;
   for (std::size_t f = 0; f < kFingers; ++f)
     if ((mask >> f) & 1u) (*target)[f] = calibrate_.start[static_cast<std::size_t>(pose)][f];
-  return !transit || OffsetFingertips(mask, Vector3::Zero(), -calibrate_.transit_back_m, target,
-                                      now_s, "calibrate: a transit pose is unreachable");
+  return OffsetFingertips(mask, Vector3::Zero(), -back_m, target, now_s,
+                          "calibrate: a transit pose is unreachable");
 }
 
 void Supervisor::NextCalibrationStep(double now_s) {
@@ -859,7 +860,7 @@ void Supervisor::NextCalibrationStep(double now_s) {
   switch (calib_phase_) {
     case CalibPhase::kTransit: {  // at the transit point: on to the start
       BenchJoints target = joints_;
-      if (!CalibrationPose(calib_pose_, false, &target, now_s)) return;
+      if (!CalibrationPose(calib_pose_, 0.0, &target, now_s)) return;
       request(target, CalibPhase::kStart);
       return;
     }
@@ -914,7 +915,7 @@ void Supervisor::NextCalibrationStep(double now_s) {
         request(target, CalibPhase::kProbe);
         return;
       }
-      if (!CalibrationPose(calib_pose_, true, &target, now_s)) return;
+      if (!CalibrationPose(calib_pose_, calibrate_.transit_back_m, &target, now_s)) return;
       Event(now_s, "calibrate: touch %d of %d done (%d recorded)", calib_pose_ + 1,
             calibrate_.touches, touch_count_);
       request(target, CalibPhase::kBack);
@@ -924,7 +925,10 @@ void Supervisor::NextCalibrationStep(double now_s) {
       BenchJoints target = joints_;
       const bool last = calib_pose_ + 1 >= calibrate_.touches;
       if (!last) ++calib_pose_;
-      if (!CalibrationPose(last ? 0 : calib_pose_, true, &target, now_s)) return;
+      if (!CalibrationPose(last ? 0 : calib_pose_,
+                           last ? calibrate_.return_back_m : calibrate_.transit_back_m, &target,
+                           now_s))
+        return;
       request(target, last ? CalibPhase::kHome : CalibPhase::kTransit);
       return;
     }

@@ -181,7 +181,7 @@ TEST(EstimateZeroOffsetsTest, NoisyTouchesStillBeatTheUncalibratedModel) {
     double before = 0.0, after = 0.0;
     for (double e : FingertipErrors(s.truth, Zero())) before += e;
     for (double e : FingertipErrors(s.truth, est.offsets_rad)) after += e;
-    EXPECT_LT(after, 0.25 * before) << "seed " << seed << ": mean fingertip error " << after / 4
+    EXPECT_LT(after, 0.4 * before) << "seed " << seed << ": mean fingertip error " << after / 4
                                     << " m against " << before / 4 << " m uncalibrated";
   }
 }

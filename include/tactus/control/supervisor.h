@@ -161,6 +161,10 @@ struct CalibrateConfig {
   /// Probe start joints of every finger, per touch pose (from config at set-up).
   std::array<BenchJoints, kMaxCalibrationTouches> start{};
   double transit_back_m = 0.0127;  ///< transit point: this far back from the start along −x
+  /// After the last touch the fingers return in front of the ball, to the
+  /// first touch's start this far back along −x: far enough that the joint
+  /// move there from the last touch's transit clears the ball.
+  double return_back_m = 0.0635;
   double coarse_step_m = 0.0015;
   double fine_step_m = 0.0002;
   /// A finger that has stepped this far past its start without feeling
@@ -302,7 +306,7 @@ class Supervisor {
   void NextCalibrationStep(double now_s);
   // Fingers in the calibration mask to the transit point (back > 0) or the
   // start of touch pose `pose`; false after latching a fault.
-  bool CalibrationPose(int pose, bool transit, BenchJoints* target, double now_s);
+  bool CalibrationPose(int pose, double back_m, BenchJoints* target, double now_s);
   // The first finger of the hand at or after `from` (kFingers: none).
   std::size_t NextHandFinger(std::size_t from) const;
   void Event(double now_s, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
