@@ -75,7 +75,8 @@ void ReadCalibration(const std::string& path, const Field& cal, CalibrationSetti
   c->max_rms_residual_m = config::ReadLength(cal, "max_rms_residual");
   if (!(c->max_rms_residual_m > 0.0)) cal.Fail("max_rms_residual must be positive");
   const Field touches = cal["touches_deg"];
-  if (!touches.IsSequence() || touches.Size() > static_cast<std::size_t>(control::kMaxCalibrationTouches))
+  const auto max_touches = static_cast<std::size_t>(control::kMaxCalibrationTouches);
+  if (!touches.IsSequence() || touches.Size() > max_touches)
     touches.Fail("expected a list of at most " + std::to_string(control::kMaxCalibrationTouches) +
                  " [azimuth, elevation, roll] triples");
   for (std::size_t k = 0; k < touches.Size(); ++k) {

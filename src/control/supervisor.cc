@@ -902,7 +902,8 @@ void Supervisor::NextCalibrationStep(double now_s) {
           probe_stage_[f] = ProbeStage::kSkipped;
           Event(now_s, "calibrate: finger %zu felt nothing at touch %d", f + 1, calib_pose_ + 1);
         } else {
-          along_x = stage == ProbeStage::kCoarse ? calibrate_.coarse_step_m : calibrate_.fine_step_m;
+          along_x =
+              stage == ProbeStage::kCoarse ? calibrate_.coarse_step_m : calibrate_.fine_step_m;
           probe_travel_m_[f] += along_x;
         }
         probing |= probe_stage_[f] == ProbeStage::kCoarse || probe_stage_[f] == ProbeStage::kFine;

@@ -367,7 +367,16 @@ class Supervisor {
   BenchJoints joints_{};
   board::BenchCounts counts_{};
   // Calibration by touch.
-  enum class CalibPhase : std::uint8_t { kNone, kTransit, kStart, kProbe, kSettle, kBack, kHome, kSolve };
+  enum class CalibPhase : std::uint8_t {
+    kNone,
+    kTransit,  // to a touch's transit point
+    kStart,    // to its start
+    kProbe,    // a guarded step
+    kSettle,   // waiting before the pads are read
+    kBack,     // back to the transit point
+    kHome,     // in front of the ball after the last touch
+    kSolve     // waiting for the estimate
+  };
   enum class ProbeStage : std::uint8_t { kCoarse, kFine, kFelt, kSkipped };
   CalibrateConfig calibrate_;
   CalibPhase calib_phase_ = CalibPhase::kNone;
