@@ -235,8 +235,13 @@ void Daemon::ControlTick() {
   }
   control::PlanReply reply;
   while (plan_replies_.TryPop(&reply)) {
-    if (reply.zero_offsets != nullptr) ApplyZeroOffsets(*reply.zero_offsets);
+    // An estimate is applied only if the supervisor was still waiting for it
+    // (it then goes to idle); one that comes after a hold or a stop is dropped.
+    const bool waiting = supervisor_->state() == control::SupervisorState::kMoving;
     supervisor_->OnPlan(reply);
+    if (reply.zero_offsets != nullptr && waiting &&
+        supervisor_->state() == control::SupervisorState::kIdle)
+      ApplyZeroOffsets(*reply.zero_offsets);
   }
   if (!lost) supervisor_->Tick(now, records);
 
