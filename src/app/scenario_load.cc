@@ -135,7 +135,8 @@ ScenarioStep ReadStep(const Field& item) {
   } else if (s.command.kind == CommandKind::kTranslate) {
     CheckKeys(o, {"displacement_m", "displacement_in", "finger_model", "at_s", "when_state",
                   "after", "timeout_s", "expect"});
-  } else if (s.command.kind == CommandKind::kAcquire) {
+  } else if (s.command.kind == CommandKind::kAcquire ||
+             s.command.kind == CommandKind::kCalibrate) {
     CheckKeys(o, {"fingers", "at_s", "when_state", "after", "timeout_s", "expect"});
   } else if (s.command.kind == CommandKind::kSwitchFace) {
     CheckKeys(o, {"finger", "to_face", "at_s", "when_state", "after", "timeout_s", "expect"});
@@ -166,11 +167,12 @@ ScenarioStep ReadStep(const Field& item) {
     s.command.joints = ReadBenchJoints(o, "joints");
     if (const auto f = o.Find("fingers")) s.command.finger_mask = ReadFingers(*f, 1);
   }
-  if (s.command.kind == CommandKind::kAcquire) {
-    // The hand (the seed ran most trials with 1, 3, 4).
+  if (s.command.kind == CommandKind::kAcquire || s.command.kind == CommandKind::kCalibrate) {
+    // The hand (the seed ran most trials with 1, 3, 4); calibrate: the fingers that touch.
     if (const auto f = o.Find("fingers")) {
       if (!f->IsSequence()) f->Fail("expected a list of finger numbers, e.g. [1, 3, 4]");
-      s.command.finger_mask = ReadFingers(*f, 3);
+      s.command.finger_mask =
+          ReadFingers(*f, s.command.kind == CommandKind::kAcquire ? 3 : 1);
     }
   }
   if (s.command.kind == CommandKind::kRotate) {
@@ -240,8 +242,10 @@ Scenario LoadScenario(const std::string& path) {
 
   if (const auto sim = root.Find("sim")) {
     CheckKeys(*sim, {"pad_noise_sigma_v", "pad_noise_sigma_mv", "zero_offset_error_deg",
-                     "zero_offset_error_rad", "finger_type"});
+                     "zero_offset_error_rad", "finger_type", "oracle_zero_offset_fraction"});
     if (const auto f = sim->Find("finger_type")) sc.finger_type = f->OneOf({"compliant", "rigid"});
+    if (const auto f = sim->Find("oracle_zero_offset_fraction"))
+      sc.oracle_zero_offset_fraction = f->NumberIn(0.0, 1.0);
     if (const auto q = config::FindQuantity(*sim, "pad_noise_sigma", {config::kVoltageUnits})) {
       sc.pad_noise_sigma_v = q->to_si * q->field.Number();
       if (!(*sc.pad_noise_sigma_v >= 0.0 && *sc.pad_noise_sigma_v <= 1.0))

@@ -7,7 +7,8 @@ namespace {
 
 constexpr const char* kKindNames[kCommandKindCount] = {
     "none", "enable", "home",   "move",  "acquire", "translate",     "rotate",   "release",
-    "hold", "resume", "e-stop", "abort", "reset",   "set-parameter", "heartbeat", "switch-face"};
+    "hold", "resume", "e-stop", "abort", "reset",   "set-parameter", "heartbeat", "switch-face",
+    "calibrate"};
 
 }  // namespace
 
@@ -61,7 +62,8 @@ const char* RejectCodeName(RejectCode code) {
 bool IsMotion(CommandKind k) {
   return k == CommandKind::kHome || k == CommandKind::kMove || k == CommandKind::kAcquire ||
          k == CommandKind::kResume || k == CommandKind::kRotate || k == CommandKind::kTranslate ||
-         k == CommandKind::kRelease || k == CommandKind::kSwitchFace;
+         k == CommandKind::kRelease || k == CommandKind::kSwitchFace ||
+         k == CommandKind::kCalibrate;
 }
 
 }  // namespace tactus::control

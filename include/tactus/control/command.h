@@ -29,8 +29,9 @@ enum class CommandKind : std::uint8_t {
   kSetParameter,  ///< change a runtime parameter
   kHeartbeat,     ///< keeps the motion lease alive
   kSwitchFace,    ///< one finger of the hand holding the cube goes over an edge to the next face
+  kCalibrate,     ///< estimate the joint zero offsets by touching the ball on its stand
 };
-inline constexpr int kCommandKindCount = 16;
+inline constexpr int kCommandKindCount = 17;
 
 /// Name as used on the CLI and in the docs ("enable", "e-stop", ...).
 const char* CommandKindName(CommandKind kind);
