@@ -50,17 +50,33 @@ TEST(GraspTest, OpposedEqualSqueezeIsInTheNullSpaceOfTheGraspMap) {
   EXPECT_NEAR(w.tail<3>().norm(), 0.0, 1e-12);  // through the centre: no torque
 }
 
-TEST(GraspTest, ConstraintRowsHoldForEveryFingerModel) {
+// Finger 1 on the ball at a contact off the equator: its spatial Jacobian,
+// station pose and contact frame.
+struct FingerOnBall {
+  Jacobian6 Js;
+  Pose X_PS;
+  Pose X_SC;
+};
+bool PlaceFingerOnBall(FingerOnBall* out) {
   const auto& b = testing::Bench();
   const int finger = 0;
   const double rf = b.tip_radius_m[finger];
   const Vec5 x = (Vec5() << 0.05, 0.1, -0.05, -std::numbers::pi / 2 + 0.1, -0.1).finished();
   JointVector q;
-  ASSERT_TRUE(testing::FingerJoints(finger, x, &q));
-  const Jacobian6 Js = kinematics::SpatialJacobian(b.model, q);
-  const Pose& X_PS = b.X_PS[finger];
-  const Pose X_SC = kinematics::ForwardKinematics(b.model, q) * testing::TipToCentre(rf) *
-                    LocalFrame(SphereChart(rf, x[0], x[1]));
+  if (!testing::FingerJoints(finger, x, &q)) return false;
+  out->Js = kinematics::SpatialJacobian(b.model, q);
+  out->X_PS = b.X_PS[finger];
+  out->X_SC = kinematics::ForwardKinematics(b.model, q) * testing::TipToCentre(rf) *
+              LocalFrame(SphereChart(rf, x[0], x[1]));
+  return true;
+}
+
+TEST(GraspTest, ConstraintRowsHoldForEveryFingerModel) {
+  FingerOnBall fb;
+  ASSERT_TRUE(PlaceFingerOnBall(&fb));
+  const Jacobian6& Js = fb.Js;
+  const Pose& X_PS = fb.X_PS;
+  const Pose& X_SC = fb.X_SC;
   const Vector3 w(0.0, 0.0, 0.5);
   Twist V_PO;
   V_PO << -w.cross(testing::BallPose().translation()), w;
@@ -88,16 +104,11 @@ TEST(GraspTest, ConstraintRowsHoldForEveryFingerModel) {
 }
 
 TEST(GraspTest, NoRollingTurnsTheFingerWithTheObjectAtTheContact) {
-  const auto& b = testing::Bench();
-  const int finger = 0;
-  const double rf = b.tip_radius_m[finger];
-  const Vec5 x = (Vec5() << 0.05, 0.1, -0.05, -std::numbers::pi / 2 + 0.1, -0.1).finished();
-  JointVector q;
-  ASSERT_TRUE(testing::FingerJoints(finger, x, &q));
-  const Jacobian6 Js = kinematics::SpatialJacobian(b.model, q);
-  const Pose& X_PS = b.X_PS[finger];
-  const Pose X_SC = kinematics::ForwardKinematics(b.model, q) * testing::TipToCentre(rf) *
-                    LocalFrame(SphereChart(rf, x[0], x[1]));
+  FingerOnBall fb;
+  ASSERT_TRUE(PlaceFingerOnBall(&fb));
+  const Jacobian6& Js = fb.Js;
+  const Pose& X_PS = fb.X_PS;
+  const Pose& X_SC = fb.X_SC;
   const Vector3 w = Vector3(0.3, -0.2, 0.5);  // tangential and normal parts at the contact
   Twist V_PO;
   V_PO << -w.cross(testing::BallPose().translation()), w;
