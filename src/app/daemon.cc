@@ -297,8 +297,8 @@ void Daemon::ControlTick() {
   ticks_done_.store(tick_, std::memory_order_release);
 }
 
-std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control::PlanRequest& r,
-                                                                   std::string* why) {
+planning::Grasp Daemon::MeasuredGrasp(const control::PlanRequest& r,
+                                     contact::FingerModel model) const {
   const contact::ObjectSurface object = HeldObjectSurface();
   // The object's centre. Four fingers: the mean of the finger centres (the
   // seed's grasps are symmetric). Fewer: the least-squares point c and
@@ -340,11 +340,6 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
   planning::Grasp grasp;
   grasp.object = object;
   grasp.X_PO = X_PO;
-  const contact::FingerModel model = r.rotate.finger_model == control::FingerModelCode::kPcwf
-                                         ? contact::FingerModel::kPointWithFriction
-                                     : r.rotate.finger_model == control::FingerModelCode::kSf
-                                         ? contact::FingerModel::kSoftFinger
-                                         : contact::FingerModel::kCompliantFinger;
   double depth = 0.0;
   for (int f : hand) {
     const planning::MeasuredContact mc =
@@ -353,6 +348,18 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
     depth += mc.depth_m;
   }
   grasp.squeeze_m = depth / static_cast<double>(hand.size());
+  return grasp;
+}
+
+std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control::PlanRequest& r,
+                                                                   std::string* why) {
+  if (r.roll_finger >= 0) return PlanRollingReconfiguration(r, why);
+  const contact::FingerModel model = r.rotate.finger_model == control::FingerModelCode::kPcwf
+                                         ? contact::FingerModel::kPointWithFriction
+                                     : r.rotate.finger_model == control::FingerModelCode::kSf
+                                         ? contact::FingerModel::kSoftFinger
+                                         : contact::FingerModel::kCompliantFinger;
+  const planning::Grasp grasp = MeasuredGrasp(r, model);
   planning::ObjectMotion motion;
   if (r.kind == control::CommandKind::kRotate) {
     motion.axis_P = r.rotate.axis_unit;
@@ -437,6 +444,78 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
 contact::ObjectSurface Daemon::HeldObjectSurface() const {
   return contact::ObjectSurface::Sphere(config_.acquire_object == "cube" ? cube_half_width_m_
                                                                          : manip_.ball_radius_m);
+}
+
+std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
+    const control::PlanRequest& r, std::string* why) {
+  const int f = r.roll_finger;
+  const auto fi = static_cast<std::size_t>(f);
+  if (f >= 4 || ((r.fingers >> f) & 1u) == 0) {
+    *why = "rolling reconfiguration: finger " + std::to_string(f + 1) + " is not in the hand";
+    return nullptr;
+  }
+  if (config_.acquire_object == "cube") {  // its faces need the sphere-on-plane system
+    *why = "rolling reconfiguration: only on the ball (the cube regrasps)";
+    return nullptr;
+  }
+  // The measured grasp (the model of the holders does not enter the plan),
+  // the rolling finger pressed in as far as it is now, and its target: the
+  // contact its home joints make with the object where it is now
+  // (fixed-point steps do not move the centre).
+  planning::Grasp grasp = MeasuredGrasp(r, contact::FingerModel::kCompliantFinger);
+  int index = 0;
+  while (grasp.contacts[static_cast<std::size_t>(index)].finger != f) ++index;
+  grasp.squeeze_m =
+      planning::ContactFromJoints(bench_, f, r.from[fi], grasp.X_PO, grasp.object).depth_m;
+  const planning::MeasuredContact home =
+      planning::ContactFromJoints(bench_, f, r.to[fi], grasp.X_PO, grasp.object);
+  const planning::ManipulationOptions& options = manip_;
+  planning::ManipulationPlan plan;
+  try {
+    plan = planning::PlanReconfiguration(bench_, grasp, index, home.x, options);
+  } catch (const std::exception& e) {
+    *why = std::string("rolling reconfiguration: ") + e.what();
+    return nullptr;
+  }
+  const std::string finger = " (finger " + std::to_string(f + 1) + ")";
+  if (!plan.build.ok()) {
+    *why = std::string("rolling reconfiguration: ") + planning::PlanStatusName(plan.build.status) +
+           ": " + plan.build.detail + finger;
+    return nullptr;
+  }
+  const planning::PlanCheck check = planning::CheckPlan(bench_, grasp, plan, options.checks);
+  if (!check.ok()) {
+    *why = std::string("rolling reconfiguration: ") + planning::PlanStatusName(check.status) +
+           ": " + check.detail + finger;
+    return nullptr;
+  }
+  // Streamed as planned: samples every reconfiguration.sample_period_s
+  // (a DT of the boards), at rest at both ends and slowed at every switch
+  // of input (planning::PlanReconfiguration). The plan's first sample is the
+  // IK of the measured contact, a hair from the arm: carry that offset.
+  const planning::FingerTrajectory& ft = plan.fingers[static_cast<std::size_t>(index)];
+  const JointVector offset = r.from[fi] - ft.q.front();
+  auto traj = std::make_unique<control::BenchTrajectory>();
+  traj->segment_time_s = plan.sample_period_s;
+  traj->time_s.reserve(ft.q.size());
+  traj->q.reserve(ft.q.size());
+  for (std::size_t k = 0; k < ft.q.size(); ++k) {
+    control::BenchJoints q = r.from;
+    q[fi] = ft.q[k] + offset;
+    traj->time_s.push_back(static_cast<double>(k) * plan.sample_period_s);
+    traj->q.push_back(q);
+  }
+  const std::string problem = streamer_->Validate(*traj, r.start_counts);
+  if (!problem.empty()) {
+    *why = "rolling reconfiguration: " + problem + finger;
+    return nullptr;
+  }
+  std::fprintf(stderr,
+               "tactusd: finger %d rolls home: %d SUPCI passes, %.0f s on the arm, %zu samples, "
+               "contact error %.1e rad\n",
+               f + 1, plan.steering_iterations, plan.duration_s(), ft.q.size(),
+               plan.final_contact_error);
+  return traj;
 }
 
 std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceSwitch(const control::PlanRequest& r,

@@ -232,9 +232,10 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
   if (!(c.acquire_tolerance_m > 0.0)) acq.Fail("tolerance must be positive");
 
   if (const auto man = root.Find("manipulate")) {
-    const std::string r = (*man)["reconfigure"].OneOf({"regrasp", "none"});
-    c.manipulate.reconfigure = r == "none" ? control::ManipulateConfig::Reconfigure::kNone
-                                           : control::ManipulateConfig::Reconfigure::kRegrasp;
+    const std::string r = (*man)["reconfigure"].OneOf({"regrasp", "rolling", "none"});
+    c.manipulate.reconfigure = r == "none"      ? control::ManipulateConfig::Reconfigure::kNone
+                               : r == "rolling" ? control::ManipulateConfig::Reconfigure::kRolling
+                                                : control::ManipulateConfig::Reconfigure::kRegrasp;
     c.manipulate.default_max_step_rad = config::ReadAngle(*man, "max_step");
     if (!(c.manipulate.default_max_step_rad > 0.0 &&
           c.manipulate.default_max_step_rad <= units::DegreesToRadians(180.0)))

@@ -581,6 +581,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   const Daemon::CalibrationReport calibration = daemon.calibration();
   r.controller_zero_offsets_rad = calibration.applied_rad;
   r.calibrations = calibration.runs;
+  r.reconfigurations = daemon.supervisor().reconfigurations();
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
@@ -761,6 +762,10 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
           {"not_dropped", sc.success.not_dropped},
           {"max_error_rad", sc.success.max_error_rad}}}}},
       {"calibration", calibration_json},
+      {"reconfigurations",
+       {{"rolled", r.reconfigurations.rolled},
+        {"regrasped", r.reconfigurations.regrasped},
+        {"rolls_refused", r.reconfigurations.rolls_refused}}},
       {"max_pad_force_n", r.max_pad_force_n},
       {"max_finger_normal_force_n", r.max_finger_normal_force_n},
       {"sim_time_s", r.sim_time_s},

@@ -215,7 +215,13 @@ ScenarioStep ReadStep(const Field& item) {
     if (n.empty() || n.size() + 1 > s.command.name.size())
       o["name"].Fail("must have 1 to " + std::to_string(s.command.name.size() - 1) + " characters");
     std::copy(n.begin(), n.end(), s.command.name.begin());
-    s.command.value = o["value"].Number();
+    const Field v = o["value"];
+    if (n == "reconfigure") {  // by name, as in tactusd.yaml (the wire carries 0, 1, 2)
+      const std::string mode = v.OneOf({"none", "regrasp", "rolling"});
+      s.command.value = mode == "none" ? 0.0 : mode == "regrasp" ? 1.0 : 2.0;
+    } else {
+      s.command.value = v.Number();
+    }
   }
   return s;
 }

@@ -21,6 +21,8 @@ const char* ReconfigureName(ManipulateConfig::Reconfigure r) {
       return "none";
     case ManipulateConfig::Reconfigure::kRegrasp:
       return "regrasp";
+    case ManipulateConfig::Reconfigure::kRolling:
+      return "rolling";
   }
   return "unknown";
 }
@@ -223,11 +225,12 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
         config_.lease_timeout_s = c.value;
         return RejectCode::kNone;
       }
-      if (std::strcmp(c.name.data(), "reconfigure") == 0) {  // 0 none, 1 regrasp
-        if (c.value != 0.0 && c.value != 1.0) return RejectCode::kOutOfRange;
+      if (std::strcmp(c.name.data(), "reconfigure") == 0) {  // 0 none, 1 regrasp, 2 rolling
+        if (c.value != 0.0 && c.value != 1.0 && c.value != 2.0) return RejectCode::kOutOfRange;
         if (s == SupervisorState::kMoving) return RejectCode::kIllegalInState;
-        manipulate_.reconfigure = c.value == 0.0 ? ManipulateConfig::Reconfigure::kNone
-                                                 : ManipulateConfig::Reconfigure::kRegrasp;
+        manipulate_.reconfigure = c.value == 0.0   ? ManipulateConfig::Reconfigure::kNone
+                                  : c.value == 1.0 ? ManipulateConfig::Reconfigure::kRegrasp
+                                                   : ManipulateConfig::Reconfigure::kRolling;
         return RejectCode::kNone;
       }
       return RejectCode::kUnknownParameter;
@@ -258,7 +261,8 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
         if (!(rotate_.max_step_rad > 0.0)) rotate_.max_step_rad = manipulate_.default_max_step_rad;
         // A regrasp lets go of one finger: the other three must hold. A
         // three-finger hand (seed: fingers 1, 3, 4) has two of them at right
-        // angles when an opposing one lets go, so it gets one step only.
+        // angles when an opposing one lets go, so it gets one step only. A
+        // rolling finger keeps its contact: three fingers are enough.
         int hand = 0;
         for (std::size_t f = 0; f < kFingers; ++f) hand += (hand_mask_ >> f) & 1u;
         if (hand < 4 && manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRegrasp &&
@@ -364,6 +368,25 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
   return RejectCode::kUnknownKind;
 }
 
+bool Supervisor::RequestRoll(std::size_t finger) {
+  if (!have_records_) return false;
+  PlanRequest r;
+  r.id = next_plan_id_++;
+  r.kind = CommandKind::kRotate;
+  r.from = joints_;
+  r.to = joints_;
+  r.to[finger] = home_grasp_[finger];  // its home contact: where acquire left it
+  r.start_counts = counts_;
+  r.rotate = rotate_;
+  r.rotate.angle_rad = 0.0;
+  r.fingers = hand_mask_;
+  r.roll_finger = static_cast<std::int8_t>(finger);
+  if (!plan_requests_.TryPush(r)) return false;
+  pending_plan_ = r.id;
+  pending_kind_ = CommandKind::kRotate;
+  return true;
+}
+
 bool Supervisor::RequestFaceSwitchLeg(std::uint8_t leg) {
   if (!have_records_) return false;
   PlanRequest r;
@@ -420,6 +443,11 @@ void Supervisor::OnPlan(const PlanReply& reply) {
     return;
   }
   if (reply.trajectory == nullptr) {
+    if (manip_phase_ == ManipPhase::kRoll) {  // the finger regrasps instead, if it can
+      roll_refused_ = true;
+      NextManipulationStep(now_s_);
+      return;
+    }
     lease_client_ = 0;
     Enter(SupervisorState::kIdle, now_s_, "planning failed");
     return;
@@ -634,7 +662,8 @@ void Supervisor::ObserveContacts(const std::array<bool, kFingers>& in_contact, d
   }
   const bool regrasping =
       manip_phase_ == ManipPhase::kRetract || manip_phase_ == ManipPhase::kReturn ||
-      manip_phase_ == ManipPhase::kRegraspClose || manip_phase_ == ManipPhase::kSwitchPlace ||
+      manip_phase_ == ManipPhase::kRegraspClose || manip_phase_ == ManipPhase::kRoll ||
+      manip_phase_ == ManipPhase::kSwitchPlace ||
       manip_phase_ == ManipPhase::kSwitchRoll || manip_phase_ == ManipPhase::kSwitchPivot ||
       manip_phase_ == ManipPhase::kSwitchRollOn;
   int expected = 0, felt = 0;
@@ -776,6 +805,7 @@ void Supervisor::NextManipulationStep(double now_s) {
         !OffsetFingertips(opposite_bit(), Vector3::Zero(), -manipulate_.regrasp_relieve_m, &target,
                           now_s, "regrasp: the relieved pose is unreachable"))
       return;
+    rolled_ = false;
     Event(now_s, "regrasp finger %zu: back off", regrasp_finger_ + 1);
     request(target, ManipPhase::kRetract);
   };
@@ -796,14 +826,33 @@ void Supervisor::NextManipulationStep(double now_s) {
     request(target, ManipPhase::kSecure);
     return true;
   };
+  // Rolling reconfiguration: the planner rolls the finger back to its home
+  // contact while the others hold.
+  const auto roll = [&] {
+    if (!RequestRoll(regrasp_finger_)) {
+      HaltAllBoards();
+      Latch(kFaultPlan, now_s, "manipulation: plan queue full");
+      return;
+    }
+    manip_phase_ = ManipPhase::kRoll;
+    rolled_ = true;
+    Event(now_s, "reconfigure finger %zu: rolling back to its home contact", regrasp_finger_ + 1);
+  };
+  const bool rolling = manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRolling;
+  const auto reconfigure_finger = [&] {
+    if (rolling)
+      roll();
+    else
+      back_off();
+  };
   const auto start_regrasp = [&](std::size_t f) {
     regrasp_finger_ = f;
     const std::uint32_t unfelt = unfelt_holders();
     StartClosing(unfelt);
     if (rotate_.closed_loop && unfelt != 0)
-      Event(now_s, "regrasp finger %zu: first setting the holders that lost the object (mask %u)",
+      Event(now_s, "reconfigure finger %zu: first setting the holders that lost the object (mask %u)",
             f + 1, static_cast<unsigned>(unfelt));
-    if (!secure()) back_off();
+    if (!secure()) reconfigure_finger();
   };
   const auto next_rotation = [&] {
     if (!RequestRotationStep(now_s)) {
@@ -814,6 +863,7 @@ void Supervisor::NextManipulationStep(double now_s) {
   // A finger's regrasp is over: the next finger of the hand, or the next step.
   const auto regrasped = [&] {
     ++regrasps_;
+    ++(rolled_ ? reconfigurations_.rolled : reconfigurations_.regrasped);
     const std::size_t next = NextHandFinger(regrasp_finger_ + 1);
     if (next < kFingers)
       start_regrasp(next);
@@ -860,7 +910,7 @@ void Supervisor::NextManipulationStep(double now_s) {
       return;
     }
     case ManipPhase::kSecure:
-      if (!secure()) back_off();
+      if (!secure()) reconfigure_finger();
       return;
     case ManipPhase::kRetract: {
       // Back to the home contact, still backed off (the object's centre is
@@ -875,10 +925,29 @@ void Supervisor::NextManipulationStep(double now_s) {
       request(target, ManipPhase::kReturn);
       return;
     }
+    case ManipPhase::kRoll:
+      if (roll_refused_) {
+        // The planner refused the rolling plan (its reason is in the daemon's
+        // log): a four-finger hand regrasps that finger instead; three
+        // fingers cannot let one go, so the rotation stops, the object held.
+        roll_refused_ = false;
+        ++reconfigurations_.rolls_refused;
+        int hand = 0;
+        for (std::size_t g = 0; g < kFingers; ++g) hand += (hand_mask_ >> g) & 1u;
+        if (hand < 4) {
+          finish("planning failed: rolling reconfiguration refused");
+          return;
+        }
+        Event(now_s, "reconfigure finger %zu: rolling refused by the planner, regrasping",
+              regrasp_finger_ + 1);
+        back_off();
+        return;
+      }
+      [[fallthrough]];
     case ManipPhase::kReturn:
       if (!rotate_.closed_loop) {
-        Event(now_s, "regrasp finger %zu: back at its home joints (open loop)",
-              regrasp_finger_ + 1);
+        Event(now_s, "%s finger %zu: back at its home %s (open loop)",
+              rolled_ ? "rolled" : "regrasp", regrasp_finger_ + 1, rolled_ ? "contact" : "joints");
         regrasped();
         return;
       }
@@ -893,9 +962,10 @@ void Supervisor::NextManipulationStep(double now_s) {
         request(target, ManipPhase::kRegraspClose);
         return;
       }
-      Event(now_s, "regrasp finger %zu: closed (%d steps, max |delta| %.2f mm)",
-            regrasp_finger_ + 1, close_iterations_, largest * 1e3);
-      if (manipulate_.regrasp_squeeze_m > 0.0 || manipulate_.regrasp_relieve_m > 0.0) {
+      Event(now_s, "%s finger %zu: closed (%d steps, max |delta| %.2f mm)",
+            rolled_ ? "rolled" : "regrasp", regrasp_finger_ + 1, close_iterations_,
+            largest * 1e3);
+      if (!rolled_ && (manipulate_.regrasp_squeeze_m > 0.0 || manipulate_.regrasp_relieve_m > 0.0)) {
         BenchJoints relaxed = joints_;
         if (!OffsetFingertips(perpendicular(), Vector3::Zero(), -manipulate_.regrasp_squeeze_m,
                               &relaxed, now_s, "regrasp: the relaxed pose is unreachable") ||

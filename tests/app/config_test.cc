@@ -20,6 +20,22 @@ TEST(DaemonConfigTest, TheShippedConfigLoads) {
   EXPECT_NE(c.lcm_url.find("ttl=0"), std::string::npos);
 }
 
+TEST(DaemonConfigTest, ReconfigureNamesTheModes) {
+  const DaemonConfig c = LoadDaemonConfig(Source("config/tactusd.yaml"));
+  EXPECT_EQ(c.manipulate.reconfigure, control::ManipulateConfig::Reconfigure::kRegrasp);
+  std::ifstream in(Source("config/tactusd.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto pos = text.find("reconfigure: regrasp");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, std::string("reconfigure: regrasp").size(), "reconfigure: rolling");
+  const std::string path = Source("config/.test_tactusd_rolling.yaml");
+  std::ofstream(path) << text;
+  const DaemonConfig rolling = LoadDaemonConfig(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(rolling.manipulate.reconfigure,
+            control::ManipulateConfig::Reconfigure::kRolling);
+}
+
 struct Bad {
   const char* name;
   const char* from;
@@ -40,6 +56,8 @@ const Bad kBad[] = {
     {"missing_bench", "bench: testbed.yaml", "bench: nowhere.yaml", "does not exist"},
     {"controller_for_a_teapot", "    cube: fuzzy/slip_cube.yaml", "    teapot: fuzzy/slip_cube.yaml",
      "unknown object 'teapot'"},
+    {"unknown_reconfigure", "reconfigure: regrasp", "reconfigure: slide",
+     "manipulate.reconfigure: value 'slide' is not one of"},
     {"missing_cube_controller", "cube: fuzzy/slip_cube.yaml", "cube: fuzzy/none.yaml",
      "does not exist"},
 };

@@ -284,6 +284,31 @@ TEST(ScenarioTest, CubeFaceSwitchFromFaceTwoToFiveCompletesWithTheCubeHeld) {
   EXPECT_EQ(j["object"]["contact_faces"], json::array({1, 3, 5, 4}));
 }
 
+// Rolling reconfiguration in the sequence (manipulate.reconfigure: rolling):
+// between two 5° steps every finger rolls back to its home contact by Lie
+// brackets while the others hold, and the ball is neither dropped nor
+// turned far from the command (9.3° measured: the rolls turn it back
+// ~0.2° each, docs/results.md).
+TEST(ScenarioTest, RollingReconfigurationBetweenStepsKeepsTheBall) {
+  const ScenarioResult r =
+      RunScenario(LoadScenario(Source("config/scenarios/ci/rotate_ball_z_10_rolling.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.reconfigurations.rolled, 4);  // every finger, once
+  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  EXPECT_EQ(r.reconfigurations.rolls_refused, 0);
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad * 180.0 / 3.141592653589793;
+  std::printf("rolling: commanded 10 deg about z, measured %.2f deg in %.0f s simulated\n", got,
+              r.sim_time_s);
+  EXPECT_NEAR(got, 10.0, 1.5);
+  EXPECT_GT(r.sim_time_s, 4 * 300.0);  // four rolls of ~350 s on the arm: they ran
+  EXPECT_TRUE(r.success) << r.success_detail;
+  const json j = json::parse(r.json);
+  EXPECT_EQ(j["reconfigurations"]["rolled"], 4);
+}
+
 // Calibration by touch (docs/calibration.md): the estimate must be much
 // nearer the simulator's true offsets than the uncalibrated model (zero), at
 // the joints that move the fingertip and at the fingertips themselves, and the
@@ -508,6 +533,22 @@ limits: {settle_s: 0}
   EXPECT_NEAR(v[3 + 18], 2 * deg, 2e-3);  // q4_1: every arm
 }
 
+// Every scenario shipped in config/scenarios loads (the long ones run outside
+// CI, so a field renamed in the loader would otherwise go unnoticed there).
+TEST(ScenarioTest, EveryShippedScenarioLoads) {
+  int loaded = 0;
+  for (const auto& e :
+       std::filesystem::recursive_directory_iterator(Source("config/scenarios"))) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW({
+      const Scenario sc = LoadScenario(e.path().string());
+      EXPECT_FALSE(sc.steps.empty()) << e.path();
+    }) << e.path();
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 40);
+}
+
 TEST(ScenarioTest, MalformedFilesAreRefusedWithLineAndField) {
   const std::vector<testing_files::BadScenario> cases = {
       {"unknown_key", "stepz: []\nsteps: [enable]\n", "unknown key 'stepz'"},
@@ -518,6 +559,9 @@ TEST(ScenarioTest, MalformedFilesAreRefusedWithLineAndField) {
       {"two_triggers", "steps:\n  - enable: {at_s: 1, when_state: idle}\n", "at most one of"},
       {"bad_state", "steps:\n  - enable: {when_state: flying}\n", "flying"},
       {"bad_option", "steps:\n  - enable: {timeout: 3}\n", "unknown key 'timeout'"},
+      {"bad_reconfigure_mode",
+       "steps:\n  - set-parameter: {name: reconfigure, value: slide}\n",
+       "value 'slide' is not one of: none, regrasp, rolling"},
       {"empty_steps", "steps: []\n", "non-empty list"},
       {"no_steps", "seed: 1\n", "steps"},
       {"bad_object", "object: teapot\nsteps: [enable]\n", "teapot"},

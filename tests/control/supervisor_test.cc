@@ -135,6 +135,33 @@ TEST(SupervisorTest, IllegalCommandsAreRejectedAndMoveNothing) {
   EXPECT_TRUE(rig.plans_.empty());
 }
 
+// set-parameter reconfigure: 0 none, 1 regrasp, 2 rolling; anything else is
+// out of range and changes nothing.
+TEST(SupervisorTest, ReconfigureParameterTakesTheThreeModes) {
+  Rig rig;
+  const auto set = [&](double value) {
+    Command c;
+    c.kind = CommandKind::kSetParameter;
+    c.client_id = 1;
+    const std::string name = "reconfigure";
+    std::copy(name.begin(), name.end(), c.name.begin());
+    c.value = value;
+    return rig.sup_->OnCommand(c, 0.0);
+  };
+  using R = ManipulateConfig::Reconfigure;
+  EXPECT_EQ(rig.sup_->reconfigure_mode(), R::kRegrasp);
+  EXPECT_EQ(set(2.0), RejectCode::kNone);
+  EXPECT_EQ(rig.sup_->reconfigure_mode(), R::kRolling);
+  EXPECT_STREQ(ReconfigureName(rig.sup_->reconfigure_mode()), "rolling");
+  EXPECT_EQ(set(0.0), RejectCode::kNone);
+  EXPECT_EQ(rig.sup_->reconfigure_mode(), R::kNone);
+  EXPECT_EQ(set(3.0), RejectCode::kOutOfRange);
+  EXPECT_EQ(set(1.5), RejectCode::kOutOfRange);
+  EXPECT_EQ(rig.sup_->reconfigure_mode(), R::kNone);
+  EXPECT_EQ(set(1.0), RejectCode::kNone);
+  EXPECT_EQ(rig.sup_->reconfigure_mode(), R::kRegrasp);
+}
+
 TEST(SupervisorTest, EStopIsActedOnAtOnceRampsToRestAndLatches) {
   Rig rig;
   rig.Send(CommandKind::kEnable);

@@ -132,6 +132,14 @@ class Daemon {
   // from the measured grasp; null with *why set when it cannot be done.
   std::unique_ptr<control::BenchTrajectory> PlanObjectMotion(const control::PlanRequest& r,
                                                              std::string* why);
+  // The hand's grasp of the held object measured from the request's joints
+  // (planner thread): centre, chart, every finger's contact and the mean
+  // squeeze, each contact of the given model.
+  planning::Grasp MeasuredGrasp(const control::PlanRequest& r, contact::FingerModel model) const;
+  // One finger's rolling reconfiguration back to the contact of its joints
+  // r.to[r.roll_finger] (planner thread), checked; null with *why when refused.
+  std::unique_ptr<control::BenchTrajectory> PlanRollingReconfiguration(
+      const control::PlanRequest& r, std::string* why);
   // A face switch's leg (planner thread): the planning layer's plan from the
   // current joints, checked, as a trajectory; null with `why` when refused.
   std::unique_ptr<control::BenchTrajectory> PlanFaceSwitch(const control::PlanRequest& r,

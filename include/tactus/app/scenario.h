@@ -173,6 +173,8 @@ struct ScenarioResult {
     return zero;
   }();
   int calibrations = 0;
+  /// Reconfigurations between rotation steps (control::Supervisor).
+  control::Supervisor::ReconfigurationCounts reconfigurations;
   double max_pad_force_n = 0.0;            ///< largest true load on one pad
   double max_finger_normal_force_n = 0.0;  ///< largest object normal force on a tip
   Vector3 final_object_position_m = Vector3::Zero();

@@ -120,6 +120,9 @@ struct ManipulateConfig {
     kNone,     ///< fixed-point steps back to back (stops at the arms' limits)
     kRegrasp,  ///< one finger at a time: back off, return to its home pose, close under the slip
                ///< controller
+    kRolling,  ///< one finger at a time rolls back to its home contact by Lie brackets (the
+               ///< planner's checked reconfiguration, seed 5.12) while the others hold, then
+               ///< (closed loop) closes under the slip controller
   };
   Reconfigure reconfigure = Reconfigure::kRegrasp;
   double default_max_step_rad = 0.5235987755982988;  ///< when the command gives none: 30°
@@ -206,6 +209,10 @@ struct PlanRequest {
   std::uint8_t face_leg = 0;
   std::uint8_t face_finger = 0;
   std::uint8_t to_face = 0;
+  /// kRotate with roll_finger >= 0 (0-based): not a step but that finger's
+  /// rolling reconfiguration back to its home contact, the contact its joints
+  /// `to[roll_finger]` make with the object; every other finger holds.
+  std::int8_t roll_finger = -1;
 };
 
 /// The planner's answer: a trajectory it owns until it is handed back.
@@ -284,6 +291,17 @@ class Supervisor {
   /// Completed fixed-point steps and finger regrasps of the current (or last) rotate command.
   int rotation_steps() const { return rotation_steps_; }
   int regrasps() const { return regrasps_; }
+  /// Reconfigurations since start-up: fingers rolled home, fingers regrasped,
+  /// and rolling plans the planner refused (each then regrasped or, with
+  /// three fingers, the rotation stopped).
+  struct ReconfigurationCounts {
+    int rolled = 0;
+    int regrasped = 0;
+    int rolls_refused = 0;
+  };
+  const ReconfigurationCounts& reconfigurations() const { return reconfigurations_; }
+  /// How fingers are reconfigured between rotation steps (config, or set-parameter `reconfigure`).
+  ManipulateConfig::Reconfigure reconfigure_mode() const { return manipulate_.reconfigure; }
   /// Face switches completed since start-up, and whether the last face
   /// switch's roll was stopped by the pads feeling the edge.
   int face_switches() const { return face_switches_; }
@@ -370,6 +388,7 @@ class Supervisor {
     kReturn,
     kRegraspClose,
     kRelax,
+    kRoll,  // rolling reconfiguration of regrasp_finger_ (Reconfigure::kRolling)
     kLower,
     kOpen,
     kSwitchSqueeze,  // face switch: the perpendicular pair presses in
@@ -387,6 +406,9 @@ class Supervisor {
   double rotated_rad_ = 0.0;
   int rotation_steps_ = 0;
   int regrasps_ = 0;
+  bool roll_refused_ = false;  // the planner refused the rolling plan in flight
+  ReconfigurationCounts reconfigurations_;
+  bool rolled_ = false;        // the finger in reconfiguration rolls (not regrasps)
   std::size_t regrasp_finger_ = 0;
   std::uint8_t hand_mask_ = 0x0F;          // the fingers that acquired the object (bits)
   std::array<bool, kFingers> contacts_{};  // the pads' contact, latest tick
@@ -401,6 +423,7 @@ class Supervisor {
   double edge_detected_s_ = -1.0;
   int face_switches_ = 0;
   bool RequestFaceSwitchLeg(std::uint8_t leg);
+  bool RequestRoll(std::size_t finger);
   BenchJoints joints_{};
   board::BenchCounts counts_{};
   // Calibration by touch.
