@@ -56,6 +56,7 @@ acquire:                  # after the approach: close under the slip controller,
 
 manipulate:               # rotations beyond one step, and release (seed 5.13, Figs. 5.27-5.29; docs/manipulation.md)
   reconfigure: regrasp    # between steps: regrasp (one finger at a time backs off, returns home, closes) | rolling (rolls home by Lie brackets, decision 49) | none
+  roll_together: one      # rolling: one finger at a time (the seed) | opposite_pair (a finger and its opposite, the other two holding) | hand (all at once)
   max_step_deg: 30        # fixed-point step when a rotate command gives none (seed: 10-15; our limits: docs/manipulation.md)
   retract_in: 1           # regrasp: back off along the fingertip's -x
   release_open_in: 2      # release: after lowering by the lift, open along -x

@@ -353,7 +353,7 @@ planning::Grasp Daemon::MeasuredGrasp(const control::PlanRequest& r,
 
 std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control::PlanRequest& r,
                                                                    std::string* why) {
-  if (r.roll_finger >= 0) return PlanRollingReconfiguration(r, why);
+  if (r.roll_mask != 0) return PlanRollingReconfiguration(r, why);
   const contact::FingerModel model = r.rotate.finger_model == control::FingerModelCode::kPcwf
                                          ? contact::FingerModel::kPointWithFriction
                                      : r.rotate.finger_model == control::FingerModelCode::kSf
@@ -448,73 +448,113 @@ contact::ObjectSurface Daemon::HeldObjectSurface() const {
 
 std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
     const control::PlanRequest& r, std::string* why) {
-  const int f = r.roll_finger;
-  const auto fi = static_cast<std::size_t>(f);
-  if (f >= 4 || ((r.fingers >> f) & 1u) == 0) {
-    *why = "rolling reconfiguration: finger " + std::to_string(f + 1) + " is not in the hand";
+  if ((r.roll_mask & ~r.fingers) != 0) {
+    *why = "rolling reconfiguration: a rolling finger is not in the hand";
     return nullptr;
   }
   if (config_.acquire_object == "cube") {  // its faces need the sphere-on-plane system
     *why = "rolling reconfiguration: only on the ball (the cube regrasps)";
     return nullptr;
   }
-  // The measured grasp (the model of the holders does not enter the plan),
-  // the rolling finger pressed in as far as it is now, and its target: the
-  // contact its home joints make with the object where it is now
-  // (fixed-point steps do not move the centre).
-  planning::Grasp grasp = MeasuredGrasp(r, contact::FingerModel::kCompliantFinger);
-  int index = 0;
-  while (grasp.contacts[static_cast<std::size_t>(index)].finger != f) ++index;
-  grasp.squeeze_m =
-      planning::ContactFromJoints(bench_, f, r.from[fi], grasp.X_PO, grasp.object).depth_m;
-  const planning::MeasuredContact home =
-      planning::ContactFromJoints(bench_, f, r.to[fi], grasp.X_PO, grasp.object);
+  // The measured grasp (the model of the holders does not enter the plan).
+  // Each rolling finger is planned on its own against the still object —
+  // pressed in as far as it is now, to the contact its home joints make with
+  // the object where it is now (fixed-point steps do not move the centre) —
+  // and the fingers that roll together run their plans side by side, each
+  // resting at its end until the longest is done.
+  const planning::Grasp measured = MeasuredGrasp(r, contact::FingerModel::kCompliantFinger);
   const planning::ManipulationOptions& options = manip_;
-  planning::ManipulationPlan plan;
-  try {
-    plan = planning::PlanReconfiguration(bench_, grasp, index, home.x, options);
-  } catch (const std::exception& e) {
-    *why = std::string("rolling reconfiguration: ") + e.what();
+  struct Roll {
+    std::size_t finger;
+    std::vector<JointVector> q;
+    JointVector offset;
+  };
+  std::vector<Roll> rolls;
+  double period = 0.0;
+  for (int index = 0; index < static_cast<int>(measured.contacts.size()); ++index) {
+    const int f = measured.contacts[static_cast<std::size_t>(index)].finger;
+    const auto fi = static_cast<std::size_t>(f);
+    if (((r.roll_mask >> f) & 1u) == 0) continue;
+    const std::string finger = " (finger " + std::to_string(f + 1) + ")";
+    planning::Grasp grasp = measured;
+    grasp.squeeze_m =
+        planning::ContactFromJoints(bench_, f, r.from[fi], grasp.X_PO, grasp.object).depth_m;
+    const planning::MeasuredContact home =
+        planning::ContactFromJoints(bench_, f, r.to[fi], grasp.X_PO, grasp.object);
+    planning::ManipulationPlan plan;
+    try {
+      plan = planning::PlanReconfiguration(bench_, grasp, index, home.x, options);
+    } catch (const std::exception& e) {
+      *why = std::string("rolling reconfiguration: ") + e.what() + finger;
+      return nullptr;
+    }
+    if (!plan.build.ok()) {
+      *why = std::string("rolling reconfiguration: ") +
+             planning::PlanStatusName(plan.build.status) + ": " + plan.build.detail + finger;
+      return nullptr;
+    }
+    const planning::PlanCheck check = planning::CheckPlan(bench_, grasp, plan, options.checks);
+    if (!check.ok()) {
+      *why = std::string("rolling reconfiguration: ") + planning::PlanStatusName(check.status) +
+             ": " + check.detail + finger;
+      return nullptr;
+    }
+    std::fprintf(stderr,
+                 "tactusd: finger %d rolls home: %d SUPCI passes, %.0f s on the arm, %d samples, "
+                 "contact error %.1e rad\n",
+                 f + 1, plan.steering_iterations, plan.duration_s(), plan.samples(),
+                 plan.final_contact_error);
+    period = plan.sample_period_s;
+    // The plan's first sample is the IK of the measured contact, a hair from
+    // the arm: carry that offset.
+    std::vector<JointVector>& q = plan.fingers[static_cast<std::size_t>(index)].q;
+    const JointVector offset = r.from[fi] - q.front();
+    rolls.push_back({fi, std::move(q), offset});
+  }
+  if (rolls.empty()) {
+    *why = "rolling reconfiguration: no finger to roll";
     return nullptr;
   }
-  const std::string finger = " (finger " + std::to_string(f + 1) + ")";
-  if (!plan.build.ok()) {
-    *why = std::string("rolling reconfiguration: ") + planning::PlanStatusName(plan.build.status) +
-           ": " + plan.build.detail + finger;
-    return nullptr;
-  }
-  const planning::PlanCheck check = planning::CheckPlan(bench_, grasp, plan, options.checks);
-  if (!check.ok()) {
-    *why = std::string("rolling reconfiguration: ") + planning::PlanStatusName(check.status) +
-           ": " + check.detail + finger;
-    return nullptr;
-  }
-  // Streamed as planned: samples every reconfiguration.sample_period_s
-  // (a DT of the boards), at rest at both ends and slowed at every switch
-  // of input (planning::PlanReconfiguration). The plan's first sample is the
-  // IK of the measured contact, a hair from the arm: carry that offset.
-  const planning::FingerTrajectory& ft = plan.fingers[static_cast<std::size_t>(index)];
-  const JointVector offset = r.from[fi] - ft.q.front();
+  // Streamed as planned: samples every reconfiguration.sample_period_s (a DT
+  // of the boards), at rest at both ends and slowed at every switch of input
+  // (planning::PlanReconfiguration).
+  std::size_t n = 0;
+  for (const Roll& roll : rolls) n = std::max(n, roll.q.size());
   auto traj = std::make_unique<control::BenchTrajectory>();
-  traj->segment_time_s = plan.sample_period_s;
-  traj->time_s.reserve(ft.q.size());
-  traj->q.reserve(ft.q.size());
-  for (std::size_t k = 0; k < ft.q.size(); ++k) {
+  traj->segment_time_s = period;
+  traj->time_s.reserve(n);
+  traj->q.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
     control::BenchJoints q = r.from;
-    q[fi] = ft.q[k] + offset;
-    traj->time_s.push_back(static_cast<double>(k) * plan.sample_period_s);
+    for (const Roll& roll : rolls) q[roll.finger] = roll.q[std::min(k, roll.q.size() - 1)] + roll.offset;
+    traj->time_s.push_back(static_cast<double>(k) * period);
     traj->q.push_back(q);
   }
+  // Each plan was checked against the others standing still; fingers that
+  // roll together are checked against each other as they move.
+  for (std::size_t a = 0; a < rolls.size(); ++a)
+    for (std::size_t b = a + 1; b < rolls.size(); ++b)
+      for (std::size_t k = 0; k < n; ++k) {
+        const control::BenchJoints& q = traj->q[k];
+        const std::size_t fa = rolls[a].finger, fb = rolls[b].finger;
+        const double gap =
+            planning::ArmClearance(bench_, options.checks.arm, static_cast<int>(fa), q[fa],
+                                   static_cast<int>(fb), q[fb]);
+        if (gap < options.checks.min_arm_clearance_m) {
+          char text[128];
+          std::snprintf(text, sizeof text,
+                        "rolling reconfiguration: fingers %zu and %zu come within %.1f mm at "
+                        "%.0f s (rolling together)",
+                        fa + 1, fb + 1, gap * 1e3, static_cast<double>(k) * period);
+          *why = text;
+          return nullptr;
+        }
+      }
   const std::string problem = streamer_->Validate(*traj, r.start_counts);
   if (!problem.empty()) {
-    *why = "rolling reconfiguration: " + problem + finger;
+    *why = "rolling reconfiguration: " + problem;
     return nullptr;
   }
-  std::fprintf(stderr,
-               "tactusd: finger %d rolls home: %d SUPCI passes, %.0f s on the arm, %zu samples, "
-               "contact error %.1e rad\n",
-               f + 1, plan.steering_iterations, plan.duration_s(), ft.q.size(),
-               plan.final_contact_error);
   return traj;
 }
 

@@ -236,6 +236,13 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
     c.manipulate.reconfigure = r == "none"      ? control::ManipulateConfig::Reconfigure::kNone
                                : r == "rolling" ? control::ManipulateConfig::Reconfigure::kRolling
                                                 : control::ManipulateConfig::Reconfigure::kRegrasp;
+    if (const auto g = man->Find("roll_together")) {
+      const std::string group = g->OneOf({"one", "opposite_pair", "hand"});
+      c.manipulate.roll_group = group == "one" ? control::ManipulateConfig::RollGroup::kOne
+                                : group == "opposite_pair"
+                                    ? control::ManipulateConfig::RollGroup::kOppositePair
+                                    : control::ManipulateConfig::RollGroup::kHand;
+    }
     c.manipulate.default_max_step_rad = config::ReadAngle(*man, "max_step");
     if (!(c.manipulate.default_max_step_rad > 0.0 &&
           c.manipulate.default_max_step_rad <= units::DegreesToRadians(180.0)))

@@ -36,11 +36,18 @@ constexpr double kDefaultDropMargin_m = 0.05;     // below its resting centre: o
 
 const char* StateName(SupervisorState s) { return control::SupervisorStateName(s); }
 
+// The planner's refusals that ended a motion: all of them less the refused
+// rolls that the supervisor replaced by a regrasp (decision 49).
+std::uint64_t UnrecoveredRefusals(const Daemon& daemon) {
+  return daemon.plan_refusals() -
+         static_cast<std::uint64_t>(daemon.supervisor().reconfigurations().rolls_refused);
+}
+
 // Per-step bookkeeping while running.
 struct StepRun {
   bool sent = false, finished = false;
   bool saw_motion = false;
-  std::uint64_t refusals_at_send = 0;  // the planner's refusals when it was sent
+  std::uint64_t refusals_at_send = 0;  // UnrecoveredRefusals when it was sent
   double ready_s = -1.0;  // when its trigger's precondition held (timeout counts from here)
 };
 
@@ -353,7 +360,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
         } else if (control::IsMotion(k)) {
           if (state == SupervisorState::kMoving || state == SupervisorState::kStopping)
             run[i].saw_motion = true;
-          if (daemon.plan_refusals() > run[i].refusals_at_send && i + 1 == next &&
+          if (UnrecoveredRefusals(daemon) > run[i].refusals_at_send && i + 1 == next &&
               state == SupervisorState::kIdle) {
             fail(i, "failed", "failed", "planning refused: " + daemon.last_plan_refusal(), now);
           } else if (run[i].saw_motion && state == SupervisorState::kIdle) {
@@ -407,7 +414,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
       }
       if (go) {
         sr.sent = true;
-        sr.refusals_at_send = daemon.plan_refusals();
+        sr.refusals_at_send = UnrecoveredRefusals(daemon);
         if (st.command.kind == CommandKind::kRelease) releasing = true;
         if (!st.is_wait && st.command.kind == CommandKind::kCalibrate) {
           calibrating = true;

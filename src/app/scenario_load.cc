@@ -219,6 +219,9 @@ ScenarioStep ReadStep(const Field& item) {
     if (n == "reconfigure") {  // by name, as in tactusd.yaml (the wire carries 0, 1, 2)
       const std::string mode = v.OneOf({"none", "regrasp", "rolling"});
       s.command.value = mode == "none" ? 0.0 : mode == "regrasp" ? 1.0 : 2.0;
+    } else if (n == "roll_together") {
+      const std::string group = v.OneOf({"one", "opposite_pair", "hand"});
+      s.command.value = group == "one" ? 0.0 : group == "opposite_pair" ? 1.0 : 2.0;
     } else {
       s.command.value = v.Number();
     }

@@ -225,6 +225,14 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
         config_.lease_timeout_s = c.value;
         return RejectCode::kNone;
       }
+      if (std::strcmp(c.name.data(), "roll_together") == 0) {  // 0 one, 1 opposite pair, 2 hand
+        if (c.value != 0.0 && c.value != 1.0 && c.value != 2.0) return RejectCode::kOutOfRange;
+        if (s == SupervisorState::kMoving) return RejectCode::kIllegalInState;
+        manipulate_.roll_group = c.value == 0.0   ? ManipulateConfig::RollGroup::kOne
+                                 : c.value == 1.0 ? ManipulateConfig::RollGroup::kOppositePair
+                                                  : ManipulateConfig::RollGroup::kHand;
+        return RejectCode::kNone;
+      }
       if (std::strcmp(c.name.data(), "reconfigure") == 0) {  // 0 none, 1 regrasp, 2 rolling
         if (c.value != 0.0 && c.value != 1.0 && c.value != 2.0) return RejectCode::kOutOfRange;
         if (s == SupervisorState::kMoving) return RejectCode::kIllegalInState;
@@ -368,19 +376,20 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
   return RejectCode::kUnknownKind;
 }
 
-bool Supervisor::RequestRoll(std::size_t finger) {
+bool Supervisor::RequestRoll(std::uint32_t mask) {
   if (!have_records_) return false;
   PlanRequest r;
   r.id = next_plan_id_++;
   r.kind = CommandKind::kRotate;
   r.from = joints_;
   r.to = joints_;
-  r.to[finger] = home_grasp_[finger];  // its home contact: where acquire left it
+  for (std::size_t f = 0; f < kFingers; ++f)
+    if ((mask >> f) & 1u) r.to[f] = home_grasp_[f];  // its home contact: where acquire left it
   r.start_counts = counts_;
   r.rotate = rotate_;
   r.rotate.angle_rad = 0.0;
   r.fingers = hand_mask_;
-  r.roll_finger = static_cast<std::int8_t>(finger);
+  r.roll_mask = static_cast<std::uint8_t>(mask);
   if (!plan_requests_.TryPush(r)) return false;
   pending_plan_ = r.id;
   pending_kind_ = CommandKind::kRotate;
@@ -666,13 +675,18 @@ void Supervisor::ObserveContacts(const std::array<bool, kFingers>& in_contact, d
       manip_phase_ == ManipPhase::kSwitchPlace ||
       manip_phase_ == ManipPhase::kSwitchRoll || manip_phase_ == ManipPhase::kSwitchPivot ||
       manip_phase_ == ManipPhase::kSwitchRollOn;
+  // The fingers on the move: the regrasping one, or those rolling together.
+  const std::uint32_t moving =
+      !regrasping                              ? 0u
+      : manip_phase_ == ManipPhase::kRoll      ? roll_mask_
+                                               : 1u << regrasp_finger_;
   int expected = 0, felt = 0;
   for (std::size_t f = 0; f < kFingers; ++f) {
-    if (((hand_mask_ >> f) & 1u) == 0 || (regrasping && f == regrasp_finger_)) continue;
+    if (((hand_mask_ >> f) & 1u) == 0 || ((moving >> f) & 1u)) continue;
     ++expected;
     felt += in_contact[f] ? 1 : 0;
   }
-  if (felt >= 2) {
+  if (felt >= 2 || expected < 2) {  // fewer than two hold still: the pads cannot tell
     too_few_since_s_ = -1.0;
     return;
   }
@@ -784,12 +798,23 @@ void Supervisor::NextManipulationStep(double now_s) {
   const auto opposite_bit = [&] {
     return static_cast<std::uint32_t>(hand_mask_) & (1u << manipulate_.opposite[regrasp_finger_]);
   };
-  // The hand's fingers other than the regrasping one that do not feel the
+  const bool rolling = manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRolling;
+  // The fingers that move next: the regrasping finger, or the group that
+  // rolls with it (ManipulateConfig::RollGroup) less those already done.
+  const auto moving_group = [&](std::size_t f) -> std::uint32_t {
+    std::uint32_t m = 1u << f;
+    if (rolling && manipulate_.roll_group == ManipulateConfig::RollGroup::kOppositePair)
+      m |= 1u << manipulate_.opposite[f];
+    if (rolling && manipulate_.roll_group == ManipulateConfig::RollGroup::kHand) m = hand_mask_;
+    return m & hand_mask_ & ~reconfigured_;
+  };
+  // The hand's fingers other than the moving ones that do not feel the
   // object now (calibration error can carry a finger off it during a step).
   const auto unfelt_holders = [&] {
     std::uint32_t m = 0;
+    const std::uint32_t moving = moving_group(regrasp_finger_);
     for (std::size_t g = 0; g < kFingers; ++g)
-      if (((hand_mask_ >> g) & 1u) && g != regrasp_finger_ && !contacts_[g]) m |= 1u << g;
+      if (((hand_mask_ >> g) & 1u) && ((moving >> g) & 1u) == 0 && !contacts_[g]) m |= 1u << g;
     return m;
   };
   const auto back_off = [&] {
@@ -826,19 +851,22 @@ void Supervisor::NextManipulationStep(double now_s) {
     request(target, ManipPhase::kSecure);
     return true;
   };
-  // Rolling reconfiguration: the planner rolls the finger back to its home
-  // contact while the others hold.
+  // Rolling reconfiguration: the planner rolls the finger (and its group)
+  // back to the home contacts while the others hold.
   const auto roll = [&] {
-    if (!RequestRoll(regrasp_finger_)) {
+    roll_mask_ = moving_group(regrasp_finger_);
+    if (!RequestRoll(roll_mask_)) {
       HaltAllBoards();
       Latch(kFaultPlan, now_s, "manipulation: plan queue full");
       return;
     }
     manip_phase_ = ManipPhase::kRoll;
     rolled_ = true;
-    Event(now_s, "reconfigure finger %zu: rolling back to its home contact", regrasp_finger_ + 1);
+    char names[16] = {};
+    for (std::size_t g = 0, n = 0; g < kFingers; ++g)
+      if ((roll_mask_ >> g) & 1u) n += std::snprintf(names + n, sizeof names - n, n ? "+%zu" : "%zu", g + 1);
+    Event(now_s, "reconfigure finger %s: rolling back to the home contact", names);
   };
-  const bool rolling = manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRolling;
   const auto reconfigure_finger = [&] {
     if (rolling)
       roll();
@@ -862,9 +890,15 @@ void Supervisor::NextManipulationStep(double now_s) {
   };
   // A finger's regrasp is over: the next finger of the hand, or the next step.
   const auto regrasped = [&] {
-    ++regrasps_;
-    ++(rolled_ ? reconfigurations_.rolled : reconfigurations_.regrasped);
-    const std::size_t next = NextHandFinger(regrasp_finger_ + 1);
+    const std::uint32_t done = rolled_ ? roll_mask_ : 1u << regrasp_finger_;
+    reconfigured_ |= done;
+    for (std::size_t g = 0; g < kFingers; ++g)
+      if ((done >> g) & 1u) {
+        ++regrasps_;
+        ++(rolled_ ? reconfigurations_.rolled : reconfigurations_.regrasped);
+      }
+    std::size_t next = NextHandFinger(regrasp_finger_ + 1);
+    while (next < kFingers && ((reconfigured_ >> next) & 1u)) next = NextHandFinger(next + 1);
     if (next < kFingers)
       start_regrasp(next);
     else
@@ -883,6 +917,7 @@ void Supervisor::NextManipulationStep(double now_s) {
         next_rotation();
         return;
       }
+      reconfigured_ = 0;
       // Every finger's travel limit counts from where the step left it. With
       // slip_check_after_step, the seed's slip check (5.13) follows: every
       // finger of the hand closes under the slip controller before the
@@ -931,13 +966,13 @@ void Supervisor::NextManipulationStep(double now_s) {
         // log): a four-finger hand regrasps that finger instead; three
         // fingers cannot let one go, so the rotation stops, the object held.
         roll_refused_ = false;
-        ++reconfigurations_.rolls_refused;
         int hand = 0;
         for (std::size_t g = 0; g < kFingers; ++g) hand += (hand_mask_ >> g) & 1u;
         if (hand < 4) {
           finish("planning failed: rolling reconfiguration refused");
           return;
         }
+        ++reconfigurations_.rolls_refused;  // and recovered by the regrasp
         Event(now_s, "reconfigure finger %zu: rolling refused by the planner, regrasping",
               regrasp_finger_ + 1);
         back_off();
@@ -951,13 +986,14 @@ void Supervisor::NextManipulationStep(double now_s) {
         regrasped();
         return;
       }
-      StartClosing(finger_bit());
+      StartClosing(rolled_ ? roll_mask_ : finger_bit());
       [[fallthrough]];
     case ManipPhase::kRegraspClose: {
       BenchJoints target = joints_;
       bool settled = true;
       double largest = 0.0;
-      if (!ClosingStep(finger_bit(), &target, &settled, &largest, now_s)) return;
+      if (!ClosingStep(rolled_ ? roll_mask_ : finger_bit(), &target, &settled, &largest, now_s))
+        return;
       if (!settled && ++close_iterations_ <= acquire_.max_iterations) {
         request(target, ManipPhase::kRegraspClose);
         return;

@@ -814,6 +814,18 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
       plan.build = {st, k, moving.finger, -1, value, why != nullptr ? why : SampleDetail(st)};
       break;
     }
+    // Steps cut a thousandfold by the limits: the joints' speed per unit of
+    // rolling is blowing up (a singularity ahead). Refuse now rather than
+    // crawl toward max_samples.
+    if (adapt && amount < left && amount < 1e-3 * nominal) {
+      plan.build = {PlanStatus::kJointSpeed,
+                    k,
+                    moving.finger,
+                    -1,
+                    amount / dt,
+                    "the rolling stalls at the joint-speed limit (a singularity ahead)"};
+      break;
+    }
     reach = std::min(nominal, 1.25 * amount);
     have_rate0 = have_rate1 && next.seg == seg_index;
     if (have_rate0) rate0 = rate1;

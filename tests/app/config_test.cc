@@ -34,6 +34,7 @@ TEST(DaemonConfigTest, ReconfigureNamesTheModes) {
   std::filesystem::remove(path);
   EXPECT_EQ(rolling.manipulate.reconfigure,
             control::ManipulateConfig::Reconfigure::kRolling);
+  EXPECT_EQ(c.manipulate.roll_group, control::ManipulateConfig::RollGroup::kOne);
 }
 
 struct Bad {
@@ -58,6 +59,8 @@ const Bad kBad[] = {
      "unknown object 'teapot'"},
     {"unknown_reconfigure", "reconfigure: regrasp", "reconfigure: slide",
      "manipulate.reconfigure: value 'slide' is not one of"},
+    {"unknown_roll_group", "roll_together: one ", "roll_together: two ",
+     "manipulate.roll_together: value 'two' is not one of"},
     {"calibration_transit_inside_standoff", "transit_in: 1.0 ", "transit_in: 0.25 ",
      "transit must exceed standoff"},
     {"calibration_fine_over_coarse", "fine_step_in: 0.008", "fine_step_in: 0.1",

@@ -309,6 +309,32 @@ TEST(ScenarioTest, RollingReconfigurationBetweenStepsKeepsTheBall) {
   EXPECT_EQ(j["reconfigurations"]["rolled"], 4);
 }
 
+// Opposite fingers rolling together (seed 6.4.3's proposed speed-up): two
+// rolls instead of four, the perpendicular pair holding meanwhile.
+TEST(ScenarioTest, OppositeFingersRollHomeTogether) {
+  const ScenarioResult r = RunScenario(
+      LoadScenario(Source("config/scenarios/ci/rotate_ball_z_10_rolling_pairs.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  // Fingers 1+2 roll together; of 3+4 the planner refuses finger 4 (the
+  // rolling stalls at the joint-speed limit, a wrist singularity ahead from
+  // that grasp), so finger 3 is regrasped instead and 4 then rolls alone
+  // (docs/results.md). Every finger is reconfigured once, and every refusal
+  // was replaced by a regrasp.
+  EXPECT_EQ(r.reconfigurations.rolled + r.reconfigurations.regrasped, 4);
+  EXPECT_GE(r.reconfigurations.rolled, 3);
+  EXPECT_EQ(r.reconfigurations.rolls_refused, r.reconfigurations.regrasped);
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad * 180.0 / 3.141592653589793;
+  std::printf("rolling in pairs: commanded 10 deg about z, measured %.2f deg in %.0f s simulated\n",
+              got, r.sim_time_s);
+  EXPECT_NEAR(got, 10.0, 2.0);  // 8.57°: two rolling at once turn the ball back more
+  EXPECT_GT(r.sim_time_s, 2 * 300.0);  // two rolls' time of ~350 s ...
+  EXPECT_LT(r.sim_time_s, 3 * 360.0);  // ... not four
+  EXPECT_TRUE(r.success) << r.success_detail;
+}
+
 // Calibration by touch (docs/calibration.md): the estimate must be much
 // nearer the simulator's true offsets than the uncalibrated model (zero), at
 // the joints that move the fingertip and at the fingertips themselves, and the

@@ -162,6 +162,29 @@ TEST(SupervisorTest, ReconfigureParameterTakesTheThreeModes) {
   EXPECT_EQ(rig.sup_->reconfigure_mode(), R::kRegrasp);
 }
 
+TEST(SupervisorTest, RollTogetherParameterTakesTheThreeGroups) {
+  Rig rig;
+  const auto set = [&](double value) {
+    Command c;
+    c.kind = CommandKind::kSetParameter;
+    c.client_id = 1;
+    const std::string name = "roll_together";
+    std::copy(name.begin(), name.end(), c.name.begin());
+    c.value = value;
+    return rig.sup_->OnCommand(c, 0.0);
+  };
+  using G = ManipulateConfig::RollGroup;
+  EXPECT_EQ(rig.sup_->roll_group(), G::kOne);
+  EXPECT_EQ(set(1.0), RejectCode::kNone);
+  EXPECT_EQ(rig.sup_->roll_group(), G::kOppositePair);
+  EXPECT_EQ(set(2.0), RejectCode::kNone);
+  EXPECT_EQ(rig.sup_->roll_group(), G::kHand);
+  EXPECT_EQ(set(-1.0), RejectCode::kOutOfRange);
+  EXPECT_EQ(rig.sup_->roll_group(), G::kHand);
+  EXPECT_EQ(set(0.0), RejectCode::kNone);
+  EXPECT_EQ(rig.sup_->roll_group(), G::kOne);
+}
+
 TEST(SupervisorTest, EStopIsActedOnAtOnceRampsToRestAndLatches) {
   Rig rig;
   rig.Send(CommandKind::kEnable);

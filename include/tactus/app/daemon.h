@@ -136,8 +136,9 @@ class Daemon {
   // (planner thread): centre, chart, every finger's contact and the mean
   // squeeze, each contact of the given model.
   planning::Grasp MeasuredGrasp(const control::PlanRequest& r, contact::FingerModel model) const;
-  // One finger's rolling reconfiguration back to the contact of its joints
-  // r.to[r.roll_finger] (planner thread), checked; null with *why when refused.
+  // The rolling reconfiguration of the fingers of r.roll_mask, together, back
+  // to the contacts of their joints r.to[f] (planner thread), each finger's
+  // plan checked; null with *why when one is refused.
   std::unique_ptr<control::BenchTrajectory> PlanRollingReconfiguration(
       const control::PlanRequest& r, std::string* why);
   // A face switch's leg (planner thread): the planning layer's plan from the

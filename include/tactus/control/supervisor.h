@@ -125,6 +125,14 @@ struct ManipulateConfig {
                ///< (closed loop) closes under the slip controller
   };
   Reconfigure reconfigure = Reconfigure::kRegrasp;
+  /// Rolling: which fingers roll home together (seed 6.4.3 rolled one at a
+  /// time and named rolling them together as the way to speed it up).
+  enum class RollGroup : std::uint8_t {
+    kOne,           ///< one finger at a time, the others holding
+    kOppositePair,  ///< a finger and its opposite together, the perpendicular pair holding
+    kHand,          ///< every finger of the hand at once (no finger holds still)
+  };
+  RollGroup roll_group = RollGroup::kOne;
   double default_max_step_rad = 0.5235987755982988;  ///< when the command gives none: 30°
   double retract_m = 0.0254;       ///< regrasp: back off 1 in along -x of the fingertip
   double release_open_m = 0.0508;  ///< release: open 2 in along -x after lowering
@@ -209,10 +217,11 @@ struct PlanRequest {
   std::uint8_t face_leg = 0;
   std::uint8_t face_finger = 0;
   std::uint8_t to_face = 0;
-  /// kRotate with roll_finger >= 0 (0-based): not a step but that finger's
-  /// rolling reconfiguration back to its home contact, the contact its joints
-  /// `to[roll_finger]` make with the object; every other finger holds.
-  std::int8_t roll_finger = -1;
+  /// kRotate with roll_mask != 0 (bits, finger 1 = bit 0): not a step but
+  /// those fingers' rolling reconfiguration back to their home contacts, the
+  /// contacts their joints `to[f]` make with the object, all at once; every
+  /// other finger holds.
+  std::uint8_t roll_mask = 0;
 };
 
 /// The planner's answer: a trajectory it owns until it is handed back.
@@ -292,8 +301,9 @@ class Supervisor {
   int rotation_steps() const { return rotation_steps_; }
   int regrasps() const { return regrasps_; }
   /// Reconfigurations since start-up: fingers rolled home, fingers regrasped,
-  /// and rolling plans the planner refused (each then regrasped or, with
-  /// three fingers, the rotation stopped).
+  /// and rolling plans the planner refused that a regrasp then replaced (a
+  /// refusal a three-finger hand cannot replace ends the rotation: "planning
+  /// failed", not counted here).
   struct ReconfigurationCounts {
     int rolled = 0;
     int regrasped = 0;
@@ -302,6 +312,7 @@ class Supervisor {
   const ReconfigurationCounts& reconfigurations() const { return reconfigurations_; }
   /// How fingers are reconfigured between rotation steps (config, or set-parameter `reconfigure`).
   ManipulateConfig::Reconfigure reconfigure_mode() const { return manipulate_.reconfigure; }
+  ManipulateConfig::RollGroup roll_group() const { return manipulate_.roll_group; }
   /// Face switches completed since start-up, and whether the last face
   /// switch's roll was stopped by the pads feeling the edge.
   int face_switches() const { return face_switches_; }
@@ -409,6 +420,8 @@ class Supervisor {
   bool roll_refused_ = false;  // the planner refused the rolling plan in flight
   ReconfigurationCounts reconfigurations_;
   bool rolled_ = false;        // the finger in reconfiguration rolls (not regrasps)
+  std::uint32_t roll_mask_ = 0;        // the fingers rolling together (regrasp_finger_ among them)
+  std::uint32_t reconfigured_ = 0;     // the hand's fingers reconfigured since the last step
   std::size_t regrasp_finger_ = 0;
   std::uint8_t hand_mask_ = 0x0F;          // the fingers that acquired the object (bits)
   std::array<bool, kFingers> contacts_{};  // the pads' contact, latest tick
@@ -423,7 +436,7 @@ class Supervisor {
   double edge_detected_s_ = -1.0;
   int face_switches_ = 0;
   bool RequestFaceSwitchLeg(std::uint8_t leg);
-  bool RequestRoll(std::size_t finger);
+  bool RequestRoll(std::uint32_t mask);
   BenchJoints joints_{};
   board::BenchCounts counts_{};
   // Calibration by touch.
