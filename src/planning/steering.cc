@@ -51,6 +51,15 @@ Eigen::VectorXd FictitiousInputs(const Eigen::MatrixXd& basis_at_x, const Elimin
   return v;
 }
 
+// A P. Hall basis depends only on (m, k); building one (shared Lie words)
+// costs about as much as evaluating it, and a pass may try several lengths.
+const PhilipHallBasis& CachedBasis(int m, int k) {
+  thread_local std::map<std::pair<int, int>, std::unique_ptr<PhilipHallBasis>> cache;
+  std::unique_ptr<PhilipHallBasis>& slot = cache[{m, k}];
+  if (!slot) slot = std::make_unique<PhilipHallBasis>(m, k);
+  return *slot;
+}
+
 // The algebra depends only on (m, k); building it (expansions, least squares,
 // structure constants) costs more than a pass, so each planner thread keeps
 // the few it has used.
@@ -83,6 +92,17 @@ int NumericalRank(const Eigen::MatrixXd& columns, double tol) {
 
 Elimination EliminateDependent(const Eigen::MatrixXd& basis_at_x0, double tol) {
   Elimination e;
+  // Every element is kept when all columns together have full column rank:
+  // deleting columns raises no singular value above σ_max and lowers none
+  // below σ_min (interlacing), so each greedy trial passes too. One SVD
+  // instead of one per element.
+  if (basis_at_x0.cols() <= basis_at_x0.rows() &&
+      NumericalRank(basis_at_x0, tol) == basis_at_x0.cols()) {
+    for (Eigen::Index j = 0; j < basis_at_x0.cols(); ++j) e.kept.push_back(static_cast<int>(j));
+    e.rank = static_cast<int>(e.kept.size());
+    e.fold = Eigen::MatrixXd(e.rank, 0);
+    return e;
+  }
   for (Eigen::Index j = 0; j < basis_at_x0.cols(); ++j) {
     std::vector<int> trial = e.kept;
     trial.push_back(static_cast<int>(j));
@@ -173,14 +193,22 @@ Plan PlanPass(const DriftlessSystem& system, const StateVector& x0, const StateV
   Plan plan;
   Eigen::MatrixXd b0;
   if (options.max_length > 0) {
-    plan.basis = PhilipHallBasis(m, options.max_length);
+    plan.basis = CachedBasis(m, options.max_length);
     b0 = EvaluateBasis(system, plan.basis, x0);
   } else {
+    // The basis of length ≤ L is the first elements of that of length ≤ L + 1
+    // (built in order of length), so each length only evaluates its new
+    // elements; fewer columns than n cannot have rank n.
+    const PhilipHallBasis* basis = nullptr;
     for (int len = 1; len <= kMaxBracketLength; ++len) {
-      plan.basis = PhilipHallBasis(m, len);
-      b0 = EvaluateBasis(system, plan.basis, x0);
-      if (NumericalRank(b0, options.rank_tolerance) == n) break;
+      basis = &CachedBasis(m, len);
+      const Eigen::Index known = b0.cols();
+      b0.conservativeResize(n, basis->size());
+      for (int j = static_cast<int>(known); j < basis->size(); ++j)
+        b0.col(j) = system.Evaluate(basis->word(j), x0);
+      if (basis->size() >= n && NumericalRank(b0, options.rank_tolerance) == n) break;
     }
+    plan.basis = *basis;
   }
   plan.elimination = EliminateDependent(b0, options.rank_tolerance);
   if (plan.elimination.rank < n)
