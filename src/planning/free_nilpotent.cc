@@ -23,11 +23,6 @@ FreeNilpotentAlgebra::FreeNilpotentAlgebra(const PhilipHallBasis& basis)
     throw InvalidArgument("FreeNilpotentAlgebra: " + std::to_string(n_words) +
                           " associative words for m = " + std::to_string(m_) +
                           ", k = " + std::to_string(k_) + " (limit 4096)");
-  word_length_.resize(static_cast<std::size_t>(n_words));
-  for (int len = 0; len <= k_; ++len)
-    for (int w = offset_[static_cast<std::size_t>(len)];
-         w < offset_[static_cast<std::size_t>(len + 1)]; ++w)
-      word_length_[static_cast<std::size_t>(w)] = len;
 
   // Expansions: g_i is the one-letter word i; [A, B] = AB − BA.
   const int s = basis_.size();
@@ -68,30 +63,42 @@ FreeNilpotentAlgebra::FreeNilpotentAlgebra(const PhilipHallBasis& basis)
 
 Eigen::VectorXd FreeNilpotentAlgebra::Multiply(const Eigen::VectorXd& a,
                                                const Eigen::VectorXd& b) const {
-  const Eigen::Index n = a.size();
-  Eigen::VectorXd c = Eigen::VectorXd::Zero(n);
-  for (Eigen::Index p = 0; p < n; ++p) {
-    if (a[p] == 0.0) continue;
-    const int lp = word_length_[static_cast<std::size_t>(p)];
-    const int rank_p = static_cast<int>(p) - offset_[static_cast<std::size_t>(lp)];
-    for (Eigen::Index q = 0; q < n; ++q) {
-      if (b[q] == 0.0) continue;
-      const int lq = word_length_[static_cast<std::size_t>(q)];
-      if (lp + lq > k_) continue;  // truncation: nilpotent of order k
-      const int rank_q = static_cast<int>(q) - offset_[static_cast<std::size_t>(lq)];
-      const int r = offset_[static_cast<std::size_t>(lp + lq)] +
-                    rank_p * power_[static_cast<std::size_t>(lq)] + rank_q;
-      c[r] += a[p] * b[q];
-    }
-  }
+  Eigen::VectorXd c;
+  MultiplyInto(a, b, c);
   return c;
 }
 
-Eigen::VectorXd FreeNilpotentAlgebra::Exp(const Eigen::VectorXd& a) const {
+void FreeNilpotentAlgebra::MultiplyInto(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                        Eigen::VectorXd& c) const {
+  // By blocks of word lengths (lp, lq) with lp + lq ≤ k: the word p·q of
+  // the rank_p-th word of length lp and the rank_q-th of length lq is the
+  // (rank_p · m^lq + rank_q)-th of length lp + lq, so each pair of blocks is
+  // an outer product and the truncated pairs are never visited. Each entry
+  // of c sums its terms in order of p, as a loop over all pairs would.
+  c.setZero(a.size());
+  for (int lp = 0; lp <= k_; ++lp) {
+    const int p0 = offset_[static_cast<std::size_t>(lp)];
+    const int np = power_[static_cast<std::size_t>(lp)];
+    for (int lq = 0; lp + lq <= k_; ++lq) {
+      const int q0 = offset_[static_cast<std::size_t>(lq)];
+      const int nq = power_[static_cast<std::size_t>(lq)];
+      const int r0 = offset_[static_cast<std::size_t>(lp + lq)];
+      for (int ip = 0; ip < np; ++ip) {
+        const double ap = a[p0 + ip];
+        if (ap == 0.0) continue;
+        c.segment(r0 + ip * nq, nq) += ap * b.segment(q0, nq);
+      }
+    }
+  }
+}
+
+Eigen::VectorXd FreeNilpotentAlgebra::Exp(const Eigen::VectorXd& a, int min_length) const {
   Eigen::VectorXd result = Eigen::VectorXd::Unit(a.size(), 0);  // the empty word, 1
-  Eigen::VectorXd term = result;
-  for (int n = 1; n <= k_; ++n) {
-    term = Multiply(term, a) / static_cast<double>(n);
+  Eigen::VectorXd term = result, next;
+  // aⁿ has no word shorter than n · min_length: zero once that passes k.
+  for (int n = 1; n * min_length <= k_; ++n) {
+    MultiplyInto(term, a, next);
+    term = next / static_cast<double>(n);
     result += term;
   }
   return result;
@@ -100,10 +107,12 @@ Eigen::VectorXd FreeNilpotentAlgebra::Exp(const Eigen::VectorXd& a) const {
 Eigen::VectorXd FreeNilpotentAlgebra::Log(const Eigen::VectorXd& g) const {
   const Eigen::VectorXd x = g - Eigen::VectorXd::Unit(g.size(), 0);
   Eigen::VectorXd result = Eigen::VectorXd::Zero(g.size());
-  Eigen::VectorXd power = x;
+  Eigen::VectorXd power = x, next;
   for (int n = 1; n <= k_; ++n) {
     result += ((n % 2 == 1) ? 1.0 : -1.0) / static_cast<double>(n) * power;
-    power = Multiply(power, x);
+    if (n == k_) break;  // x^(k+1) is truncated to zero
+    MultiplyInto(power, x, next);
+    power.swap(next);
   }
   return result;
 }
@@ -160,10 +169,11 @@ Eigen::VectorXd FreeNilpotentAlgebra::BackwardRate(const Eigen::VectorXd& h,
 
 Eigen::VectorXd FreeNilpotentAlgebra::LogOfProduct(const Eigen::VectorXd& coords,
                                                    const std::vector<int>& order) const {
-  Eigen::VectorXd g = Eigen::VectorXd::Unit(expansion_.rows(), 0);
+  Eigen::VectorXd g = Eigen::VectorXd::Unit(expansion_.rows(), 0), next;
   for (int j : order) {
     if (coords[j] == 0.0) continue;
-    g = Multiply(g, Exp(coords[j] * expansion_.col(j)));
+    MultiplyInto(g, Exp(coords[j] * expansion_.col(j), basis_.length(j)), next);
+    g.swap(next);
   }
   return LieCoords(Log(g));
 }
@@ -172,8 +182,10 @@ Eigen::VectorXd FreeNilpotentAlgebra::SolveForward(const Eigen::VectorXd& target
                                                    const std::vector<int>& order) const {
   // log(e^{c_1B_1}⋯e^{c_sB_s}) has B_j-coordinate c_j + (a polynomial in the
   // c of shorter elements), so correcting one length at a time is exact.
+  // Length 1 needs no correction (its coordinates are the sums of the
+  // factors'), so the rounds start at 2.
   Eigen::VectorXd c = target_log;
-  for (int len = 1; len <= k_; ++len) {
+  for (int len = 2; len <= k_; ++len) {
     const Eigen::VectorXd current = LogOfProduct(c, order);
     for (int j = 0; j < dim(); ++j)
       if (basis_.length(j) == len) c[j] += target_log[j] - current[j];

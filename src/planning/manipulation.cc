@@ -660,6 +660,9 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
   const ContactCoords goal = PartialReturnTarget(*system, moving.x, target, ro.finger_return);
   plan.target = goal;
   StateVector x_sub = moving.x;
+  // The plan keeps the passes' segments, not their record of h.
+  SteeringOptions steering = options.steering;
+  steering.backward_coordinates = false;
   try {
     for (int i = 1; i <= ro.sub_moves; ++i) {
       const StateVector xf =
@@ -667,7 +670,7 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
       IterativeOptions iterative = options.iterative;
       const bool last = i == ro.sub_moves;
       if (!last && ro.intermediate_passes > 0) iterative.max_iterations = ro.intermediate_passes;
-      const SteeringResult r = Steer(*system, x_sub, xf, options.steering, iterative);
+      const SteeringResult r = Steer(*system, x_sub, xf, steering, iterative);
       for (const Pass& p : r.passes)
         plan.segments.insert(plan.segments.end(), p.plan.segments.begin(), p.plan.segments.end());
       plan.steering_iterations += r.iterations();

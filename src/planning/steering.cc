@@ -230,7 +230,7 @@ Plan PlanPass(const DriftlessSystem& system, const StateVector& x0, const StateV
   Eigen::VectorXd hf;
   if (options.h_integration == HIntegration::kExact && options.nominal == NominalInputs::kAtStart) {
     // Constant v: S(1) = e^{Σ v_i B_i}, both coordinate sets in closed form.
-    plan.h = algebra.BackwardOfExp(plan.v);
+    if (options.backward_coordinates) plan.h = algebra.BackwardOfExp(plan.v);
     hf = algebra.ForwardOfExp(plan.v);
   } else {
     // ḣ = Q(h) v(t), h(0) = 0, on t ∈ [0, 1] (RK4).

@@ -129,6 +129,9 @@ TEST(FreeNilpotentAlgebraTest, ForwardAndBackwardProductsAgreeWhenOrderIsFour) {
     const Eigen::VectorXd h = RandomVector(rng, a.dim(), 1.0);
     const Eigen::VectorXd f = a.ForwardFromBackward(h);
     EXPECT_LT((a.LogOfProduct(f, fwd) - a.LogOfProduct(h, bwd)).norm(), 1e-11) << "m = " << m;
+    // The exponent back from the forward and backward coordinates of its flow.
+    EXPECT_LT((a.LogOfProduct(a.ForwardOfExp(h), fwd) - h).norm(), 1e-11) << "m = " << m;
+    EXPECT_LT((a.LogOfProduct(a.BackwardOfExp(h), bwd) - h).norm(), 1e-11) << "m = " << m;
   }
 }
 

@@ -3,6 +3,7 @@
 // and the bracket sign), treatments of eliminated elements, the iterative method.
 #include <cmath>
 #include <memory>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,8 @@
 
 namespace tactus::planning {
 namespace {
+
+constexpr unsigned kSeed = 31337;  // any; printed on failure
 
 // Chained form ẋ1 = u1, ẋ2 = u2, ẋ3 = x2 u1, ẋ4 = x3 u1: nilpotent of order 3,
 // [g1,g2] = −∂3, [g1,[g1,g2]] = ∂4, [g2,[g1,g2]] = 0.
@@ -84,6 +87,35 @@ TEST(EliminationTest, KeepsLowerOrderBracketsOfTheCar) {
   EXPECT_NEAR(e.fold(2, 0), 2.0 * std::tan(phi0), 1e-12);
   EXPECT_NEAR(e.fold(0, 0), 0.0, 1e-12);
   EXPECT_NEAR(e.fold(3, 0), 0.0, 1e-12);
+}
+
+// The shortcut for a basis of full column rank (one SVD, all kept) against
+// the greedy trials it replaces, and a dependent column still eliminated.
+TEST(EliminationTest, KeepsEveryIndependentColumnAndDropsADependentOne) {
+  std::mt19937 rng(kSeed);
+  SCOPED_TRACE("seed " + std::to_string(kSeed));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::MatrixXd b(5, 1 + trial % 5);
+    for (Eigen::Index i = 0; i < b.size(); ++i) b.data()[i] = u(rng);
+    const Elimination e = EliminateDependent(b, 1e-9);
+    std::vector<int> all(static_cast<std::size_t>(b.cols()));
+    for (std::size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
+    EXPECT_EQ(e.kept, all);
+    EXPECT_TRUE(e.eliminated.empty());
+    EXPECT_EQ(e.rank, b.cols());
+    EXPECT_EQ(e.fold.rows(), b.cols());
+    EXPECT_EQ(e.fold.cols(), 0);
+    // Column 2 := 2 col 0 − col 1: the greedy trials keep 0, 1 and drop it.
+    if (b.cols() >= 3) {
+      b.col(2) = 2.0 * b.col(0) - b.col(1);
+      const Elimination d = EliminateDependent(b, 1e-9);
+      EXPECT_EQ(d.eliminated, std::vector<int>{2});
+      EXPECT_EQ(d.rank, b.cols() - 1);
+      EXPECT_NEAR(d.fold(0, 0), 2.0, 1e-9);
+      EXPECT_NEAR(d.fold(1, 0), -1.0, 1e-9);
+    }
+  }
 }
 
 TEST(BracketSequenceTest, RealisesTheSeedsDecompositions) {
@@ -253,6 +285,37 @@ TEST(PlanPassTest, ExactCoordinatesEqualTheRk4PathOnTheCarAndTheSpheres) {
     // steps bought nothing but time.
     rk4.h_steps = 1;
     EXPECT_LT((PlanPass(*c.system, c.x0, c.xf, rk4).h - a.h).cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
+
+TEST(PlanPassTest, FindsTheSameBasisAndSegmentsWithoutTheLengthOrTheBackwardRecord) {
+  // The shortest full-rank length (found a length at a time, the new
+  // elements only) against the length given; backward_coordinates = false
+  // leaves the record h empty and the segments as they were.
+  const auto sys =
+      MakeSystem("sphere-sphere", {{"object_radius_m", 0.10795}, {"finger_radius_m", 0.034925}});
+  StateVector x0(5), xf(5);
+  x0 << 0.1, -0.05, 0.05, 0.2, 0.1;
+  xf << 0.0, 0.0, 0.0, 0.45, 0.0;
+  SteeringOptions automatic, given, no_record;
+  given.max_length = 3;
+  no_record.backward_coordinates = false;
+  const Plan a = PlanPass(*sys, x0, xf, automatic), b = PlanPass(*sys, x0, xf, given),
+             c = PlanPass(*sys, x0, xf, no_record);
+  EXPECT_EQ(a.basis.max_length(), 3);
+  EXPECT_EQ(a.elimination.kept, b.elimination.kept);
+  EXPECT_EQ(a.v, b.v);
+  EXPECT_EQ(a.h, b.h);
+  EXPECT_EQ(a.h_forward, b.h_forward);
+  EXPECT_EQ(c.h.size(), 0);
+  EXPECT_EQ(a.h_forward, c.h_forward);
+  for (const Plan* p : {&b, &c}) {
+    ASSERT_EQ(a.segments.size(), p->segments.size());
+    for (std::size_t k = 0; k < a.segments.size(); ++k) {
+      EXPECT_EQ(a.segments[k].input, p->segments[k].input);
+      EXPECT_EQ(a.segments[k].value, p->segments[k].value);
+      EXPECT_EQ(a.segments[k].duration_s, p->segments[k].duration_s);
+    }
   }
 }
 

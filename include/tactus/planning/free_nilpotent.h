@@ -70,7 +70,10 @@ class FreeNilpotentAlgebra {
   // Truncated free associative algebra: words over m letters of length ≤ k,
   // word w of length L at offset_[L] + (base-m number of w).
   Eigen::VectorXd Multiply(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
-  Eigen::VectorXd Exp(const Eigen::VectorXd& a) const;  // a without constant term
+  void MultiplyInto(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                    Eigen::VectorXd& c) const;  // c = ab; c must not alias a or b
+  // a without constant term, and without words shorter than min_length.
+  Eigen::VectorXd Exp(const Eigen::VectorXd& a, int min_length = 1) const;
   Eigen::VectorXd Log(const Eigen::VectorXd& g) const;  // g = 1 + nilpotent
   Eigen::VectorXd LieCoords(const Eigen::VectorXd& a) const;
   Eigen::VectorXd ExpandCoords(const Eigen::VectorXd& coords) const;
@@ -81,7 +84,6 @@ class FreeNilpotentAlgebra {
   int m_;
   int k_;
   std::vector<int> offset_;       // offset_[L], L = 0..k+1
-  std::vector<int> word_length_;  // length of each associative word
   std::vector<int> power_;        // m^L
   Eigen::MatrixXd expansion_;     // N × s: basis elements as polynomials
   Eigen::MatrixXd coords_of_;     // s × N: left inverse of expansion_

@@ -90,6 +90,11 @@ struct SteeringOptions {
   /// motion to leading order; the excursions go the other way (away from a
   /// joint limit or a singular wrist, for instance).
   bool mirror_brackets = false;
+  /// Compute Plan::h, the backward coordinates, with exact h (kExact and
+  /// kAtStart), where they are only a record: the segments come from h̃
+  /// alone. false leaves Plan::h empty there (a planner that keeps only the
+  /// segments). RK4 integrates h, so it is always filled then.
+  bool backward_coordinates = true;
 };
 
 /// One constant-input piece: u_input = value for duration_s, other inputs 0.
@@ -117,7 +122,7 @@ struct Plan {
   PhilipHallBasis basis{1, 1};
   Elimination elimination;
   Eigen::VectorXd v;          ///< fictitious inputs (s; 0 for eliminated), at t = 0
-  Eigen::VectorXd h;          ///< backward P. Hall coordinates at t = 1
+  Eigen::VectorXd h;          ///< backward P. Hall coordinates at t = 1 (see backward_coordinates)
   Eigen::VectorXd h_forward;  ///< forward coordinates h̃, after the eliminated-element treatment
   std::vector<Segment> segments;
 };
