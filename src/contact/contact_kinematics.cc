@@ -27,8 +27,8 @@ Pose LocalFrame(const ChartGeometry<double>& g) {
 }
 
 Pose FingerFromContact(const ContactVector<double>& x, double r_f, const ObjectSurface& object) {
-  const ChartGeometry<double> go = object.Geometry(x[2], x[3]);
-  const ChartGeometry<double> gf = SphereChart(r_f, x[0], x[1]);
+  const ChartFrame<double> go = object.Frame(x[2], x[3]);
+  const ChartFrame<double> gf = SphereFrame(r_f, x[0], x[1]);
   const double c = std::cos(x[4]), s = std::sin(x[4]);
   // The finger's Gauss frame at the contact, expressed in O.
   Matrix3 G_F;

@@ -375,12 +375,11 @@ Pose FingerCentreInObject(const ContactCoords& x, double r_f, const ObjectSurfac
                           double squeeze_m) {
   Pose X_OF = contact::FingerFromContact(x, r_f, object);
   // The object's Gauss z points into the object (docs/contact.md): −ĉ(u_o, v_o)
-  // on the sphere chart c = r ĉ, +z on a plane face. Written out, as the chart
-  // geometry (metric, curvature) is not needed here.
+  // on the sphere chart c = r ĉ, +z on a plane face. On the sphere the centre
+  // at rigid contact is (r_o + r_f) ĉ, so moving it squeeze_m along −ĉ scales
+  // it (no second evaluation of ĉ).
   if (object.kind == ObjectSurface::Kind::kSphere) {
-    const double cu = std::cos(x[2]);
-    X_OF.translation() -=
-        squeeze_m * Vector3(cu * std::cos(x[3]), cu * std::sin(x[3]), std::sin(x[2]));
+    X_OF.translation() *= 1.0 - squeeze_m / (object.radius + r_f);
   } else {
     X_OF.translation().z() += squeeze_m;
   }

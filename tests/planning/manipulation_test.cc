@@ -107,6 +107,30 @@ TEST(FixedPointPlanTest, GraspStartsAtTheSeedsSqueezedFingertipPose) {
   }
 }
 
+TEST(FingerCentreTest, SqueezesAlongTheObjectNormalForRandomContacts) {
+  // The centre moved squeeze_m into the object along its Gauss z (the
+  // definition) against FingerCentreInObject (on the sphere: the rigid-contact
+  // centre scaled towards the ball's centre); the orientation is untouched.
+  constexpr unsigned kSeed = 4711;
+  std::mt19937 rng(kSeed);
+  SCOPED_TRACE("seed " + std::to_string(kSeed));
+  std::uniform_real_distribution<double> lat(-1.4, 1.4), lon(-kPi, kPi);
+  const ManipulationOptions o = Options();
+  const double r_f = Bench().tip_radius_m[0];
+  for (const contact::ObjectSurface& object :
+       {contact::ObjectSurface::Sphere(o.ball_radius_m), contact::ObjectSurface::Plane()}) {
+    for (int trial = 0; trial < 50; ++trial) {
+      ContactCoords x;
+      x << lat(rng), lon(rng), lat(rng), lon(rng), lon(rng);
+      const Pose rigid = contact::FingerFromContact(x, r_f, object);
+      const Vector3 z_O = object.Geometry(x[2], x[3]).gauss.col(2);
+      const Pose X_OF = FingerCentreInObject(x, r_f, object, o.squeeze_m);
+      EXPECT_LT((X_OF.translation() - (rigid.translation() + o.squeeze_m * z_O)).norm(), 1e-15);
+      EXPECT_EQ(X_OF.linear(), rigid.linear());
+    }
+  }
+}
+
 struct RotationCase {
   const char* name;
   Vector3 axis;

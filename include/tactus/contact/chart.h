@@ -73,19 +73,37 @@ SurfaceMetric<S> PlaneMetric() {
   return m;
 }
 
+/// The point and Gauss frame of a chart at one point: what a pose needs,
+/// without the metric, curvature and torsion.
+template <typename S>
+struct ChartFrame {
+  Vec3<S> point;  ///< c(u, v) [m]
+  Mat3<S> gauss;  ///< Gauss frame, columns x, y, z (z = the seed's normal)
+};
+
+/// The point and Gauss frame of SphereChart(r, u, v) alone.
+template <typename S>
+ChartFrame<S> SphereFrame(const S& r, const S& u, const S& v) {
+  using std::cos;
+  using std::sin;
+  const S cu = cos(u), su = sin(u), cv = cos(v), sv = sin(v);
+  ChartFrame<S> f;
+  f.point << r * cu * cv, r * cu * sv, r * su;
+  f.gauss.col(0) << -su * cv, -su * sv, cu;
+  f.gauss.col(1) << -sv, cv, Constant<S>(0.0);
+  f.gauss.col(2) << -cu * cv, -cu * sv, -su;  // x × y: the inward normal
+  return f;
+}
+
 /// The seed's sphere chart of radius r (4.2, 5.4): c = r (cos u cos v, cos u sin v, sin u),
 /// u ∈ (−π/2, π/2) (the poles are outside the chart), v ∈ [−π, π).
 template <typename S>
 ChartGeometry<S> SphereChart(const S& r, const S& u, const S& v) {
-  using std::cos;
-  using std::sin;
-  const S cu = cos(u), su = sin(u), cv = cos(v), sv = sin(v);
   ChartGeometry<S> g;
   static_cast<SurfaceMetric<S>&>(g) = SphereMetric(r, u);
-  g.point << r * cu * cv, r * cu * sv, r * su;
-  g.gauss.col(0) << -su * cv, -su * sv, cu;
-  g.gauss.col(1) << -sv, cv, Constant<S>(0.0);
-  g.gauss.col(2) << -cu * cv, -cu * sv, -su;  // x × y: the inward normal
+  const ChartFrame<S> f = SphereFrame(r, u, v);
+  g.point = f.point;
+  g.gauss = f.gauss;
   return g;
 }
 

@@ -80,6 +80,12 @@ struct ObjectSurface {
   ChartGeometry<double> Geometry(double u, double v) const {
     return kind == Kind::kSphere ? SphereChart(radius, u, v) : PlaneChart(u, v);
   }
+  /// Geometry(u, v)'s point and Gauss frame alone.
+  ChartFrame<double> Frame(double u, double v) const {
+    if (kind == Kind::kSphere) return SphereFrame(radius, u, v);
+    const ChartGeometry<double> g = PlaneChart(u, v);
+    return {g.point, g.gauss};
+  }
 };
 
 /// Pose of a chart's local frame (Gauss frame at the point) in the body frame.
