@@ -783,7 +783,8 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
       const double cap =
           at_switch && corner_cap > 0.0 ? std::min(speed_cap, corner_cap) : speed_cap;
       if (ro.limit_joint_speed && speed > cap) shrink = 0.98 * cap / speed;
-      if (bound > 0.0) {
+      // A sample the speed shrinks is tried again, and its midpoint measured then.
+      if (bound > 0.0 && shrink == 1.0) {
         // The rolled path's midpoint by cubic Hermite interpolation of the
         // contact coordinates (rates at both ends; its error, ~h⁴/384 · |x⁗|,
         // is far below the bound).
