@@ -386,6 +386,17 @@ Pose FingerCentreInObject(const ContactCoords& x, double r_f, const ObjectSurfac
   return X_OF;
 }
 
+Vector3 FingerCentrePointInObject(const ContactCoords& x, double r_f, const ObjectSurface& object,
+                                  double squeeze_m) {
+  if (object.kind == ObjectSurface::Kind::kSphere) {
+    // (r_o + r_f − squeeze) ĉ(u_o, v_o), ĉ the outward normal of the chart.
+    const double cu = std::cos(x[2]);
+    return (object.radius + r_f - squeeze_m) *
+           Vector3(cu * std::cos(x[3]), cu * std::sin(x[3]), std::sin(x[2]));
+  }
+  return Vector3(x[2], x[3], squeeze_m - r_f);  // below the face (its +z points inside)
+}
+
 Pose FingertipInStation(const BenchKinematics& bench, int finger, const Pose& X_PO,
                         const Pose& X_OF) {
   return bench.X_PS[U(finger)].inverse(Eigen::Isometry) * X_PO * X_OF *
@@ -793,7 +804,7 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
         const ContactCoords x_mid =
             0.5 * (cursor.x + next.x) + (amount / 8.0) * (rate0 - rate1);
         const Vector3 p_true =
-            X_SO * FingerCentreInObject(x_mid, r_f, grasp.object, grasp.squeeze_m).translation();
+            X_SO * FingerCentrePointInObject(x_mid, r_f, grasp.object, grasp.squeeze_m);
         const Vector3 p_line =
             FingerCentreInStation(bench, moving.finger, 0.5 * (q + tr.q.back()));
         error = (p_line - p_true).norm();

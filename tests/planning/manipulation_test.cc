@@ -110,7 +110,8 @@ TEST(FixedPointPlanTest, GraspStartsAtTheSeedsSqueezedFingertipPose) {
 TEST(FingerCentreTest, SqueezesAlongTheObjectNormalForRandomContacts) {
   // The centre moved squeeze_m into the object along its Gauss z (the
   // definition) against FingerCentreInObject (on the sphere: the rigid-contact
-  // centre scaled towards the ball's centre); the orientation is untouched.
+  // centre scaled towards the ball's centre), the orientation untouched, and
+  // the point alone (FingerCentrePointInObject) from the object's chart.
   constexpr unsigned kSeed = 4711;
   std::mt19937 rng(kSeed);
   SCOPED_TRACE("seed " + std::to_string(kSeed));
@@ -127,6 +128,8 @@ TEST(FingerCentreTest, SqueezesAlongTheObjectNormalForRandomContacts) {
       const Pose X_OF = FingerCentreInObject(x, r_f, object, o.squeeze_m);
       EXPECT_LT((X_OF.translation() - (rigid.translation() + o.squeeze_m * z_O)).norm(), 1e-15);
       EXPECT_EQ(X_OF.linear(), rigid.linear());
+      EXPECT_LT((FingerCentrePointInObject(x, r_f, object, o.squeeze_m) - X_OF.translation()).norm(),
+                1e-15);
     }
   }
 }

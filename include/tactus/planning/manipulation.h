@@ -61,6 +61,13 @@ struct Grasp {
 Pose FingerCentreInObject(const ContactCoords& x, double r_f, const contact::ObjectSurface& object,
                           double squeeze_m);
 
+/// FingerCentreInObject(x, …).translation() alone, p_OF [m]: the centre lies
+/// on the object's normal at (u_o, v_o), r_f − squeeze_m from the surface, so
+/// the finger's coordinates and ψ do not enter (two sines and cosines on the
+/// sphere, none on a plane). Real-time safe.
+Vector3 FingerCentrePointInObject(const ContactCoords& x, double r_f,
+                                  const contact::ObjectSurface& object, double squeeze_m);
+
 /// Fingertip pose in its station frame, X_Sf = X_PS⁻¹ X_PO X_OF X_fF⁻¹.
 Pose FingertipInStation(const kinematics::BenchKinematics& bench, int finger, const Pose& X_PO,
                         const Pose& X_OF);
