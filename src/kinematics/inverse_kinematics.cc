@@ -157,21 +157,28 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
     if (only >= 0 && b_e != ((only & 2) != 0)) continue;
 
     // (θ1, θ2): rotation about two intersecting axes (eqs. 5.11–5.13).
-    const pk::Sp2Result sp12 = pk::Subproblem2(j[0].w_S, j[1].w_S, p_b, p2, w_target);
+    // The points first: each branch indicator below comes from a
+    // subproblem's intermediate point, so only the kept solutions' angles
+    // are solved (atan2 twice each).
+    pk::Sp2Result sp12 = pk::Subproblem2Points(j[0].w_S, j[1].w_S, p_b, p2, w_target);
     for (int s = 0; s < sp12.count; ++s) {
       const auto is = static_cast<std::size_t>(s);
-      const double th1 = sp12.theta[is][0], c1 = sp12.cos_theta[is][0], s1 = sp12.sin_theta[is][0];
-      const double th2 = sp12.theta[is][1], c2 = sp12.cos_theta[is][1], s2 = sp12.sin_theta[is][1];
-      const double shoulder = Rotate(j[0].w_S, c1, s1, ahead0).dot(d_shoulder) * shoulder_scale;
+      // Shoulder: (R1 ahead0)·d = ahead0·(R1ᵀ d), and R1ᵀ d = c − P_b for the
+      // point c = e^{−ξ̂1θ1} w_target (axes 1 and 2 meet at P_b).
+      const double shoulder = ahead0.dot(sp12.c[is] - p_b) * shoulder_scale;
       const bool b_s = (shoulder < 0.0) != (zero_sign.shoulder < 0.0);
       if (only >= 0 && b_s != ((only & 1) != 0)) continue;
+      pk::Subproblem2Angles(j[0].w_S, j[1].w_S, p_b, p2, w_target, s, &sp12);
+      const double th1 = sp12.theta[is][0], c1 = sp12.cos_theta[is][0], s1 = sp12.sin_theta[is][0];
+      const double th2 = sp12.theta[is][1], c2 = sp12.cos_theta[is][1], s2 = sp12.sin_theta[is][1];
 
       // The wrist sees only the rotation of g2 = e^{−ξ̂3θ3} e^{−ξ̂2θ2} e^{−ξ̂1θ1} g1
       // (eq. 5.14); g2 fixes P_w, so its subproblems are posed on directions.
       const Matrix3 R_g2 = RotationAbout(j[2].w_S, c3, -s3) * RotationAbout(j[1].w_S, c2, -s2) *
                            RotationAbout(j[0].w_S, c1, -s1) * g1.linear();
-      const pk::Sp2Result sp45 = pk::Subproblem2(j[3].w_S, j[4].w_S, Vector3::Zero(), j[5].w_S,
-                                                 R_g2 * j[5].w_S, options.theta4_if_singular);
+      const Vector3 w6_target = R_g2 * j[5].w_S;
+      pk::Sp2Result sp45 =
+          pk::Subproblem2Points(j[3].w_S, j[4].w_S, Vector3::Zero(), j[5].w_S, w6_target);
       // Solution 0 of the wrist is solved; with an orthogonal wrist its flip
       // is (θ4 + π, π − θ5, θ6 + π), and the wrist indicator changes sign.
       const bool flip_shortcut = m.orthogonal_wrist() && sp45.count == 2;
@@ -185,10 +192,15 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
           wrist_raw[2] = WrapPi(wrist_raw[2] + std::numbers::pi);
           wrist = -wrist;
         } else {
-          const double c4 = sp45.cos_theta[iw][0], s4 = sp45.sin_theta[iw][0];
-          const double c5 = sp45.cos_theta[iw][1], s5 = sp45.sin_theta[iw][1];
           // c = R5(θ5) ω6: the wrist indicator needs no further trigonometry.
           wrist = j[4].w_S.dot(j[3].w_S.cross(sp45.c[iw]));
+          const bool wanted = only < 0 || ((wrist < 0.0) != (zero_sign.wrist < 0.0)) ==
+                                              ((only & 4) != 0);
+          if (!wanted && !flip_shortcut) continue;  // (the flip is solved from this one)
+          pk::Subproblem2Angles(j[3].w_S, j[4].w_S, Vector3::Zero(), j[5].w_S, w6_target, w, &sp45,
+                                options.theta4_if_singular);
+          const double c4 = sp45.cos_theta[iw][0], s4 = sp45.sin_theta[iw][0];
+          const double c5 = sp45.cos_theta[iw][1], s5 = sp45.sin_theta[iw][1];
           const Matrix3 R_g3 =
               RotationAbout(j[4].w_S, c5, -s5) * RotationAbout(j[3].w_S, c4, -s4) * R_g2;
           const pk::Sp1Result sp6 = pk::Subproblem1(j[5].w_S, Vector3::Zero(), n6, R_g3 * n6);

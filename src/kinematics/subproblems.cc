@@ -28,8 +28,8 @@ Sp1Result Subproblem1(const Vector3& w, const Vector3& r, const Vector3& p, cons
   return out;
 }
 
-Sp2Result Subproblem2(const Vector3& w1, const Vector3& w2, const Vector3& r, const Vector3& p,
-                      const Vector3& q, double theta1_if_degenerate, double tol) {
+Sp2Result Subproblem2Points(const Vector3& w1, const Vector3& w2, const Vector3& r,
+                            const Vector3& p, const Vector3& q, double tol) {
   const Vector3 u = p - r;
   const Vector3 v = q - r;
   const double w12 = w1.dot(w2);
@@ -48,25 +48,38 @@ Sp2Result Subproblem2(const Vector3& w1, const Vector3& w2, const Vector3& r, co
   out.count = tangent ? 1 : 2;
   for (int k = 0; k < 2; ++k) {
     const double g = (k == 0) ? gamma : -gamma;
-    const Vector3 c = r + alpha * w1 + beta * w2 + g * w1xw2;
-    const Sp1Result s2 = Subproblem1(w2, r, p, c, tol);
-    const Sp1Result s1 = Subproblem1(w1, r, c, q, tol);
-    const auto i = static_cast<std::size_t>(k);
-    if (s1.degenerate) {
-      out.theta[i][0] = theta1_if_degenerate;
-      out.cos_theta[i][0] = std::cos(theta1_if_degenerate);
-      out.sin_theta[i][0] = std::sin(theta1_if_degenerate);
-    } else {
-      out.theta[i][0] = s1.theta;
-      out.cos_theta[i][0] = s1.cos_theta;
-      out.sin_theta[i][0] = s1.sin_theta;
-    }
-    out.theta[i][1] = s2.theta;
-    out.cos_theta[i][1] = s2.cos_theta;
-    out.sin_theta[i][1] = s2.sin_theta;
-    out.c[i] = c;
-    out.degenerate1[i] = s1.degenerate;
+    out.c[static_cast<std::size_t>(k)] = r + alpha * w1 + beta * w2 + g * w1xw2;
   }
+  return out;
+}
+
+void Subproblem2Angles(const Vector3& w1, const Vector3& w2, const Vector3& r, const Vector3& p,
+                       const Vector3& q, int k, Sp2Result* sol, double theta1_if_degenerate,
+                       double tol) {
+  const auto i = static_cast<std::size_t>(k);
+  const Vector3& c = sol->c[i];
+  const Sp1Result s2 = Subproblem1(w2, r, p, c, tol);
+  const Sp1Result s1 = Subproblem1(w1, r, c, q, tol);
+  if (s1.degenerate) {
+    sol->theta[i][0] = theta1_if_degenerate;
+    sol->cos_theta[i][0] = std::cos(theta1_if_degenerate);
+    sol->sin_theta[i][0] = std::sin(theta1_if_degenerate);
+  } else {
+    sol->theta[i][0] = s1.theta;
+    sol->cos_theta[i][0] = s1.cos_theta;
+    sol->sin_theta[i][0] = s1.sin_theta;
+  }
+  sol->theta[i][1] = s2.theta;
+  sol->cos_theta[i][1] = s2.cos_theta;
+  sol->sin_theta[i][1] = s2.sin_theta;
+  sol->degenerate1[i] = s1.degenerate;
+}
+
+Sp2Result Subproblem2(const Vector3& w1, const Vector3& w2, const Vector3& r, const Vector3& p,
+                      const Vector3& q, double theta1_if_degenerate, double tol) {
+  Sp2Result out = Subproblem2Points(w1, w2, r, p, q, tol);
+  if (out.count == 0) return out;
+  for (int k = 0; k < 2; ++k) Subproblem2Angles(w1, w2, r, p, q, k, &out, theta1_if_degenerate, tol);
   return out;
 }
 

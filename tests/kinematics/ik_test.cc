@@ -57,6 +57,37 @@ TEST(SubproblemTest, Subproblem2FindsBothSolutions) {
   EXPECT_EQ(matches, 1);
 }
 
+TEST(SubproblemTest, Subproblem2InTwoStepsEqualsTheOneCallWhenRandom) {
+  // Points, then the angles of each solution (how the IK solves only the
+  // branches it keeps), bit for bit against Subproblem2.
+  std::mt19937 rng(kSeed + 9);
+  SCOPED_TRACE("seed " + std::to_string(kSeed + 9));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto vec = [&] { return Vector3(u(rng), u(rng), u(rng)); };
+  int solved = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vector3 w1 = vec().normalized(), w2 = vec().normalized(), r = vec(), p = vec();
+    // Half the targets reachable (p turned about both axes), half arbitrary.
+    const Vector3 q = trial % 2 == 0 ? ExpSE3(RevoluteTwist(w1, r), 3 * u(rng)) *
+                                           (ExpSE3(RevoluteTwist(w2, r), 3 * u(rng)) * p)
+                                     : vec();
+    const pk::Sp2Result one = pk::Subproblem2(w1, w2, r, p, q, 0.3);
+    pk::Sp2Result two = pk::Subproblem2Points(w1, w2, r, p, q);
+    ASSERT_EQ(two.count, one.count);
+    for (int k = 0; k < one.count; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      pk::Subproblem2Angles(w1, w2, r, p, q, k, &two, 0.3);
+      EXPECT_EQ(two.c[i], one.c[i]);
+      EXPECT_EQ(two.theta[i], one.theta[i]);
+      EXPECT_EQ(two.cos_theta[i], one.cos_theta[i]);
+      EXPECT_EQ(two.sin_theta[i], one.sin_theta[i]);
+      EXPECT_EQ(two.degenerate1[i], one.degenerate1[i]);
+      ++solved;
+    }
+  }
+  EXPECT_GT(solved, 200);
+}
+
 TEST(SubproblemTest, Subproblem3ReportsNoSolutionOutOfReach) {
   const Vector3 w(0, 0, 1), r(0, 0, 0), p(1, 0, 0), q(3, 0, 0);
   // The rotated p stays on the unit circle: its distance to q spans [2, 4].

@@ -37,6 +37,17 @@ struct Sp2Result {
 Sp2Result Subproblem2(const Vector3& w1, const Vector3& w2, const Vector3& r, const Vector3& p,
                       const Vector3& q, double theta1_if_degenerate = 0.0, double tol = 1e-12);
 
+/// Subproblem 2 in two steps, for a caller that keeps some solutions only and
+/// can choose them from c (a branch indicator, say): count and the points c
+/// (angles not solved), ...
+Sp2Result Subproblem2Points(const Vector3& w1, const Vector3& w2, const Vector3& r,
+                            const Vector3& p, const Vector3& q, double tol = 1e-12);
+/// ... then the angles of solution k (0 or 1) of `sol` from Subproblem2Points
+/// with the same arguments, exactly as Subproblem2 gives them.
+void Subproblem2Angles(const Vector3& w1, const Vector3& w2, const Vector3& r, const Vector3& p,
+                       const Vector3& q, int k, Sp2Result* sol, double theta1_if_degenerate = 0.0,
+                       double tol = 1e-12);
+
 /// Subproblem 3: θ with ‖e^{ξ̂θ} p − q‖ = δ. Up to two solutions.
 struct Sp3Result {
   int count = 0;                  ///< 0, 1 (tangent) or 2
