@@ -13,10 +13,6 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-double WrapPi(double a) {
-  a = std::remainder(a, kTwoPi);  // in [−π, π]
-  return a <= -std::numbers::pi ? a + kTwoPi : a;
-}
 
 // Representative of `a` (mod 2π) inside [lo, hi] closest to `target`; false
 // if no representative lies inside.
@@ -174,9 +170,14 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
 
       // The wrist sees only the rotation of g2 = e^{−ξ̂3θ3} e^{−ξ̂2θ2} e^{−ξ̂1θ1} g1
       // (eq. 5.14); g2 fixes P_w, so its subproblems are posed on directions.
-      const Matrix3 R_g2 = RotationAbout(j[2].w_S, c3, -s3) * RotationAbout(j[1].w_S, c2, -s2) *
-                           RotationAbout(j[0].w_S, c1, -s1) * g1.linear();
-      const Vector3 w6_target = R_g2 * j[5].w_S;
+      // Only R_g2 ω6 and R_g2 n6 are needed: the rotations applied to the two
+      // vectors (Rodrigues) rather than multiplied out.
+      auto to_g2 = [&](const Vector3& v) {
+        return Rotate(j[2].w_S, c3, -s3,
+                      Rotate(j[1].w_S, c2, -s2, Rotate(j[0].w_S, c1, -s1, g1.linear() * v)));
+      };
+      const Vector3 w6_target = to_g2(j[5].w_S);
+      const Vector3 n6_g2 = to_g2(n6);
       pk::Sp2Result sp45 =
           pk::Subproblem2Points(j[3].w_S, j[4].w_S, Vector3::Zero(), j[5].w_S, w6_target);
       // Solution 0 of the wrist is solved; with an orthogonal wrist its flip
@@ -187,9 +188,9 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
       for (int w = 0; w < sp45.count; ++w) {
         const auto iw = static_cast<std::size_t>(w);
         if (w == 1 && flip_shortcut) {
-          wrist_raw[0] = WrapPi(wrist_raw[0] + std::numbers::pi);
-          wrist_raw[1] = WrapPi(std::numbers::pi - wrist_raw[1]);
-          wrist_raw[2] = WrapPi(wrist_raw[2] + std::numbers::pi);
+          wrist_raw[0] = pk::WrapPi(wrist_raw[0] + std::numbers::pi);
+          wrist_raw[1] = pk::WrapPi(std::numbers::pi - wrist_raw[1]);
+          wrist_raw[2] = pk::WrapPi(wrist_raw[2] + std::numbers::pi);
           wrist = -wrist;
         } else {
           // c = R5(θ5) ω6: the wrist indicator needs no further trigonometry.
@@ -201,9 +202,8 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
                                 options.theta4_if_singular);
           const double c4 = sp45.cos_theta[iw][0], s4 = sp45.sin_theta[iw][0];
           const double c5 = sp45.cos_theta[iw][1], s5 = sp45.sin_theta[iw][1];
-          const Matrix3 R_g3 =
-              RotationAbout(j[4].w_S, c5, -s5) * RotationAbout(j[3].w_S, c4, -s4) * R_g2;
-          const pk::Sp1Result sp6 = pk::Subproblem1(j[5].w_S, Vector3::Zero(), n6, R_g3 * n6);
+          const Vector3 n6_g3 = Rotate(j[4].w_S, c5, -s5, Rotate(j[3].w_S, c4, -s4, n6_g2));
+          const pk::Sp1Result sp6 = pk::Subproblem1(j[5].w_S, Vector3::Zero(), n6, n6_g3);
           wrist_raw[0] = sp45.theta[iw][0];
           wrist_raw[1] = sp45.theta[iw][1];
           wrist_raw[2] = sp6.theta;

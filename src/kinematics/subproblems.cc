@@ -6,6 +6,19 @@
 
 namespace tactus::kinematics::pk {
 
+double WrapPi(double a) {
+  constexpr double kPi = std::numbers::pi, kTwoPi = 2.0 * std::numbers::pi;
+  // For π < |a| ≤ 4π, a ∓ 2π is exact (Sterbenz) and is the remainder.
+  if (a > kPi && a <= 3.0 * kPi) {
+    a -= kTwoPi;
+  } else if (a < -kPi && a >= -3.0 * kPi) {
+    a += kTwoPi;
+  } else if (!(std::abs(a) <= kPi)) {
+    a = std::remainder(a, kTwoPi);
+  }
+  return a <= -kPi ? a + kTwoPi : a;
+}
+
 Sp1Result Subproblem1(const Vector3& w, const Vector3& r, const Vector3& p, const Vector3& q,
                       double tol) {
   const Vector3 u = p - r;
@@ -106,11 +119,7 @@ Sp3Result Subproblem3(const Vector3& w, const Vector3& r, const Vector3& p, cons
   const double phi = std::acos(cos_phi);
   const double sin_phi = std::sqrt(std::max(0.0, 1.0 - cos_phi * cos_phi));
   out.count = (1.0 - std::abs(cos_phi) <= tol) ? 1 : 2;
-  auto wrap = [](double a) {
-    a = std::remainder(a, 2.0 * std::numbers::pi);
-    return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-  };
-  out.theta = {wrap(theta0 + phi), wrap(theta0 - phi)};
+  out.theta = {WrapPi(theta0 + phi), WrapPi(theta0 - phi)};
   out.cos_theta = {c0 * cos_phi - s0 * sin_phi, c0 * cos_phi + s0 * sin_phi};
   out.sin_theta = {s0 * cos_phi + c0 * sin_phi, s0 * cos_phi - c0 * sin_phi};
   return out;

@@ -57,6 +57,25 @@ TEST(SubproblemTest, Subproblem2FindsBothSolutions) {
   EXPECT_EQ(matches, 1);
 }
 
+TEST(SubproblemTest, WrapPiEqualsTheRemainderBitForBit) {
+  // The one-addition path against std::remainder, over and past its range
+  // and at the ties.
+  auto reference = [](double a) {
+    a = std::remainder(a, 2 * kPi);
+    return a <= -kPi ? a + 2 * kPi : a;
+  };
+  std::mt19937 rng(kSeed + 8);
+  SCOPED_TRACE("seed " + std::to_string(kSeed + 8));
+  std::uniform_real_distribution<double> u(-12.0, 12.0);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double a = u(rng);
+    EXPECT_EQ(pk::WrapPi(a), reference(a)) << a;
+  }
+  for (double a : {0.0, kPi, -kPi, 2 * kPi, -2 * kPi, 3 * kPi, -3 * kPi, 4 * kPi,
+                   std::nextafter(kPi, 4.0), std::nextafter(-kPi, -4.0), std::nextafter(3 * kPi, 0.0)})
+    EXPECT_EQ(pk::WrapPi(a), reference(a)) << a;
+}
+
 TEST(SubproblemTest, Subproblem2InTwoStepsEqualsTheOneCallWhenRandom) {
   // Points, then the angles of each solution (how the IK solves only the
   // branches it keeps), bit for bit against Subproblem2.

@@ -10,6 +10,10 @@
 
 namespace tactus::kinematics::pk {
 
+/// a wrapped into (−π, π], exactly as std::remainder(a, 2π) (with −π sent to
+/// π); one exact addition for |a| ≤ 3π, the range of sums of two angles.
+double WrapPi(double a);
+
 /// Subproblem 1: θ with e^{ξ̂θ} p = q.
 struct Sp1Result {
   double theta = 0.0;
