@@ -170,8 +170,14 @@ Eigen::VectorXd FreeNilpotentAlgebra::BackwardRate(const Eigen::VectorXd& h,
 Eigen::VectorXd FreeNilpotentAlgebra::LogOfProduct(const Eigen::VectorXd& coords,
                                                    const std::vector<int>& order) const {
   Eigen::VectorXd g = Eigen::VectorXd::Unit(expansion_.rows(), 0), next;
+  bool identity = true;  // g = 1 times the first factor is the factor
   for (int j : order) {
     if (coords[j] == 0.0) continue;
+    if (identity) {
+      g = Exp(coords[j] * expansion_.col(j), basis_.length(j));
+      identity = false;
+      continue;
+    }
     MultiplyInto(g, Exp(coords[j] * expansion_.col(j), basis_.length(j)), next);
     g.swap(next);
   }

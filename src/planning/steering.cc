@@ -90,14 +90,18 @@ int NumericalRank(const Eigen::MatrixXd& columns, double tol) {
   return rank;
 }
 
-Elimination EliminateDependent(const Eigen::MatrixXd& basis_at_x0, double tol) {
+namespace {
+
+// EliminateDependent; `rank` is NumericalRank(basis_at_x0, tol) when the
+// caller has computed it, < 0 when not.
+Elimination Eliminate(const Eigen::MatrixXd& basis_at_x0, double tol, int rank) {
   Elimination e;
   // Every element is kept when all columns together have full column rank:
   // deleting columns raises no singular value above σ_max and lowers none
   // below σ_min (interlacing), so each greedy trial passes too. One SVD
   // instead of one per element.
   if (basis_at_x0.cols() <= basis_at_x0.rows() &&
-      NumericalRank(basis_at_x0, tol) == basis_at_x0.cols()) {
+      (rank >= 0 ? rank : NumericalRank(basis_at_x0, tol)) == basis_at_x0.cols()) {
     for (Eigen::Index j = 0; j < basis_at_x0.cols(); ++j) e.kept.push_back(static_cast<int>(j));
     e.rank = static_cast<int>(e.kept.size());
     e.fold = Eigen::MatrixXd(e.rank, 0);
@@ -115,6 +119,12 @@ Elimination EliminateDependent(const Eigen::MatrixXd& basis_at_x0, double tol) {
   const Eigen::MatrixXd kept = Columns(basis_at_x0, e.kept);
   e.fold = kept.completeOrthogonalDecomposition().solve(Columns(basis_at_x0, e.eliminated));
   return e;
+}
+
+}  // namespace
+
+Elimination EliminateDependent(const Eigen::MatrixXd& basis_at_x0, double tol) {
+  return Eliminate(basis_at_x0, tol, -1);
 }
 
 double StateNorm::operator()(const StateVector& dx) const {
@@ -192,6 +202,7 @@ Plan PlanPass(const DriftlessSystem& system, const StateVector& x0, const StateV
 
   Plan plan;
   Eigen::MatrixXd b0;
+  int rank = -1;  // NumericalRank(b0) where the length search computed it
   if (options.max_length > 0) {
     plan.basis = CachedBasis(m, options.max_length);
     b0 = EvaluateBasis(system, plan.basis, x0);
@@ -206,11 +217,12 @@ Plan PlanPass(const DriftlessSystem& system, const StateVector& x0, const StateV
       b0.conservativeResize(n, basis->size());
       for (int j = static_cast<int>(known); j < basis->size(); ++j)
         b0.col(j) = system.Evaluate(basis->word(j), x0);
-      if (basis->size() >= n && NumericalRank(b0, options.rank_tolerance) == n) break;
+      rank = basis->size() >= n ? NumericalRank(b0, options.rank_tolerance) : -1;
+      if (rank == n) break;
     }
     plan.basis = *basis;
   }
-  plan.elimination = EliminateDependent(b0, options.rank_tolerance);
+  plan.elimination = Eliminate(b0, options.rank_tolerance, rank);
   if (plan.elimination.rank < n)
     throw InvalidArgument("system " + system.name() + " at " + VectorText(x0) +
                           ": brackets of length <= " + std::to_string(plan.basis.max_length()) +
