@@ -92,7 +92,8 @@ Sp2Result Subproblem2(const Vector3& w1, const Vector3& w2, const Vector3& r, co
                       const Vector3& q, double theta1_if_degenerate, double tol) {
   Sp2Result out = Subproblem2Points(w1, w2, r, p, q, tol);
   if (out.count == 0) return out;
-  for (int k = 0; k < 2; ++k) Subproblem2Angles(w1, w2, r, p, q, k, &out, theta1_if_degenerate, tol);
+  for (int k = 0; k < 2; ++k)
+    Subproblem2Angles(w1, w2, r, p, q, k, &out, theta1_if_degenerate, tol);
   return out;
 }
 

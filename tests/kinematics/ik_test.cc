@@ -72,7 +72,8 @@ TEST(SubproblemTest, WrapPiEqualsTheRemainderBitForBit) {
     EXPECT_EQ(pk::WrapPi(a), reference(a)) << a;
   }
   for (double a : {0.0, kPi, -kPi, 2 * kPi, -2 * kPi, 3 * kPi, -3 * kPi, 4 * kPi,
-                   std::nextafter(kPi, 4.0), std::nextafter(-kPi, -4.0), std::nextafter(3 * kPi, 0.0)})
+                   std::nextafter(kPi, 4.0), std::nextafter(-kPi, -4.0),
+                   std::nextafter(3 * kPi, 0.0)})
     EXPECT_EQ(pk::WrapPi(a), reference(a)) << a;
 }
 

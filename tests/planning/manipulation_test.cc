@@ -128,8 +128,8 @@ TEST(FingerCentreTest, SqueezesAlongTheObjectNormalForRandomContacts) {
       const Pose X_OF = FingerCentreInObject(x, r_f, object, o.squeeze_m);
       EXPECT_LT((X_OF.translation() - (rigid.translation() + o.squeeze_m * z_O)).norm(), 1e-15);
       EXPECT_EQ(X_OF.linear(), rigid.linear());
-      EXPECT_LT((FingerCentrePointInObject(x, r_f, object, o.squeeze_m) - X_OF.translation()).norm(),
-                1e-15);
+      const Vector3 p_OF = FingerCentrePointInObject(x, r_f, object, o.squeeze_m);
+      EXPECT_LT((p_OF - X_OF.translation()).norm(), 1e-15);
     }
   }
 }
