@@ -375,16 +375,26 @@ Pose FingerCentreInObject(const ContactCoords& x, double r_f, const ObjectSurfac
                           double squeeze_m) {
   Pose X_OF = contact::FingerFromContact(x, r_f, object);
   // The object's Gauss z points into the object (docs/contact.md): −ĉ(u_o, v_o)
-  // on the sphere chart c = r ĉ, +z on a plane face. Written out, as the chart
-  // geometry (metric, curvature) is not needed here.
+  // on the sphere chart c = r ĉ, +z on a plane face. On the sphere the centre
+  // at rigid contact is (r_o + r_f) ĉ, so moving it squeeze_m along −ĉ scales
+  // it (no second evaluation of ĉ).
   if (object.kind == ObjectSurface::Kind::kSphere) {
-    const double cu = std::cos(x[2]);
-    X_OF.translation() -=
-        squeeze_m * Vector3(cu * std::cos(x[3]), cu * std::sin(x[3]), std::sin(x[2]));
+    X_OF.translation() *= 1.0 - squeeze_m / (object.radius + r_f);
   } else {
     X_OF.translation().z() += squeeze_m;
   }
   return X_OF;
+}
+
+Vector3 FingerCentrePointInObject(const ContactCoords& x, double r_f, const ObjectSurface& object,
+                                  double squeeze_m) {
+  if (object.kind == ObjectSurface::Kind::kSphere) {
+    // (r_o + r_f − squeeze) ĉ(u_o, v_o), ĉ the outward normal of the chart.
+    const double cu = std::cos(x[2]);
+    return (object.radius + r_f - squeeze_m) *
+           Vector3(cu * std::cos(x[3]), cu * std::sin(x[3]), std::sin(x[2]));
+  }
+  return Vector3(x[2], x[3], squeeze_m - r_f);  // below the face (its +z points inside)
 }
 
 Pose FingertipInStation(const BenchKinematics& bench, int finger, const Pose& X_PO,
@@ -660,6 +670,9 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
   const ContactCoords goal = PartialReturnTarget(*system, moving.x, target, ro.finger_return);
   plan.target = goal;
   StateVector x_sub = moving.x;
+  // The plan keeps the passes' segments, not their record of h.
+  SteeringOptions steering = options.steering;
+  steering.backward_coordinates = false;
   try {
     for (int i = 1; i <= ro.sub_moves; ++i) {
       const StateVector xf =
@@ -667,7 +680,7 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
       IterativeOptions iterative = options.iterative;
       const bool last = i == ro.sub_moves;
       if (!last && ro.intermediate_passes > 0) iterative.max_iterations = ro.intermediate_passes;
-      const SteeringResult r = Steer(*system, x_sub, xf, options.steering, iterative);
+      const SteeringResult r = Steer(*system, x_sub, xf, steering, iterative);
       for (const Pass& p : r.passes)
         plan.segments.insert(plan.segments.end(), p.plan.segments.begin(), p.plan.segments.end());
       plan.steering_iterations += r.iterations();
@@ -781,7 +794,8 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
       const double cap =
           at_switch && corner_cap > 0.0 ? std::min(speed_cap, corner_cap) : speed_cap;
       if (ro.limit_joint_speed && speed > cap) shrink = 0.98 * cap / speed;
-      if (bound > 0.0) {
+      // A sample the speed shrinks is tried again, and its midpoint measured then.
+      if (bound > 0.0 && shrink == 1.0) {
         // The rolled path's midpoint by cubic Hermite interpolation of the
         // contact coordinates (rates at both ends; its error, ~h⁴/384 · |x⁗|,
         // is far below the bound).
@@ -790,7 +804,7 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
         const ContactCoords x_mid =
             0.5 * (cursor.x + next.x) + (amount / 8.0) * (rate0 - rate1);
         const Vector3 p_true =
-            X_SO * FingerCentreInObject(x_mid, r_f, grasp.object, grasp.squeeze_m).translation();
+            X_SO * FingerCentrePointInObject(x_mid, r_f, grasp.object, grasp.squeeze_m);
         const Vector3 p_line =
             FingerCentreInStation(bench, moving.finger, 0.5 * (q + tr.q.back()));
         error = (p_line - p_true).norm();

@@ -51,6 +51,15 @@ Eigen::VectorXd FictitiousInputs(const Eigen::MatrixXd& basis_at_x, const Elimin
   return v;
 }
 
+// A P. Hall basis depends only on (m, k); building one (shared Lie words)
+// costs about as much as evaluating it, and a pass may try several lengths.
+const PhilipHallBasis& CachedBasis(int m, int k) {
+  thread_local std::map<std::pair<int, int>, std::unique_ptr<PhilipHallBasis>> cache;
+  std::unique_ptr<PhilipHallBasis>& slot = cache[{m, k}];
+  if (!slot) slot = std::make_unique<PhilipHallBasis>(m, k);
+  return *slot;
+}
+
 // The algebra depends only on (m, k); building it (expansions, least squares,
 // structure constants) costs more than a pass, so each planner thread keeps
 // the few it has used.
@@ -81,8 +90,23 @@ int NumericalRank(const Eigen::MatrixXd& columns, double tol) {
   return rank;
 }
 
-Elimination EliminateDependent(const Eigen::MatrixXd& basis_at_x0, double tol) {
+namespace {
+
+// EliminateDependent; `rank` is NumericalRank(basis_at_x0, tol) when the
+// caller has computed it, < 0 when not.
+Elimination Eliminate(const Eigen::MatrixXd& basis_at_x0, double tol, int rank) {
   Elimination e;
+  // Every element is kept when all columns together have full column rank:
+  // deleting columns raises no singular value above σ_max and lowers none
+  // below σ_min (interlacing), so each greedy trial passes too. One SVD
+  // instead of one per element.
+  if (basis_at_x0.cols() <= basis_at_x0.rows() &&
+      (rank >= 0 ? rank : NumericalRank(basis_at_x0, tol)) == basis_at_x0.cols()) {
+    for (Eigen::Index j = 0; j < basis_at_x0.cols(); ++j) e.kept.push_back(static_cast<int>(j));
+    e.rank = static_cast<int>(e.kept.size());
+    e.fold = Eigen::MatrixXd(e.rank, 0);
+    return e;
+  }
   for (Eigen::Index j = 0; j < basis_at_x0.cols(); ++j) {
     std::vector<int> trial = e.kept;
     trial.push_back(static_cast<int>(j));
@@ -95,6 +119,12 @@ Elimination EliminateDependent(const Eigen::MatrixXd& basis_at_x0, double tol) {
   const Eigen::MatrixXd kept = Columns(basis_at_x0, e.kept);
   e.fold = kept.completeOrthogonalDecomposition().solve(Columns(basis_at_x0, e.eliminated));
   return e;
+}
+
+}  // namespace
+
+Elimination EliminateDependent(const Eigen::MatrixXd& basis_at_x0, double tol) {
+  return Eliminate(basis_at_x0, tol, -1);
 }
 
 double StateNorm::operator()(const StateVector& dx) const {
@@ -172,17 +202,27 @@ Plan PlanPass(const DriftlessSystem& system, const StateVector& x0, const StateV
 
   Plan plan;
   Eigen::MatrixXd b0;
+  int rank = -1;  // NumericalRank(b0) where the length search computed it
   if (options.max_length > 0) {
-    plan.basis = PhilipHallBasis(m, options.max_length);
+    plan.basis = CachedBasis(m, options.max_length);
     b0 = EvaluateBasis(system, plan.basis, x0);
   } else {
+    // The basis of length ≤ L is the first elements of that of length ≤ L + 1
+    // (built in order of length), so each length only evaluates its new
+    // elements; fewer columns than n cannot have rank n.
+    const PhilipHallBasis* basis = nullptr;
     for (int len = 1; len <= kMaxBracketLength; ++len) {
-      plan.basis = PhilipHallBasis(m, len);
-      b0 = EvaluateBasis(system, plan.basis, x0);
-      if (NumericalRank(b0, options.rank_tolerance) == n) break;
+      basis = &CachedBasis(m, len);
+      const Eigen::Index known = b0.cols();
+      b0.conservativeResize(n, basis->size());
+      for (int j = static_cast<int>(known); j < basis->size(); ++j)
+        b0.col(j) = system.Evaluate(basis->word(j), x0);
+      rank = basis->size() >= n ? NumericalRank(b0, options.rank_tolerance) : -1;
+      if (rank == n) break;
     }
+    plan.basis = *basis;
   }
-  plan.elimination = EliminateDependent(b0, options.rank_tolerance);
+  plan.elimination = Eliminate(b0, options.rank_tolerance, rank);
   if (plan.elimination.rank < n)
     throw InvalidArgument("system " + system.name() + " at " + VectorText(x0) +
                           ": brackets of length <= " + std::to_string(plan.basis.max_length()) +
@@ -202,7 +242,7 @@ Plan PlanPass(const DriftlessSystem& system, const StateVector& x0, const StateV
   Eigen::VectorXd hf;
   if (options.h_integration == HIntegration::kExact && options.nominal == NominalInputs::kAtStart) {
     // Constant v: S(1) = e^{Σ v_i B_i}, both coordinate sets in closed form.
-    plan.h = algebra.BackwardOfExp(plan.v);
+    if (options.backward_coordinates) plan.h = algebra.BackwardOfExp(plan.v);
     hf = algebra.ForwardOfExp(plan.v);
   } else {
     // ḣ = Q(h) v(t), h(0) = 0, on t ∈ [0, 1] (RK4).
