@@ -91,18 +91,28 @@ void Supervisor::StopMotion() {
   pending_plan_ = 0;  // a plan still on its way is no longer wanted
 }
 
-bool Supervisor::RequestPlan(CommandKind kind, const BenchJoints& target) {
-  if (!have_records_) return false;
+PlanRequest Supervisor::NewRequest(CommandKind kind) {
   PlanRequest r;
   r.id = next_plan_id_++;
   r.kind = kind;
   r.from = joints_;
-  r.to = target;
+  r.to = joints_;
   r.start_counts = counts_;
+  return r;
+}
+
+bool Supervisor::Submit(const PlanRequest& r) {
   if (!plan_requests_.TryPush(r)) return false;
   pending_plan_ = r.id;
-  pending_kind_ = kind;
+  pending_kind_ = r.kind;
   return true;
+}
+
+bool Supervisor::RequestPlan(CommandKind kind, const BenchJoints& target) {
+  if (!have_records_) return false;
+  PlanRequest r = NewRequest(kind);
+  r.to = target;
+  return Submit(r);
 }
 
 RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
@@ -282,19 +292,12 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
         regrasps_ = 0;
         if (!RequestRotationStep(now_s)) return RejectCode::kBusy;
       } else {
-        PlanRequest r;
-        r.id = next_plan_id_++;
-        r.kind = c.kind;
-        r.from = joints_;
-        r.to = joints_;
-        r.start_counts = counts_;
+        PlanRequest r = NewRequest(c.kind);
         r.displacement_m = c.displacement_m;
         r.rotate = c.rotate;  // the finger model
         r.fingers = hand_mask_;
         rotate_ = c.rotate;
-        if (!plan_requests_.TryPush(r)) return RejectCode::kBusy;
-        pending_plan_ = r.id;
-        pending_kind_ = c.kind;
+        if (!Submit(r)) return RejectCode::kBusy;
         manip_phase_ = ManipPhase::kNone;
       }
       lease_client_ = c.client_id;
@@ -378,40 +381,24 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
 
 bool Supervisor::RequestRoll(std::uint32_t mask) {
   if (!have_records_) return false;
-  PlanRequest r;
-  r.id = next_plan_id_++;
-  r.kind = CommandKind::kRotate;
-  r.from = joints_;
-  r.to = joints_;
+  PlanRequest r = NewRequest(CommandKind::kRotate);
   for (std::size_t f = 0; f < kFingers; ++f)
     if ((mask >> f) & 1u) r.to[f] = home_grasp_[f];  // its home contact: where acquire left it
-  r.start_counts = counts_;
   r.rotate = rotate_;
   r.rotate.angle_rad = 0.0;
   r.fingers = hand_mask_;
   r.roll_mask = static_cast<std::uint8_t>(mask);
-  if (!plan_requests_.TryPush(r)) return false;
-  pending_plan_ = r.id;
-  pending_kind_ = CommandKind::kRotate;
-  return true;
+  return Submit(r);
 }
 
 bool Supervisor::RequestFaceSwitchLeg(std::uint8_t leg) {
   if (!have_records_) return false;
-  PlanRequest r;
-  r.id = next_plan_id_++;
-  r.kind = CommandKind::kSwitchFace;
-  r.from = joints_;
-  r.to = joints_;
-  r.start_counts = counts_;
+  PlanRequest r = NewRequest(CommandKind::kSwitchFace);
   r.fingers = hand_mask_;
   r.face_leg = leg;
   r.face_finger = static_cast<std::uint8_t>(regrasp_finger_);
   r.to_face = switch_to_face_;
-  if (!plan_requests_.TryPush(r)) return false;
-  pending_plan_ = r.id;
-  pending_kind_ = CommandKind::kSwitchFace;
-  return true;
+  return Submit(r);
 }
 
 void Supervisor::ObserveEdges(const std::array<bool, kFingers>& at_edge,
@@ -756,18 +743,11 @@ std::size_t Supervisor::NextHandFinger(std::size_t from) const {
 bool Supervisor::RequestRotationStep(double now_s) {
   const double step =
       std::copysign(std::min(std::abs(remaining_rad_), rotate_.max_step_rad), remaining_rad_);
-  PlanRequest r;
-  r.id = next_plan_id_++;
-  r.kind = CommandKind::kRotate;
-  r.from = joints_;
-  r.to = joints_;
-  r.start_counts = counts_;
+  PlanRequest r = NewRequest(CommandKind::kRotate);
   r.rotate = rotate_;
   r.rotate.angle_rad = step;
   r.fingers = hand_mask_;
-  if (!plan_requests_.TryPush(r)) return false;
-  pending_plan_ = r.id;
-  pending_kind_ = CommandKind::kRotate;
+  if (!Submit(r)) return false;
   step_rad_ = step;
   manip_phase_ = ManipPhase::kRotateStep;
   Event(now_s, "rotation step %d: %.2f deg (%.2f of %.2f deg done)", rotation_steps_ + 1,

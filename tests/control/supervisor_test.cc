@@ -47,6 +47,16 @@ class Rig {
     return sup_->OnCommand(c, t_);
   }
 
+  RejectCode SetParameter(const std::string& name, double value) {
+    Command c;
+    c.kind = CommandKind::kSetParameter;
+    c.client_id = 1;
+    c.seq = ++seq_;
+    std::copy(name.begin(), name.end(), c.name.begin());
+    c.value = value;
+    return sup_->OnCommand(c, t_);
+  }
+
   void Tick() {
     ContourStreamer::Records r{};
     for (std::size_t b = 0; b < 3; ++b) {
@@ -139,15 +149,7 @@ TEST(SupervisorTest, IllegalCommandsAreRejectedAndMoveNothing) {
 // out of range and changes nothing.
 TEST(SupervisorTest, ReconfigureParameterTakesTheThreeModes) {
   Rig rig;
-  const auto set = [&](double value) {
-    Command c;
-    c.kind = CommandKind::kSetParameter;
-    c.client_id = 1;
-    const std::string name = "reconfigure";
-    std::copy(name.begin(), name.end(), c.name.begin());
-    c.value = value;
-    return rig.sup_->OnCommand(c, 0.0);
-  };
+  const auto set = [&](double value) { return rig.SetParameter("reconfigure", value); };
   using R = ManipulateConfig::Reconfigure;
   EXPECT_EQ(rig.sup_->reconfigure_mode(), R::kRegrasp);
   EXPECT_EQ(set(2.0), RejectCode::kNone);
@@ -164,15 +166,7 @@ TEST(SupervisorTest, ReconfigureParameterTakesTheThreeModes) {
 
 TEST(SupervisorTest, RollTogetherParameterTakesTheThreeGroups) {
   Rig rig;
-  const auto set = [&](double value) {
-    Command c;
-    c.kind = CommandKind::kSetParameter;
-    c.client_id = 1;
-    const std::string name = "roll_together";
-    std::copy(name.begin(), name.end(), c.name.begin());
-    c.value = value;
-    return rig.sup_->OnCommand(c, 0.0);
-  };
+  const auto set = [&](double value) { return rig.SetParameter("roll_together", value); };
   using G = ManipulateConfig::RollGroup;
   EXPECT_EQ(rig.sup_->roll_group(), G::kOne);
   EXPECT_EQ(set(1.0), RejectCode::kNone);

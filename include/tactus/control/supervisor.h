@@ -437,6 +437,10 @@ class Supervisor {
   int face_switches_ = 0;
   bool RequestFaceSwitchLeg(std::uint8_t leg);
   bool RequestRoll(std::uint32_t mask);
+  // A plan request from where the arms are (from = to = the joints now), and
+  // its hand-over to the planner (false: the queue is full).
+  PlanRequest NewRequest(CommandKind kind);
+  bool Submit(const PlanRequest& r);
   BenchJoints joints_{};
   board::BenchCounts counts_{};
   // Calibration by touch.
