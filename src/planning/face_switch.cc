@@ -290,13 +290,7 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
       const auto contact = piece.contact(p);
       moving.face.push_back(contact.first);
       moving.contact.push_back(contact.second);
-      plan.X_PO.push_back(hold.X_PO);
-      for (FingerTrajectory& other : plan.fingers)
-        if (!other.moving) {
-          other.q.push_back(other.q.back());
-          other.face.push_back(other.face.back());
-          other.contact.push_back(other.contact.back());
-        }
+      detail::AppendHolders(hold.X_PO, &plan);
     }
   }
   const ContactCoords& end = moving.contact.back();

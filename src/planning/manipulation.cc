@@ -74,6 +74,16 @@ const char* SampleDetail(PlanStatus s) {
   }
 }
 
+void AppendHolders(const Pose& X_PO, ManipulationPlan* plan) {
+  plan->X_PO.push_back(X_PO);
+  for (FingerTrajectory& other : plan->fingers)
+    if (!other.moving) {
+      other.q.push_back(other.q.back());
+      other.contact.push_back(other.contact.back());
+      if (!other.face.empty()) other.face.push_back(other.face.back());
+    }
+}
+
 }  // namespace detail
 
 namespace {
@@ -848,12 +858,7 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
     cursor = next;
     tr.q.push_back(q);
     tr.contact.push_back(cursor.x);
-    plan.X_PO.push_back(grasp.X_PO);
-    for (FingerTrajectory& other : plan.fingers)
-      if (!other.moving) {
-        other.q.push_back(other.q.back());
-        other.contact.push_back(other.contact.back());
-      }
+    detail::AppendHolders(grasp.X_PO, &plan);
   }
   const MeasuredContact end =
       ContactFromJoints(bench, moving.finger, tr.q.back(), grasp.X_PO, grasp.object);

@@ -23,4 +23,9 @@ PlanStatus SolveSample(const kinematics::BenchKinematics& bench, const Pose& X_S
 // Text for a SolveSample failure.
 const char* SampleDetail(PlanStatus s);
 
+// The rest of a sample of a plan that moves one finger (its own joints and
+// contact already appended): the object at X_PO, and every finger that does
+// not move repeating its last joints, contact and (cube plans) face.
+void AppendHolders(const Pose& X_PO, ManipulationPlan* plan);
+
 }  // namespace tactus::planning::detail
