@@ -21,6 +21,11 @@
 namespace tactus::app {
 namespace {
 
+// "status: detail" of a plan's build or check.
+std::string CheckText(const planning::PlanCheck& c) {
+  return std::string(planning::PlanStatusName(c.status)) + ": " + c.detail;
+}
+
 std::int64_t WallMicros() {
   return std::chrono::duration_cast<std::chrono::microseconds>(
              std::chrono::system_clock::now().time_since_epoch())
@@ -378,7 +383,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
   }
   const planning::PlanCheck check = planning::CheckPlan(bench_, grasp, plan, options.checks);
   if (!check.ok()) {
-    *why = std::string(planning::PlanStatusName(check.status)) + ": " + check.detail;
+    *why = CheckText(check);
     // Where: which finger, and how far into the motion (it is linear in time).
     if (check.finger >= 0) *why += " (finger " + std::to_string(check.finger + 1);
     if (check.sample >= 0) {
@@ -488,15 +493,11 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
       *why = std::string("rolling reconfiguration: ") + e.what() + finger;
       return nullptr;
     }
-    if (!plan.build.ok()) {
-      *why = std::string("rolling reconfiguration: ") +
-             planning::PlanStatusName(plan.build.status) + ": " + plan.build.detail + finger;
-      return nullptr;
-    }
-    const planning::PlanCheck check = planning::CheckPlan(bench_, grasp, plan, options.checks);
+    const planning::PlanCheck check = plan.build.ok()
+                                          ? planning::CheckPlan(bench_, grasp, plan, options.checks)
+                                          : plan.build;
     if (!check.ok()) {
-      *why = std::string("rolling reconfiguration: ") + planning::PlanStatusName(check.status) +
-             ": " + check.detail + finger;
+      *why = "rolling reconfiguration: " + CheckText(check) + finger;
       return nullptr;
     }
     std::fprintf(stderr,
@@ -621,8 +622,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceSwitch(const control::
   grasp.X_PO = cube_hold_.X_PO;
   const planning::PlanCheck check = planning::CheckPlan(bench_, grasp, plan, options.checks);
   if (!check.ok()) {
-    *why = std::string("face switch ") + planning::FaceSwitchLegName(leg) + ": " +
-           planning::PlanStatusName(check.status) + ": " + check.detail;
+    *why = std::string("face switch ") + planning::FaceSwitchLegName(leg) + ": " + CheckText(check);
     return nullptr;
   }
   auto traj = std::make_unique<control::BenchTrajectory>();
