@@ -232,17 +232,12 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
   if (!(c.acquire_tolerance_m > 0.0)) acq.Fail("tolerance must be positive");
 
   if (const auto man = root.Find("manipulate")) {
-    const std::string r = (*man)["reconfigure"].OneOf({"regrasp", "rolling", "none"});
-    c.manipulate.reconfigure = r == "none"      ? control::ManipulateConfig::Reconfigure::kNone
-                               : r == "rolling" ? control::ManipulateConfig::Reconfigure::kRolling
-                                                : control::ManipulateConfig::Reconfigure::kRegrasp;
-    if (const auto g = man->Find("roll_together")) {
-      const std::string group = g->OneOf({"one", "opposite_pair", "hand"});
-      c.manipulate.roll_group = group == "one" ? control::ManipulateConfig::RollGroup::kOne
-                                : group == "opposite_pair"
-                                    ? control::ManipulateConfig::RollGroup::kOppositePair
-                                    : control::ManipulateConfig::RollGroup::kHand;
-    }
+    using M = control::ManipulateConfig;
+    c.manipulate.reconfigure = static_cast<M::Reconfigure>((*man)["reconfigure"].IndexOf(
+        {M::kReconfigureNames.begin(), M::kReconfigureNames.end()}));
+    if (const auto g = man->Find("roll_together"))
+      c.manipulate.roll_group = static_cast<M::RollGroup>(
+          g->IndexOf({M::kRollGroupNames.begin(), M::kRollGroupNames.end()}));
     c.manipulate.default_max_step_rad = config::ReadAngle(*man, "max_step");
     if (!(c.manipulate.default_max_step_rad > 0.0 &&
           c.manipulate.default_max_step_rad <= units::DegreesToRadians(180.0)))

@@ -215,16 +215,17 @@ ScenarioStep ReadStep(const Field& item) {
     if (n.empty() || n.size() + 1 > s.command.name.size())
       o["name"].Fail("must have 1 to " + std::to_string(s.command.name.size() - 1) + " characters");
     std::copy(n.begin(), n.end(), s.command.name.begin());
+    // Modes by name, as in tactusd.yaml; the wire carries the name's index.
+    using M = control::ManipulateConfig;
     const Field v = o["value"];
-    if (n == "reconfigure") {  // by name, as in tactusd.yaml (the wire carries 0, 1, 2)
-      const std::string mode = v.OneOf({"none", "regrasp", "rolling"});
-      s.command.value = mode == "none" ? 0.0 : mode == "regrasp" ? 1.0 : 2.0;
-    } else if (n == "roll_together") {
-      const std::string group = v.OneOf({"one", "opposite_pair", "hand"});
-      s.command.value = group == "one" ? 0.0 : group == "opposite_pair" ? 1.0 : 2.0;
-    } else {
+    if (n == "reconfigure")
+      s.command.value = static_cast<double>(
+          v.IndexOf({M::kReconfigureNames.begin(), M::kReconfigureNames.end()}));
+    else if (n == "roll_together")
+      s.command.value =
+          static_cast<double>(v.IndexOf({M::kRollGroupNames.begin(), M::kRollGroupNames.end()}));
+    else
       s.command.value = v.Number();
-    }
   }
   return s;
 }

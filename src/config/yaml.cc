@@ -1,5 +1,6 @@
 #include "tactus/config/yaml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -147,6 +148,12 @@ std::string Field::OneOf(const std::vector<std::string>& allowed) const {
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
   Fail("value '" + value + "' is not one of: " + list);
+}
+
+std::size_t Field::IndexOf(const std::vector<std::string>& allowed) const {
+  const std::string value = OneOf(allowed);
+  return static_cast<std::size_t>(std::find(allowed.begin(), allowed.end(), value) -
+                                  allowed.begin());
 }
 
 std::vector<double> Field::NumberList() const {

@@ -1,6 +1,7 @@
 #include "tactus/control/supervisor.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -13,18 +14,17 @@ namespace tactus::control {
 
 namespace {
 constexpr double kPiRad = 3.14159265358979323846;
+
+// A set-parameter value that is the code of one of `count` modes: 0, 1, ...
+bool IsModeCode(double value, std::size_t count) {
+  return value >= 0.0 && value < static_cast<double>(count) && value == std::floor(value);
+}
 }  // namespace
 
 const char* ReconfigureName(ManipulateConfig::Reconfigure r) {
-  switch (r) {
-    case ManipulateConfig::Reconfigure::kNone:
-      return "none";
-    case ManipulateConfig::Reconfigure::kRegrasp:
-      return "regrasp";
-    case ManipulateConfig::Reconfigure::kRolling:
-      return "rolling";
-  }
-  return "unknown";
+  const auto i = static_cast<std::size_t>(r);
+  return i < ManipulateConfig::kReconfigureNames.size() ? ManipulateConfig::kReconfigureNames[i]
+                                                         : "unknown";
 }
 
 const char* SupervisorStateName(SupervisorState s) {
@@ -235,20 +235,19 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
         config_.lease_timeout_s = c.value;
         return RejectCode::kNone;
       }
+      // Modes by code, the index of their name (ManipulateConfig::k*Names).
       if (std::strcmp(c.name.data(), "roll_together") == 0) {  // 0 one, 1 opposite pair, 2 hand
-        if (c.value != 0.0 && c.value != 1.0 && c.value != 2.0) return RejectCode::kOutOfRange;
+        if (!IsModeCode(c.value, ManipulateConfig::kRollGroupNames.size()))
+          return RejectCode::kOutOfRange;
         if (s == SupervisorState::kMoving) return RejectCode::kIllegalInState;
-        manipulate_.roll_group = c.value == 0.0   ? ManipulateConfig::RollGroup::kOne
-                                 : c.value == 1.0 ? ManipulateConfig::RollGroup::kOppositePair
-                                                  : ManipulateConfig::RollGroup::kHand;
+        manipulate_.roll_group = static_cast<ManipulateConfig::RollGroup>(c.value);
         return RejectCode::kNone;
       }
       if (std::strcmp(c.name.data(), "reconfigure") == 0) {  // 0 none, 1 regrasp, 2 rolling
-        if (c.value != 0.0 && c.value != 1.0 && c.value != 2.0) return RejectCode::kOutOfRange;
+        if (!IsModeCode(c.value, ManipulateConfig::kReconfigureNames.size()))
+          return RejectCode::kOutOfRange;
         if (s == SupervisorState::kMoving) return RejectCode::kIllegalInState;
-        manipulate_.reconfigure = c.value == 0.0   ? ManipulateConfig::Reconfigure::kNone
-                                  : c.value == 1.0 ? ManipulateConfig::Reconfigure::kRegrasp
-                                                   : ManipulateConfig::Reconfigure::kRolling;
+        manipulate_.reconfigure = static_cast<ManipulateConfig::Reconfigure>(c.value);
         return RejectCode::kNone;
       }
       return RejectCode::kUnknownParameter;
@@ -281,9 +280,7 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
         // three-finger hand (seed: fingers 1, 3, 4) has two of them at right
         // angles when an opposing one lets go, so it gets one step only. A
         // rolling finger keeps its contact: three fingers are enough.
-        int hand = 0;
-        for (std::size_t f = 0; f < kFingers; ++f) hand += (hand_mask_ >> f) & 1u;
-        if (hand < 4 && manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRegrasp &&
+        if (HandSize() < 4 && manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRegrasp &&
             std::abs(c.rotate.angle_rad) > rotate_.max_step_rad + 1e-12)
           return RejectCode::kUnsupported;
         remaining_rad_ = c.rotate.angle_rad;
@@ -318,9 +315,7 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
       std::size_t f = 0;
       while (f < kFingers && ((c.finger_mask >> f) & 1u) == 0) ++f;
       if (f >= kFingers || ((hand_mask_ >> f) & 1u) == 0) return RejectCode::kOutOfRange;
-      int hand = 0;
-      for (std::size_t g = 0; g < kFingers; ++g) hand += (hand_mask_ >> g) & 1u;
-      if (hand < 4) return RejectCode::kUnsupported;  // three must hold while one moves
+      if (HandSize() < 4) return RejectCode::kUnsupported;  // three must hold while one moves
       target_ = joints_;
       motion_kind_ = c.kind;
       acquire_phase_ = AcquirePhase::kNone;
@@ -734,6 +729,8 @@ void Supervisor::NextAcquireStep(double now_s) {
   Event(now_s, "%s (step %d, max |delta| %.2f mm)", why, close_iterations_, largest * 1e3);
 }
 
+int Supervisor::HandSize() const { return std::popcount(hand_mask_); }
+
 std::size_t Supervisor::NextHandFinger(std::size_t from) const {
   for (std::size_t f = from; f < kFingers; ++f)
     if ((hand_mask_ >> f) & 1u) return f;
@@ -761,15 +758,28 @@ void Supervisor::NextManipulationStep(double now_s) {
     lease_client_ = 0;
     Enter(SupervisorState::kIdle, now_s, why);
   };
+  const auto queue_full = [&] {
+    HaltAllBoards();
+    Latch(kFaultPlan, now_s, "manipulation: plan queue full");
+  };
   const auto request = [&](const BenchJoints& target, ManipPhase next) {
     if (!RequestPlan(CommandKind::kMove, target)) {
-      HaltAllBoards();
-      Latch(kFaultPlan, now_s, "manipulation: plan queue full");
+      queue_full();
+      return;
+    }
+    manip_phase_ = next;
+  };
+  // The next leg of a face switch (planning::FaceSwitchLeg), then `next`.
+  const auto switch_leg = [&](std::uint8_t leg, ManipPhase next) {
+    if (!RequestFaceSwitchLeg(leg)) {
+      queue_full();
       return;
     }
     manip_phase_ = next;
   };
   const auto finger_bit = [&] { return 1u << regrasp_finger_; };
+  // The fingers of the reconfiguration in hand: the rolling group, or the regrasping finger.
+  const auto reconfiguring = [&] { return rolled_ ? roll_mask_ : finger_bit(); };
   // The perpendicular pair of the regrasping finger: the hand without it and its opposite.
   const auto perpendicular = [&] {
     const std::uint32_t off = finger_bit() | (1u << manipulate_.opposite[regrasp_finger_]);
@@ -836,15 +846,16 @@ void Supervisor::NextManipulationStep(double now_s) {
   const auto roll = [&] {
     roll_mask_ = moving_group(regrasp_finger_);
     if (!RequestRoll(roll_mask_)) {
-      HaltAllBoards();
-      Latch(kFaultPlan, now_s, "manipulation: plan queue full");
+      queue_full();
       return;
     }
     manip_phase_ = ManipPhase::kRoll;
     rolled_ = true;
     char names[16] = {};
     for (std::size_t g = 0, n = 0; g < kFingers; ++g)
-      if ((roll_mask_ >> g) & 1u) n += std::snprintf(names + n, sizeof names - n, n ? "+%zu" : "%zu", g + 1);
+      if ((roll_mask_ >> g) & 1u)
+        n += static_cast<std::size_t>(
+            std::snprintf(names + n, sizeof names - n, n ? "+%zu" : "%zu", g + 1));
     Event(now_s, "reconfigure finger %s: rolling back to the home contact", names);
   };
   const auto reconfigure_finger = [&] {
@@ -863,20 +874,14 @@ void Supervisor::NextManipulationStep(double now_s) {
     if (!secure()) reconfigure_finger();
   };
   const auto next_rotation = [&] {
-    if (!RequestRotationStep(now_s)) {
-      HaltAllBoards();
-      Latch(kFaultPlan, now_s, "manipulation: plan queue full");
-    }
+    if (!RequestRotationStep(now_s)) queue_full();
   };
   // A finger's regrasp is over: the next finger of the hand, or the next step.
   const auto regrasped = [&] {
-    const std::uint32_t done = rolled_ ? roll_mask_ : 1u << regrasp_finger_;
+    const std::uint32_t done = reconfiguring();
     reconfigured_ |= done;
-    for (std::size_t g = 0; g < kFingers; ++g)
-      if ((done >> g) & 1u) {
-        ++regrasps_;
-        ++(rolled_ ? reconfigurations_.rolled : reconfigurations_.regrasped);
-      }
+    regrasps_ += std::popcount(done);
+    (rolled_ ? reconfigurations_.rolled : reconfigurations_.regrasped) += std::popcount(done);
     std::size_t next = NextHandFinger(regrasp_finger_ + 1);
     while (next < kFingers && ((reconfigured_ >> next) & 1u)) next = NextHandFinger(next + 1);
     if (next < kFingers)
@@ -946,9 +951,7 @@ void Supervisor::NextManipulationStep(double now_s) {
         // log): a four-finger hand regrasps that finger instead; three
         // fingers cannot let one go, so the rotation stops, the object held.
         roll_refused_ = false;
-        int hand = 0;
-        for (std::size_t g = 0; g < kFingers; ++g) hand += (hand_mask_ >> g) & 1u;
-        if (hand < 4) {
+        if (HandSize() < 4) {
           finish("planning failed: rolling reconfiguration refused");
           return;
         }
@@ -966,14 +969,13 @@ void Supervisor::NextManipulationStep(double now_s) {
         regrasped();
         return;
       }
-      StartClosing(rolled_ ? roll_mask_ : finger_bit());
+      StartClosing(reconfiguring());
       [[fallthrough]];
     case ManipPhase::kRegraspClose: {
       BenchJoints target = joints_;
       bool settled = true;
       double largest = 0.0;
-      if (!ClosingStep(rolled_ ? roll_mask_ : finger_bit(), &target, &settled, &largest, now_s))
-        return;
+      if (!ClosingStep(reconfiguring(), &target, &settled, &largest, now_s)) return;
       if (!settled && ++close_iterations_ <= acquire_.max_iterations) {
         request(target, ManipPhase::kRegraspClose);
         return;
@@ -1009,12 +1011,7 @@ void Supervisor::NextManipulationStep(double now_s) {
       finish("released");
       return;
     case ManipPhase::kSwitchSqueeze:
-      if (!RequestFaceSwitchLeg(0)) {
-        HaltAllBoards();
-        Latch(kFaultPlan, now_s, "manipulation: plan queue full");
-        return;
-      }
-      manip_phase_ = ManipPhase::kSwitchPlace;
+      switch_leg(0, ManipPhase::kSwitchPlace);
       return;
     case ManipPhase::kSwitchPlace:
       edge_armed_ = false;
@@ -1022,12 +1019,7 @@ void Supervisor::NextManipulationStep(double now_s) {
       edge_detected_ = false;
       Event(now_s, "face switch finger %zu: placed near the edge, going to it",
             regrasp_finger_ + 1);
-      if (!RequestFaceSwitchLeg(1)) {
-        HaltAllBoards();
-        Latch(kFaultPlan, now_s, "manipulation: plan queue full");
-        return;
-      }
-      manip_phase_ = ManipPhase::kSwitchRoll;
+      switch_leg(1, ManipPhase::kSwitchRoll);
       return;
     case ManipPhase::kSwitchRoll:
       if (!edge_detected_) {
@@ -1036,22 +1028,12 @@ void Supervisor::NextManipulationStep(double now_s) {
               "face switch: the approach ended and the pads never felt the edge");
         return;
       }
-      if (!RequestFaceSwitchLeg(2)) {
-        HaltAllBoards();
-        Latch(kFaultPlan, now_s, "manipulation: plan queue full");
-        return;
-      }
-      manip_phase_ = ManipPhase::kSwitchPivot;
+      switch_leg(2, ManipPhase::kSwitchPivot);
       return;
     case ManipPhase::kSwitchPivot:
       Event(now_s, "face switch finger %zu: over the edge, rolling on face %u", regrasp_finger_ + 1,
             static_cast<unsigned>(switch_to_face_));
-      if (!RequestFaceSwitchLeg(3)) {
-        HaltAllBoards();
-        Latch(kFaultPlan, now_s, "manipulation: plan queue full");
-        return;
-      }
-      manip_phase_ = ManipPhase::kSwitchRollOn;
+      switch_leg(3, ManipPhase::kSwitchRollOn);
       return;
     case ManipPhase::kSwitchRollOn: {
       ++face_switches_;

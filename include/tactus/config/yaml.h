@@ -58,6 +58,8 @@ class Field {
   std::string String() const;
   /// One of `allowed`; the message lists them.
   std::string OneOf(const std::vector<std::string>& allowed) const;
+  /// The index in `allowed` of the value (OneOf's check and message).
+  std::size_t IndexOf(const std::vector<std::string>& allowed) const;
   /// A sequence of exactly N finite numbers.
   template <std::size_t N>
   std::array<double, N> Numbers() const;

@@ -133,6 +133,10 @@ struct ManipulateConfig {
     kHand,          ///< every finger of the hand at once (no finger holds still)
   };
   RollGroup roll_group = RollGroup::kOne;
+  /// The names of Reconfigure's and RollGroup's values in their order (config
+  /// and scenario files); the index is also set-parameter's code.
+  static constexpr std::array<const char*, 3> kReconfigureNames{"none", "regrasp", "rolling"};
+  static constexpr std::array<const char*, 3> kRollGroupNames{"one", "opposite_pair", "hand"};
   double default_max_step_rad = 0.5235987755982988;  ///< when the command gives none: 30°
   double retract_m = 0.0254;       ///< regrasp: back off 1 in along -x of the fingertip
   double release_open_m = 0.0508;  ///< release: open 2 in along -x after lowering
@@ -437,6 +441,7 @@ class Supervisor {
   int face_switches_ = 0;
   bool RequestFaceSwitchLeg(std::uint8_t leg);
   bool RequestRoll(std::uint32_t mask);
+  int HandSize() const;  // fingers in the hand
   // A plan request from where the arms are (from = to = the joints now), and
   // its hand-over to the planner (false: the queue is full).
   PlanRequest NewRequest(CommandKind kind);
