@@ -17,8 +17,10 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // Representative of `a` (mod 2π) inside [lo, hi] closest to `target`; false
 // if no representative lies inside.
 bool ShiftIntoLimits(double a, double lo, double hi, double target, double* out) {
-  // Candidate nearest to target, then step toward the interval.
-  double best = a + kTwoPi * std::round((target - a) / kTwoPi);
+  // Candidate nearest to target, then step toward the interval. Within 3 rad
+  // of the target, a itself (the round would give 0: skipped, it is most calls).
+  double best =
+      std::abs(target - a) < 3.0 ? a : a + kTwoPi * std::round((target - a) / kTwoPi);
   if (best >= lo && best <= hi) {
     *out = best;
     return true;

@@ -282,6 +282,8 @@ Vector3 FingerCentreInStation(const BenchKinematics& bench, int finger, const Jo
 // Contact-coordinate rates for rolling at (ω_x, ω_y) (Montana, eq. 3.25).
 ContactCoords RollingRates(const ContactCoords& x, double r_f, const ObjectSurface& object,
                            double wx, double wy) {
+  if (object.kind == ObjectSurface::Kind::kSphere)
+    return contact::SphereRollingRates(x, r_f, object.radius, wx, wy);
   Eigen::Matrix<double, 6, 1> V;
   V << 0.0, 0.0, 0.0, wx, wy, 0.0;
   const contact::SurfaceMetric<double> mf = contact::SphereMetric(r_f, x[0]);

@@ -83,6 +83,21 @@ TEST(ContactRatesTest, ReproducesTheRollingFieldsOfEquations52And53) {
   }
 }
 
+TEST(ContactRatesTest, SphereRollingRatesIsTheGeneralFormOnTwoSpheres) {
+  std::mt19937 rng(kSeed + 5);
+  std::uniform_real_distribution<double> w(-2.0, 2.0), r(0.01, 0.2);
+  for (int k = 0; k < 200; ++k) {
+    const Vec5 x = RandomContact(rng, false);
+    const double rf = r(rng), ro = r(rng), wx = w(rng), wy = w(rng);
+    Eigen::Matrix<double, 6, 1> V;
+    V << 0, 0, 0, wx, wy, 0;
+    const Vec5 general = ContactRates(SphereChart(rf, x[0], x[1]), SphereChart(ro, x[2], x[3]),
+                                      x[4], V);
+    const Vec5 fast = SphereRollingRates(x, rf, ro, wx, wy);
+    EXPECT_LT((fast - general).norm(), 1e-12 * (1.0 + general.norm())) << "sample " << k;
+  }
+}
+
 TEST(ContactGeometryTest, FingerFromContactInvertsContactFromPoses) {
   std::mt19937 rng(kSeed + 2);
   const double rf = 0.035;

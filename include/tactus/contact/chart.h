@@ -53,12 +53,13 @@ struct ChartGeometry : SurfaceMetric<S> {
 template <typename S>
 SurfaceMetric<S> SphereMetric(const S& r, const S& u) {
   using std::cos;
-  using std::tan;
+  using std::sin;
   const S zero = Constant<S>(0.0);
+  const S cu = cos(u);  // tan u as sin u / cos u: one sincos for both
   SurfaceMetric<S> m;
-  m.M << r, zero, zero, r * cos(u);
+  m.M << r, zero, zero, r * cu;
   m.K << -Constant<S>(1.0) / r, zero, zero, -Constant<S>(1.0) / r;
-  m.T << zero, -tan(u) / r;
+  m.T << zero, -(sin(u) / cu) / r;
   return m;
 }
 

@@ -69,6 +69,27 @@ ContactVector<S> ContactRates(const SurfaceMetric<S>& finger, const SurfaceMetri
   return rates;
 }
 
+/// ContactRates for the seed's sphere charts on both sides (finger radius r_f,
+/// object radius r_o) and pure rolling V = (0, 0, 0, ω_x, ω_y, 0), written out:
+/// both curvatures are −I/r and R_ψ is a reflection, so K̃_o = −I/r_o and
+/// (K_f + K̃_o)⁻¹ = −k I with k = r_f r_o / (r_f + r_o); then M_f α̇_f = −k w,
+/// M_o α̇_o = −k R_ψ w with w = (−ω_y, ω_x), and ψ̇ = T_f M_f α̇_f + T_o M_o α̇_o
+/// with T = [0, −tan u / r]. Three sincos where the general form takes five
+/// calls (the planner's sampler calls this ~10⁴ times per reconfiguration).
+inline ContactVector<double> SphereRollingRates(const ContactVector<double>& x, double r_f,
+                                                double r_o, double wx, double wy) {
+  const double k = r_f * r_o / (r_f + r_o);
+  const double cf = std::cos(x[0]), sf = std::sin(x[0]);
+  const double co = std::cos(x[2]), so = std::sin(x[2]);
+  const double c = std::cos(x[4]), s = std::sin(x[4]);
+  const double mf0 = k * wy, mf1 = -k * wx;
+  const double mo0 = c * mf0 - s * mf1, mo1 = -s * mf0 - c * mf1;
+  ContactVector<double> rates;
+  rates << mf0 / r_f, mf1 / (r_f * cf), mo0 / r_o, mo1 / (r_o * co),
+      -(sf / cf) * mf1 / r_f - (so / co) * mo1 / r_o;
+  return rates;
+}
+
 /// The object's surface: a sphere of radius r (the seed's chart) or a plane
 /// face (chart c = (u, v, 0) in the face frame, +z into the object).
 struct ObjectSurface {

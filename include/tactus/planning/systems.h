@@ -11,6 +11,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "tactus/contact/contact_kinematics.h"
@@ -130,6 +131,13 @@ struct SphereOnSphereModel {
   /// with the seed's sphere chart on both bodies, for a unit ω_x or ω_y.
   template <typename T>
   void Field(int i, const StateVectorT<T>& x, StateVectorT<T>& g) const {
+    if constexpr (std::is_same_v<T, double>) {
+      // The same equations written out for plain doubles (Simulate's flows);
+      // a test holds them to the general form. Brackets take the AD path.
+      g = contact::SphereRollingRates(x.template head<5>(), finger_radius_m, object_radius_m,
+                                      i == 0 ? 1.0 : 0.0, i == 1 ? 1.0 : 0.0);
+      return;
+    }
     const T rf = Constant<T>(finger_radius_m);
     const T ro = Constant<T>(object_radius_m);
     RollingField<T>(i, contact::SphereMetric<T>(rf, x[0]), contact::SphereMetric<T>(ro, x[2]), x[4],
