@@ -315,12 +315,6 @@ bool Done(const RollCursor& c, const std::vector<Segment>& segments) {
   return c.seg >= segments.size();
 }
 
-double TotalRolling(const std::vector<Segment>& segments) {
-  double sum = 0.0;
-  for (const Segment& s : segments) sum += s.duration_s;
-  return sum;
-}
-
 // Rolls `amount` rad (≤ c.left) along the current segment, RK4 in steps of
 // at most `max_step` rad; moves to the next segment when this one is used up.
 // `rates` (may be null): the rolling rates at c.x for this segment's input.
@@ -647,6 +641,209 @@ ManipulationPlan PlanFixedPoint(const BenchKinematics& bench, const Grasp& grasp
 
 // --- reconfiguration -------------------------------------------------------------
 
+namespace {
+
+// Rolls the moving finger's contact along SUPCI segments as the passes
+// produce them, sample by sample, each through the IK; SUPCI's passes end
+// where this execution ends (Steer's PassExecutor), so each segment is
+// integrated once.
+//
+// No sample spans a segment switch: the joints turn there, and the
+// streamer's straight line between samples would cut the corner. Within a
+// segment the samples are equal, at most rolling_speed_rad_s · Δt each, and
+// shrunk where a joint would pass the speed cap or where the straight line
+// between two samples' joints leaves the rolled path by more than
+// max_interpolation_error_m at the midpoint (the streamer interpolates
+// motor counts, linear in the joints, between segment ends).
+class RollingSampler {
+ public:
+  RollingSampler(const BenchKinematics& bench, const Grasp& grasp, const GraspContact& moving,
+                 int contact_index, double r_f, const ManipulationOptions& options,
+                 ManipulationPlan* plan)
+      : bench_(bench),
+        grasp_(grasp),
+        ro_(options.reconfiguration),
+        plan_(*plan),
+        tr_(plan->fingers[U(contact_index)]),
+        finger_(moving.finger),
+        r_f_(r_f),
+        sphere_(grasp.object.kind == ObjectSurface::Kind::kSphere),
+        dt_(plan->sample_period_s),
+        nominal_(dt_ * options.rolling_speed_rad_s),
+        speed_cap_(ro_.speed_fraction * options.checks.max_joint_speed_rad_s),
+        max_step_(options.steering.flow_step_s),
+        bound_(ro_.max_interpolation_error_m),
+        adapt_(ro_.limit_joint_speed || bound_ > 0.0),
+        corner_cap_(0.5 * ro_.max_joint_accel_rad_s2 * dt_),
+        X_SO_(bench.X_PS[U(moving.finger)].inverse(Eigen::Isometry) * grasp.X_PO),
+        X_Ff_(bench.X_fF(moving.finger).inverse(Eigen::Isometry)),
+        reach_(nominal_) {
+    cursor_.x = moving.x;
+  }
+
+  // Reserves the trajectories for about `samples` more samples.
+  void Reserve(std::size_t samples) {
+    const std::size_t n = tr_.q.size() + samples + 1;
+    for (FingerTrajectory& f : plan_.fingers) {
+      f.q.reserve(n);
+      f.contact.reserve(n);
+    }
+    plan_.X_PO.reserve(n);
+  }
+
+  // Appends `segments` (one pass, from the current contact) to the plan and
+  // samples them; the contact where they end, or nothing when a sample
+  // failed (plan.build says why).
+  std::optional<StateVector> Execute(const std::vector<Segment>& segments) {
+    const bool resume = Finished();
+    plan_.segments.insert(plan_.segments.end(), segments.begin(), segments.end());
+    if (resume && !Finished()) cursor_.left = plan_.segments[cursor_.seg].duration_s;
+    while (!Finished()) {
+      if (!SampleOnce()) return std::nullopt;
+    }
+    return StateVector(cursor_.x);
+  }
+
+  std::size_t samples() const { return tr_.q.size(); }
+
+ private:
+  bool Finished() const { return Done(cursor_, plan_.segments); }
+
+  bool Fail(PlanStatus st, int k, double value, const char* why) {
+    plan_.build = {st, k, finger_, -1, value, why};
+    return false;
+  }
+
+  // One sample: the next stretch of the current segment.
+  bool SampleOnce() {
+    constexpr int kMaxAttempts = 40;
+    const int k = ++k_;
+    if (k > ro_.max_samples)
+      return Fail(PlanStatus::kJointSpeed, k, static_cast<double>(k),
+                  "the rolling needs more samples than reconfiguration.max_samples");
+    const bool segment_start = cursor_.left == plan_.segments[cursor_.seg].duration_s;
+    if (segment_start) reach_ = nominal_;  // another input: the joints' speed ratio changes
+    const double left = cursor_.left;
+    double amount = left / std::max(1.0, std::ceil(left / reach_ - 1e-9));
+    RollCursor next;
+    JointVector q;
+    PlanStatus st = PlanStatus::kOk;
+    double value = 0.0;
+    const char* why = nullptr;
+    double error = 0.0;
+    const std::size_t seg_index = cursor_.seg;
+    const Segment& seg = plan_.segments[seg_index];
+    const double wx = seg.input == 0 ? seg.value : 0.0, wy = seg.input == 1 ? seg.value : 0.0;
+    const ObjectSurface& object = grasp_.object;
+    // The rolling rates at the sample's start: RK4's first stage and the
+    // Hermite midpoint's start slope (carried over from the last sample's end
+    // within a segment).
+    if (!have_rate0_) rate0_ = RollingRates(cursor_.x, r_f_, object, wx, wy);
+    bool have_rate1 = false;
+    std::uint8_t branch = branch_prev_;
+    for (int attempt = 0;; ++attempt) {
+      next = cursor_;
+      have_rate1 = false;
+      // Up to the switch exactly when this sample ends the segment.
+      RollWithin(next, amount, plan_.segments, r_f_, object, max_step_, &rate0_);
+      if (std::abs(next.x[0]) >= kPi / 2 || (sphere_ && std::abs(next.x[2]) >= kPi / 2)) {
+        st = PlanStatus::kSteeringFailed;
+        value = next.x[0];
+        break;
+      }
+      const Pose X_OF = FingerCentreInObject(next.x, r_f_, object, grasp_.squeeze_m);
+      branch = branch_prev_;
+      // FingertipInStation with its constant factors taken out of the loop.
+      st = SolveSample(bench_, X_SO_ * X_OF * X_Ff_, tr_.q.back(), &q, &value, &ro_, &branch);
+      if (st == PlanStatus::kDiscontinuous && adapt_ && attempt + 1 < kMaxAttempts) {
+        amount *= 0.5;  // a long step may need a large joint move; a flip stays one
+        continue;
+      }
+      if (st != PlanStatus::kOk || !adapt_) break;
+      double shrink = 1.0;
+      const double speed = (q - tr_.q.back()).cwiseAbs().maxCoeff() / dt_;
+      // Next to a switch (or the start or end, at rest) the joints turn or
+      // stop within one streamer segment: half the velocity change each side.
+      const bool at_switch = segment_start || amount == left;
+      const double cap =
+          at_switch && corner_cap_ > 0.0 ? std::min(speed_cap_, corner_cap_) : speed_cap_;
+      if (ro_.limit_joint_speed && speed > cap) shrink = 0.98 * cap / speed;
+      // A sample the speed shrinks is tried again, and its midpoint measured then.
+      if (bound_ > 0.0 && shrink == 1.0) {
+        // The rolled path's midpoint by cubic Hermite interpolation of the
+        // contact coordinates (rates at both ends; its error, ~h⁴/384 · |x⁗|,
+        // is far below the bound).
+        rate1_ = RollingRates(next.x, r_f_, object, wx, wy);
+        have_rate1 = true;
+        const ContactCoords x_mid =
+            0.5 * (cursor_.x + next.x) + (amount / 8.0) * (rate0_ - rate1_);
+        const Vector3 p_true =
+            X_SO_ * FingerCentrePointInObject(x_mid, r_f_, object, grasp_.squeeze_m);
+        const Vector3 p_line = FingerCentreInStation(bench_, finger_, 0.5 * (q + tr_.q.back()));
+        error = (p_line - p_true).norm();
+        // The midpoint error of a smooth arc grows with the square of the step.
+        if (error > bound_) shrink = std::min(shrink, 0.95 * std::sqrt(bound_ / error));
+      }
+      if (shrink == 1.0) break;
+      if (attempt + 1 == kMaxAttempts) {
+        st = PlanStatus::kJointSpeed;
+        value = speed;
+        why = "could not bring the joint speed and the interpolation error within bounds";
+        break;
+      }
+      amount *= shrink;
+    }
+    if (st == PlanStatus::kSteeringFailed)
+      return Fail(st, k, value, "the contact left the chart");
+    if (st != PlanStatus::kOk) return Fail(st, k, value, why != nullptr ? why : SampleDetail(st));
+    // Steps cut a thousandfold by the limits: the joints' speed per unit of
+    // rolling is blowing up (a singularity ahead). Refuse now rather than
+    // crawl toward max_samples.
+    if (adapt_ && amount < left && amount < 1e-3 * nominal_)
+      return Fail(PlanStatus::kJointSpeed, k, amount / dt_,
+                  "the rolling stalls at the joint-speed limit (a singularity ahead)");
+    reach_ = std::min(nominal_, 1.25 * amount);
+    have_rate0_ = have_rate1 && next.seg == seg_index;
+    if (have_rate0_) rate0_ = rate1_;
+    branch_prev_ = branch;
+    plan_.interpolation_error_m = std::max(plan_.interpolation_error_m, error);
+    cursor_ = next;
+    tr_.q.push_back(q);
+    tr_.contact.push_back(cursor_.x);
+    detail::AppendHolders(grasp_.X_PO, &plan_);
+    return true;
+  }
+
+  const BenchKinematics& bench_;
+  const Grasp& grasp_;
+  const ReconfigurationOptions& ro_;
+  ManipulationPlan& plan_;
+  FingerTrajectory& tr_;
+  const int finger_;
+  const double r_f_;
+  const bool sphere_;
+  const double dt_;
+  const double nominal_;     // rad of rolling per sample
+  const double speed_cap_;
+  const double max_step_;    // RK4 step bound [rad]
+  const double bound_;       // interpolation error bound [m]
+  const bool adapt_;
+  // Joint speed at the samples either side of a switch, so that the velocity
+  // change there (and from rest at the start, to rest at the end) stays
+  // within max_joint_accel_rad_s2 over one sample period.
+  const double corner_cap_;
+  const Pose X_SO_;
+  const Pose X_Ff_;
+  RollCursor cursor_;
+  double reach_;  // rolling per sample that the last accepted sample allowed
+  int k_ = 0;     // samples taken (1-based index of the next one's failure)
+  std::uint8_t branch_prev_ = 0xff;  // IK branch of the last sample (0xff: unknown)
+  ContactCoords rate0_, rate1_;      // rolling rates at the sample's start and end (unit speed)
+  bool have_rate0_ = false;
+};
+
+}  // namespace
+
 ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& grasp,
                                      int contact_index, const ContactCoords& target,
                                      const ManipulationOptions& options) {
@@ -674,13 +871,18 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
   }
   plan.X_PO.push_back(grasp.X_PO);
 
-  // SUPCI on the rolling system of this finger and object, in sub-moves.
+  // SUPCI on the rolling system of this finger and object, in sub-moves;
+  // each pass is executed by the sampler.
   const std::unique_ptr<DriftlessSystem> system =
       sphere ? MakeSystem("sphere-sphere",
                           {{"object_radius_m", grasp.object.radius}, {"finger_radius_m", r_f}})
              : MakeSystem("sphere-plane", {{"finger_radius_m", r_f}});
   const ContactCoords goal = PartialReturnTarget(*system, moving.x, target, ro.finger_return);
   plan.target = goal;
+  RollingSampler sampler(bench, grasp, moving, contact_index, r_f, options, &plan);
+  const PassExecutor execute = [&sampler](const StateVector&, const std::vector<Segment>& segs) {
+    return sampler.Execute(segs);
+  };
   StateVector x_sub = moving.x;
   // The plan keeps the passes' segments, not their record of h.
   SteeringOptions steering = options.steering;
@@ -692,12 +894,14 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
       IterativeOptions iterative = options.iterative;
       const bool last = i == ro.sub_moves;
       if (!last && ro.intermediate_passes > 0) iterative.max_iterations = ro.intermediate_passes;
-      const SteeringResult r = Steer(*system, x_sub, xf, steering, iterative);
-      for (const Pass& p : r.passes)
-        plan.segments.insert(plan.segments.end(), p.plan.segments.begin(), p.plan.segments.end());
+      const SteeringResult r = Steer(*system, x_sub, xf, steering, iterative, &execute);
       plan.steering_iterations += r.iterations();
       plan.steering_error = r.error;
+      if (r.aborted) break;  // a sample failed: plan.build says why
       x_sub = r.final_state;
+      // The first sub-move's samples predict the rest.
+      if (i == 1)
+        sampler.Reserve(sampler.samples() * static_cast<std::size_t>(ro.sub_moves - 1) * 11 / 10);
       if (!r.converged && (last || ro.intermediate_passes == 0)) {
         plan.build = {PlanStatus::kSteeringFailed,
                       0,
@@ -713,157 +917,8 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
     plan.build = {PlanStatus::kSteeringFailed, 0, moving.finger, -1, 0.0, e.what()};
     return plan;
   }
-
-  // Roll the contact along the segments, sample by sample, each through the IK.
-  // No sample spans a segment switch: the joints turn there, and the
-  // streamer's straight line between samples would cut the corner. Within a
-  // segment the samples are equal, at most rolling_speed_rad_s · Δt each, and
-  // shrunk where a joint would pass the speed cap or where the straight line
-  // between two samples' joints leaves the rolled path by more than
-  // max_interpolation_error_m at the midpoint (the streamer interpolates
-  // motor counts, linear in the joints, between segment ends).
-  const double dt = plan.sample_period_s;
-  const double nominal = dt * options.rolling_speed_rad_s;  // rad of rolling per sample
-  const double speed_cap = ro.speed_fraction * options.checks.max_joint_speed_rad_s;
-  const double max_step = options.steering.flow_step_s;
-  const double bound = ro.max_interpolation_error_m;
-  const bool adapt = ro.limit_joint_speed || bound > 0.0;
-  constexpr int kMaxAttempts = 40;
-  const Pose X_SO = bench.X_PS[U(moving.finger)].inverse(Eigen::Isometry) * grasp.X_PO;
-  const Pose X_Ff = bench.X_fF(moving.finger).inverse(Eigen::Isometry);
-  FingerTrajectory& tr = plan.fingers[U(contact_index)];
-  const std::size_t expected = static_cast<std::size_t>(
-      std::min(static_cast<double>(ro.max_samples), 1.1 * TotalRolling(plan.segments) / nominal +
-                                                        static_cast<double>(plan.segments.size())));
-  for (FingerTrajectory& f : plan.fingers) {
-    f.q.reserve(expected + 1);
-    f.contact.reserve(expected + 1);
-  }
-  plan.X_PO.reserve(expected + 1);
-  RollCursor cursor;
-  cursor.x = moving.x;
-  cursor.left = plan.segments.empty() ? 0.0 : plan.segments[0].duration_s;
-  double reach = nominal;  // rolling per sample that the last accepted sample allowed
-  // Joint speed at the samples either side of a switch, so that the velocity
-  // change there (and from rest at the start, to rest at the end) stays
-  // within max_joint_accel_rad_s2 over one sample period.
-  const double corner_cap = 0.5 * ro.max_joint_accel_rad_s2 * dt;
-  std::uint8_t branch_prev = 0xff, branch = 0xff;  // IK branch of the last sample (0xff: unknown)
-  ContactCoords rate0, rate1;  // rolling rates at the sample's start and end (unit speed)
-  bool have_rate0 = false;
-  for (int k = 1; !Done(cursor, plan.segments); ++k) {
-    if (k > ro.max_samples) {
-      plan.build = {PlanStatus::kJointSpeed,
-                    k,
-                    moving.finger,
-                    -1,
-                    static_cast<double>(k),
-                    "the rolling needs more samples than reconfiguration.max_samples"};
-      break;
-    }
-    const bool segment_start = cursor.left == plan.segments[cursor.seg].duration_s;
-    if (segment_start) reach = nominal;  // another input: the joints' speed ratio changes
-    const double left = cursor.left;
-    double amount = left / std::max(1.0, std::ceil(left / reach - 1e-9));
-    RollCursor next;
-    JointVector q;
-    PlanStatus st = PlanStatus::kOk;
-    double value = 0.0;
-    const char* why = nullptr;
-    double error = 0.0;
-    const std::size_t seg_index = cursor.seg;
-    const Segment& seg = plan.segments[seg_index];
-    const double wx = seg.input == 0 ? seg.value : 0.0, wy = seg.input == 1 ? seg.value : 0.0;
-    // The rolling rates at the sample's start: RK4's first stage and the
-    // Hermite midpoint's start slope (carried over from the last sample's end
-    // within a segment).
-    if (!have_rate0) rate0 = RollingRates(cursor.x, r_f, grasp.object, wx, wy);
-    bool have_rate1 = false;
-    for (int attempt = 0;; ++attempt) {
-      next = cursor;
-      have_rate1 = false;
-      // Up to the switch exactly when this sample ends the segment.
-      RollWithin(next, amount, plan.segments, r_f, grasp.object, max_step, &rate0);
-      if (std::abs(next.x[0]) >= kPi / 2 || (sphere && std::abs(next.x[2]) >= kPi / 2)) {
-        st = PlanStatus::kSteeringFailed;
-        value = next.x[0];
-        break;
-      }
-      const Pose X_OF = FingerCentreInObject(next.x, r_f, grasp.object, grasp.squeeze_m);
-      branch = branch_prev;
-      // FingertipInStation with its constant factors taken out of the loop.
-      st = SolveSample(bench, X_SO * X_OF * X_Ff, tr.q.back(), &q, &value, &ro, &branch);
-      if (st == PlanStatus::kDiscontinuous && adapt && attempt + 1 < kMaxAttempts) {
-        amount *= 0.5;  // a long step may need a large joint move; a flip stays one
-        continue;
-      }
-      if (st != PlanStatus::kOk || !adapt) break;
-      double shrink = 1.0;
-      const double speed = (q - tr.q.back()).cwiseAbs().maxCoeff() / dt;
-      // Next to a switch (or the start or end, at rest) the joints turn or
-      // stop within one streamer segment: half the velocity change each side.
-      const bool at_switch = segment_start || amount == left;
-      const double cap =
-          at_switch && corner_cap > 0.0 ? std::min(speed_cap, corner_cap) : speed_cap;
-      if (ro.limit_joint_speed && speed > cap) shrink = 0.98 * cap / speed;
-      // A sample the speed shrinks is tried again, and its midpoint measured then.
-      if (bound > 0.0 && shrink == 1.0) {
-        // The rolled path's midpoint by cubic Hermite interpolation of the
-        // contact coordinates (rates at both ends; its error, ~h⁴/384 · |x⁗|,
-        // is far below the bound).
-        rate1 = RollingRates(next.x, r_f, grasp.object, wx, wy);
-        have_rate1 = true;
-        const ContactCoords x_mid =
-            0.5 * (cursor.x + next.x) + (amount / 8.0) * (rate0 - rate1);
-        const Vector3 p_true =
-            X_SO * FingerCentrePointInObject(x_mid, r_f, grasp.object, grasp.squeeze_m);
-        const Vector3 p_line =
-            FingerCentreInStation(bench, moving.finger, 0.5 * (q + tr.q.back()));
-        error = (p_line - p_true).norm();
-        // The midpoint error of a smooth arc grows with the square of the step.
-        if (error > bound) shrink = std::min(shrink, 0.95 * std::sqrt(bound / error));
-      }
-      if (shrink == 1.0) break;
-      if (attempt + 1 == kMaxAttempts) {
-        st = PlanStatus::kJointSpeed;
-        value = speed;
-        why = "could not bring the joint speed and the interpolation error within bounds";
-        break;
-      }
-      amount *= shrink;
-    }
-    if (st == PlanStatus::kSteeringFailed) {
-      plan.build = {st, k, moving.finger, -1, value, "the contact left the chart"};
-      break;
-    }
-    if (st != PlanStatus::kOk) {
-      plan.build = {st, k, moving.finger, -1, value, why != nullptr ? why : SampleDetail(st)};
-      break;
-    }
-    // Steps cut a thousandfold by the limits: the joints' speed per unit of
-    // rolling is blowing up (a singularity ahead). Refuse now rather than
-    // crawl toward max_samples.
-    if (adapt && amount < left && amount < 1e-3 * nominal) {
-      plan.build = {PlanStatus::kJointSpeed,
-                    k,
-                    moving.finger,
-                    -1,
-                    amount / dt,
-                    "the rolling stalls at the joint-speed limit (a singularity ahead)"};
-      break;
-    }
-    reach = std::min(nominal, 1.25 * amount);
-    have_rate0 = have_rate1 && next.seg == seg_index;
-    if (have_rate0) rate0 = rate1;
-    branch_prev = branch;
-    plan.interpolation_error_m = std::max(plan.interpolation_error_m, error);
-    cursor = next;
-    tr.q.push_back(q);
-    tr.contact.push_back(cursor.x);
-    detail::AppendHolders(grasp.X_PO, &plan);
-  }
-  const MeasuredContact end =
-      ContactFromJoints(bench, moving.finger, tr.q.back(), grasp.X_PO, grasp.object);
+  const MeasuredContact end = ContactFromJoints(
+      bench, moving.finger, plan.fingers[U(contact_index)].q.back(), grasp.X_PO, grasp.object);
   plan.final_contact_error = ContactDifference(end.x, goal, grasp.object).cwiseAbs().maxCoeff();
   return plan;
 }

@@ -342,7 +342,8 @@ StateVector FlowAlong(const DriftlessSystem& system, const LieWord& word, const 
 }
 
 SteeringResult Steer(const DriftlessSystem& system, const StateVector& x0, const StateVector& xf,
-                     const SteeringOptions& steering, const IterativeOptions& iterative) {
+                     const SteeringOptions& steering, const IterativeOptions& iterative,
+                     const PassExecutor* execute) {
   if (!(iterative.tolerance > 0.0))
     throw InvalidArgument("steering: tolerance " + std::to_string(iterative.tolerance) +
                           " must be > 0");
@@ -364,7 +365,19 @@ SteeringResult Steer(const DriftlessSystem& system, const StateVector& x0, const
     if (error > iterative.critical_distance)
       pass.goal = x + (iterative.critical_distance / error) * StateVector(xf - x);
     pass.plan = PlanPass(system, x, pass.goal, steering);
-    pass.end = Simulate(system, x, pass.plan.segments, steering.flow_step_s);
+    if (execute != nullptr) {
+      const std::optional<StateVector> end = (*execute)(x, pass.plan.segments);
+      if (!end) {
+        pass.end = x;
+        pass.error = error;
+        result.passes.push_back(std::move(pass));
+        result.aborted = true;
+        break;
+      }
+      pass.end = *end;
+    } else {
+      pass.end = Simulate(system, x, pass.plan.segments, steering.flow_step_s);
+    }
     pass.error = iterative.norm(StateVector(pass.end - xf));
     x = pass.end;
     error = pass.error;

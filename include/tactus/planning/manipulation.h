@@ -159,7 +159,10 @@ struct ManipulationPlan {
   ContactCoords target = ContactCoords::Zero();
   std::vector<Segment> segments;  ///< SUPCI segments at unit speed (all passes)
   int steering_iterations = 0;
-  double steering_error = 0.0;  ///< SUPCI's own final error (state norm)
+  /// SUPCI's own error (state norm) where it stopped: after its last pass, or
+  /// before the pass whose execution failed (a reconfiguration executes each
+  /// pass as it is planned).
+  double steering_error = 0.0;
   /// max_i |x_i − target_i| of the contact measured from the last sample's
   /// joints through FK (rad; u_o, v_o in m on a plane).
   double final_contact_error = 0.0;

@@ -10,7 +10,9 @@
 /// applies u_input = value (all other inputs 0) for duration_s seconds.
 /// Planner-thread code: allocates, throws on bad set-up.
 
+#include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -164,12 +166,25 @@ struct SteeringResult {
   StateVector final_state;
   double error = 0.0;
   bool converged = false;
+  /// The executor refused a pass (its own record says why); the last pass
+  /// has no end.
+  bool aborted = false;
   int iterations() const { return static_cast<int>(passes.size()); }
 };
+
+/// Executes one pass's segments from `from` and returns where the state
+/// ended, or nothing to stop steering. The default (no executor) is
+/// Simulate at flow_step_s. A plan builder that must roll the segments
+/// anyway (PlanReconfiguration's sampler) passes itself, so each pass is
+/// integrated once, and the next pass starts where execution really ended.
+using PassExecutor =
+    std::function<std::optional<StateVector>(const StateVector& from,
+                                             const std::vector<Segment>& segments)>;
 
 /// The iterative method (seed 4.1.7): plan a pass, execute it, repeat from
 /// where it ended until within tolerance or max_iterations.
 SteeringResult Steer(const DriftlessSystem& system, const StateVector& x0, const StateVector& xf,
-                     const SteeringOptions& steering, const IterativeOptions& iterative);
+                     const SteeringOptions& steering, const IterativeOptions& iterative,
+                     const PassExecutor* execute = nullptr);
 
 }  // namespace tactus::planning
