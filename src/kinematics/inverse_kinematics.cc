@@ -186,6 +186,7 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
       // is (θ4 + π, π − θ5, θ6 + π), and the wrist indicator changes sign.
       const bool flip_shortcut = m.orthogonal_wrist() && sp45.count == 2;
       double wrist_raw[3] = {0.0, 0.0, 0.0};
+      double wrist_cs[6] = {1.0, 0.0, 1.0, 0.0, 1.0, 0.0};  // (cos, sin) of θ4, θ5, θ6
       double wrist = 0.0;
       for (int w = 0; w < sp45.count; ++w) {
         const auto iw = static_cast<std::size_t>(w);
@@ -193,6 +194,11 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
           wrist_raw[0] = pk::WrapPi(wrist_raw[0] + std::numbers::pi);
           wrist_raw[1] = pk::WrapPi(std::numbers::pi - wrist_raw[1]);
           wrist_raw[2] = pk::WrapPi(wrist_raw[2] + std::numbers::pi);
+          wrist_cs[0] = -wrist_cs[0];  // θ4 + π
+          wrist_cs[1] = -wrist_cs[1];
+          wrist_cs[2] = -wrist_cs[2];  // π − θ5
+          wrist_cs[4] = -wrist_cs[4];  // θ6 + π
+          wrist_cs[5] = -wrist_cs[5];
           wrist = -wrist;
         } else {
           // c = R5(θ5) ω6: the wrist indicator needs no further trigonometry.
@@ -209,6 +215,12 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
           wrist_raw[0] = sp45.theta[iw][0];
           wrist_raw[1] = sp45.theta[iw][1];
           wrist_raw[2] = sp6.theta;
+          wrist_cs[0] = c4;
+          wrist_cs[1] = s4;
+          wrist_cs[2] = c5;
+          wrist_cs[3] = s5;
+          wrist_cs[4] = sp6.cos_theta;
+          wrist_cs[5] = sp6.sin_theta;
         }
 
         const bool b_w = (wrist < 0.0) != (zero_sign.wrist < 0.0);
@@ -218,6 +230,8 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
         for (int i = 0; i < kNumJoints; ++i)
           sol.q[i] = IntoLimits(raw[i], j[static_cast<std::size_t>(i)], i, &sol.limit_mask);
         if (sol.limit_mask != 0u) sol.flags |= kIkJointLimit;
+        sol.cos_q << c1, c2, c3, wrist_cs[0], wrist_cs[2], wrist_cs[4];
+        sol.sin_q << s1, s2, s3, wrist_cs[1], wrist_cs[3], wrist_cs[5];
         sol.shoulder_sine = std::abs(shoulder);
         sol.elbow_sine = std::abs(elbow);
         sol.wrist_sine = std::abs(wrist);

@@ -23,7 +23,14 @@ namespace detail {
 // (> 7: unknown, computed from q_prev); out, the branch of *q.
 PlanStatus SolveSample(const kinematics::BenchKinematics& bench, const Pose& X_Sf,
                        const JointVector& q_prev, JointVector* q, double* value,
-                       const ReconfigurationOptions* fast, std::uint8_t* branch) {
+                       const ReconfigurationOptions* fast, std::uint8_t* branch,
+                       SampleTrig* trig) {
+  auto keep_trig = [trig](const kinematics::IkSolution& s) {
+    if (trig != nullptr) {
+      trig->cos_q = s.cos_q;
+      trig->sin_q = s.sin_q;
+    }
+  };
   if (fast != nullptr && fast->single_branch_ik) {
     // The previous sample's branch alone; accepted when it is clearly the
     // nearest (away from the singular sets where branches meet). The branch
@@ -40,14 +47,17 @@ PlanStatus SolveSample(const kinematics::BenchKinematics& bench, const Pose& X_S
       if (s.shoulder_sine >= m && s.elbow_sine >= m && s.wrist_sine >= m &&
           kinematics::NearestSolution(bench.model, one, q_prev, bench.continuity, q)) {
         if (branch != nullptr) *branch = b;
+        keep_trig(s);
         return PlanStatus::kOk;
       }
     }
   }
   const kinematics::IkSolutions sols = kinematics::SolveIk(bench.model, X_Sf, bench.ik);
   if (sols.status != kinematics::IkStatus::kOk) return PlanStatus::kUnreachable;
-  if (kinematics::NearestSolution(bench.model, sols, q_prev, bench.continuity, q)) {
+  if (const std::optional<int> k =
+          kinematics::NearestSolution(bench.model, sols, q_prev, bench.continuity, q)) {
     if (branch != nullptr) *branch = kinematics::BranchOf(bench.model, *q);
+    keep_trig(sols.solutions[static_cast<std::size_t>(*k)]);
     return PlanStatus::kOk;
   }
   kinematics::NearestOptions relaxed = bench.continuity;
@@ -267,12 +277,15 @@ double CapsuleClearance(const std::array<Capsule, kCapsules>& a,
 // kinematics of the point alone (each joint, last first, turns it about its
 // axis by Rodrigues' formula), without composing poses; equal to
 // ForwardKinematics(q, X_fF).translation() to rounding.
-Vector3 FingerCentreInStation(const BenchKinematics& bench, int finger, const JointVector& q) {
+// The finger centre in the station at the joints whose cosines and sines
+// are (c, s): forward kinematics of one point, Rodrigues joint by joint.
+Vector3 FingerCentreInStation(const BenchKinematics& bench, int finger, const JointVector& cq,
+                              const JointVector& sq) {
   const auto& m = bench.model;
   Vector3 p = (m.X_Sf_zero() * bench.X_fF(finger)).translation();
   for (int i = kinematics::kNumJoints - 1; i >= 0; --i) {
     const kinematics::RevoluteJoint& j = m.joint(i);
-    const double c = std::cos(q[i]), s = std::sin(q[i]);
+    const double c = cq[i], s = sq[i];
     const Vector3 v = p - j.q_S;
     p = j.q_S + c * v + s * j.w_S.cross(v) + ((1.0 - c) * j.w_S.dot(v)) * j.w_S;
   }
@@ -679,6 +692,9 @@ class RollingSampler {
         X_Ff_(bench.X_fF(moving.finger).inverse(Eigen::Isometry)),
         reach_(nominal_) {
     cursor_.x = moving.x;
+    const JointVector& q0 = plan->fingers[U(contact_index)].q.back();
+    trig_prev_.cos_q = q0.array().cos();
+    trig_prev_.sin_q = q0.array().sin();
   }
 
   // Reserves the trajectories for about `samples` more samples.
@@ -741,6 +757,7 @@ class RollingSampler {
     if (!have_rate0_) rate0_ = RollingRates(cursor_.x, r_f_, object, wx, wy);
     bool have_rate1 = false;
     std::uint8_t branch = branch_prev_;
+    detail::SampleTrig trig;
     for (int attempt = 0;; ++attempt) {
       next = cursor_;
       have_rate1 = false;
@@ -754,7 +771,8 @@ class RollingSampler {
       const Pose X_OF = FingerCentreInObject(next.x, r_f_, object, grasp_.squeeze_m);
       branch = branch_prev_;
       // FingertipInStation with its constant factors taken out of the loop.
-      st = SolveSample(bench_, X_SO_ * X_OF * X_Ff_, tr_.q.back(), &q, &value, &ro_, &branch);
+      st = SolveSample(bench_, X_SO_ * X_OF * X_Ff_, tr_.q.back(), &q, &value, &ro_, &branch,
+                       &trig);
       if (st == PlanStatus::kDiscontinuous && adapt_ && attempt + 1 < kMaxAttempts) {
         amount *= 0.5;  // a long step may need a large joint move; a flip stays one
         continue;
@@ -779,7 +797,15 @@ class RollingSampler {
             0.5 * (cursor_.x + next.x) + (amount / 8.0) * (rate0_ - rate1_);
         const Vector3 p_true =
             X_SO_ * FingerCentrePointInObject(x_mid, r_f_, object, grasp_.squeeze_m);
-        const Vector3 p_line = FingerCentreInStation(bench_, finger_, 0.5 * (q + tr_.q.back()));
+        // At the joints' midpoint: its cos and sin are the normalised sums of
+        // the ends' (the joints move less than π between samples).
+        JointVector c_mid = trig.cos_q + trig_prev_.cos_q, s_mid = trig.sin_q + trig_prev_.sin_q;
+        for (int i = 0; i < kinematics::kNumJoints; ++i) {
+          const double n = std::sqrt(c_mid[i] * c_mid[i] + s_mid[i] * s_mid[i]);
+          c_mid[i] /= n;
+          s_mid[i] /= n;
+        }
+        const Vector3 p_line = FingerCentreInStation(bench_, finger_, c_mid, s_mid);
         error = (p_line - p_true).norm();
         // The midpoint error of a smooth arc grows with the square of the step.
         if (error > bound_) shrink = std::min(shrink, 0.95 * std::sqrt(bound_ / error));
@@ -806,6 +832,7 @@ class RollingSampler {
     have_rate0_ = have_rate1 && next.seg == seg_index;
     if (have_rate0_) rate0_ = rate1_;
     branch_prev_ = branch;
+    trig_prev_ = trig;
     plan_.interpolation_error_m = std::max(plan_.interpolation_error_m, error);
     cursor_ = next;
     tr_.q.push_back(q);
@@ -838,6 +865,7 @@ class RollingSampler {
   double reach_;  // rolling per sample that the last accepted sample allowed
   int k_ = 0;     // samples taken (1-based index of the next one's failure)
   std::uint8_t branch_prev_ = 0xff;  // IK branch of the last sample (0xff: unknown)
+  detail::SampleTrig trig_prev_;     // cos and sin of the last sample's joints
   ContactCoords rate0_, rate1_;      // rolling rates at the sample's start and end (unit speed)
   bool have_rate0_ = false;
 };

@@ -149,6 +149,12 @@ TEST(InverseKinematicsTest, FkOfEveryIkSolutionReproducesRandomPoses) {
       worst_rotation = std::max(worst_rotation, d.rotation_rad);
       EXPECT_LE(d.position_m, 1e-9) << "k " << k << " branch " << BranchName(sol.branch);
       EXPECT_LE(d.rotation_rad, 1e-9) << "k " << k << " branch " << BranchName(sol.branch);
+      // The cosines and sines handed out are those of the angles (flipped
+      // wrists included).
+      for (int j = 0; j < kNumJoints; ++j) {
+        EXPECT_NEAR(sol.cos_q[j], std::cos(sol.q[j]), 1e-12) << "k " << k << " joint " << j + 1;
+        EXPECT_NEAR(sol.sin_q[j], std::sin(sol.q[j]), 1e-12) << "k " << k << " joint " << j + 1;
+      }
     }
     const BranchIndicators ind = ComputeBranchIndicators(Model(), q);
     if (std::abs(ind.shoulder) < kSingularMargin || std::abs(ind.elbow) < kSingularMargin ||

@@ -46,6 +46,10 @@ struct IkSolution {
   /// Joint angles [rad]. Each angle is the representative (θ + 2πk) inside
   /// the joint's limits nearest to 0; wrapped to (−π, π] if none is.
   JointVector q = JointVector::Zero();
+  /// cos q and sin q, exact from the construction (saves a caller the six
+  /// sincos of forward kinematics at q; unchanged by the 2π shifts).
+  JointVector cos_q = JointVector::Ones();
+  JointVector sin_q = JointVector::Zero();
   std::uint8_t branch = 0;      ///< shoulder | elbow << 1 | wrist << 2
   std::uint32_t flags = 0;      ///< IkFlag bits
   std::uint8_t limit_mask = 0;  ///< bit i: joint i+1 outside its limits
