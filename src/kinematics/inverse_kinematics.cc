@@ -72,7 +72,7 @@ BranchIndicators IndicatorsFrom(const Puma560Model& m, double th1, const Vector3
 
 BranchIndicators ComputeBranchIndicators(const Puma560Model& m, const JointVector& q) {
   const Vector3 p2 = JointMotion(m, 2, q[2]) * m.p_wrist_S();
-  const Vector3 w_center = ForwardKinematics(m, q) * (InverseSE3(m.X_Sf_zero()) * m.p_wrist_S());
+  const Vector3 w_center = ForwardKinematics(m, q) * (m.X_Sf_zero_inverse() * m.p_wrist_S());
   return IndicatorsFrom(m, q[0], p2, w_center, q[4]);
 }
 
@@ -86,7 +86,8 @@ const char* BranchName(std::uint8_t branch) {
 namespace {
 
 // The same rotation applied to one vector (Rodrigues).
-Vector3 Rotate(const Vector3& w, double c, double s, const Vector3& v) {
+[[gnu::always_inline]] inline Vector3 Rotate(const Vector3& w, double c, double s,
+                                             const Vector3& v) {
   return c * v + s * w.cross(v) + (1.0 - c) * w.dot(v) * w;
 }
 
@@ -127,7 +128,7 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
   const BranchIndicators& zero_sign = m.zero_branch_indicators();
 
   // g1 = X_Sf X_Sf(0)⁻¹ = e^{ξ̂1θ1} ⋯ e^{ξ̂6θ6} (seed eq. 5.6).
-  const Pose g1 = X_Sf * InverseSE3(m.X_Sf_zero());
+  const Pose g1 = X_Sf * m.X_Sf_zero_inverse();
   const Vector3 w_target = g1 * p_w;  // the wrist centre's target (eq. 5.7)
   const Vector3 d_shoulder = w_target - p_b;
 

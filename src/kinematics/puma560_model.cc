@@ -158,6 +158,7 @@ Puma560Model Puma560Model::FromJoints(const std::vector<RevoluteJoint>& joints, 
 }
 
 void Puma560Model::Finalize(const std::string& name) {
+  X_Sf0_inv_ = InverseSE3(X_Sf0_);
   auto fail = [&](const std::string& what) { throw ConfigError(name + ": " + what); };
   const auto& j = joints_;
   // Structure the analytic (Paden–Kahan) IK relies on.

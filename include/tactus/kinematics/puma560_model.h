@@ -65,6 +65,8 @@ class Puma560Model {
   const RevoluteJoint& joint(int i) const { return joints_[static_cast<std::size_t>(i)]; }
   /// Fingertip pose at θ = 0, X_Sf(0).
   const Pose& X_Sf_zero() const { return X_Sf0_; }
+  /// X_Sf(0)⁻¹, kept for the IK (g1 = X_Sf X_Sf(0)⁻¹ on every call).
+  const Pose& X_Sf_zero_inverse() const { return X_Sf0_inv_; }
   /// Intersection of axes 1 and 2 (the shoulder point P_b of seed 5.11) [m].
   const Vector3& p_shoulder_S() const { return p_shoulder_; }
   /// Intersection of axes 4, 5, 6 at θ = 0 (the wrist centre P_w) [m].
@@ -87,6 +89,7 @@ class Puma560Model {
 
   std::array<RevoluteJoint, kNumJoints> joints_;
   Pose X_Sf0_ = Pose::Identity();
+  Pose X_Sf0_inv_ = Pose::Identity();
   Vector3 p_shoulder_ = Vector3::Zero();
   Vector3 p_wrist_ = Vector3::Zero();
   double finger_length_ = 0.0;
