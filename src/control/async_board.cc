@@ -107,7 +107,22 @@ BoardResult AsyncBoard::Enqueue(const Request& r) {
 BoardResult AsyncBoard::ReadRecord(board::DataRecord& out) {
   if (faulted()) return BoardResult::Failed(BoardStatus::kDisconnected);
   Observed seen;
-  if (!record_.Read(&seen)) return BoardResult::Failed(BoardStatus::kTimeout);
+  switch (record_.TryRead(&seen)) {
+    case Snapshot<Observed>::ReadResult::kOk:
+      last_ = seen;
+      have_last_ = true;
+      break;
+    case Snapshot<Observed>::ReadResult::kContended:
+      // The I/O thread was preempted mid-publish (a loaded machine): that is
+      // not a lost board. The previous record is one I/O period old; a board
+      // that really stops answering faults its thread (faulted_ above).
+      if (!have_last_) return BoardResult::Failed(BoardStatus::kTimeout);
+      seen = last_;
+      ++contended_reads_;
+      break;
+    case Snapshot<Observed>::ReadResult::kEmpty:
+      return BoardResult::Failed(BoardStatus::kTimeout);
+  }
   out = seen.record;
   // Commands still queued have not reached the board: count them as done.
   const auto pending = static_cast<std::int32_t>(segments_queued_ - seen.segments_done);

@@ -6,9 +6,18 @@
 #include <gtest/gtest.h>
 
 #include "alloc_counter.h"
+#include "snapshot_test_access.h"
 #include "tactus/board/fake_board.h"
 
 namespace tactus::control {
+
+struct AsyncBoardTestAccess {
+  static void HoldRecordWrite(AsyncBoard& b, bool hold) {
+    using Access = SnapshotTestAccess<AsyncBoard::Observed>;
+    hold ? Access::BeginWrite(b.record_) : Access::EndWrite(b.record_);
+  }
+};
+
 namespace {
 
 using namespace std::chrono_literals;
@@ -91,6 +100,33 @@ TEST(AsyncBoardTest, ADeadLinkIsAFaultAndCallsNeverBlockOrAllocate) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, 50ms);
   EXPECT_EQ(counter.count(), 0u);
   async.Stop();
+}
+
+TEST(AsyncBoardTest, AReadTheIoThreadContendsServesTheLastRecordNotALostBoard) {
+  // A writer preempted mid-publish on a loaded machine used to fail the read,
+  // and the daemon took it for a board that stopped answering.
+  board::FakeBoard fake;
+  AsyncBoard async(&fake);
+  ASSERT_TRUE(async.Start().ok());
+  board::PerAxis<std::int32_t> target{};
+  target[0] = 250;
+  ASSERT_TRUE(async.PositionAbsolute(board::AxisSet::Of(board::Axis::kA), target).ok());
+  ASSERT_TRUE(async.Begin(board::AxisSet::Of(board::Axis::kA)).ok());
+  ASSERT_TRUE(WaitExecuted(async, 2));
+  for (int k = 0; k < 2000; ++k) fake.Step(1);
+  std::this_thread::sleep_for(20ms);
+  async.Stop();  // no writer from here: the test holds the write open itself
+  board::DataRecord r;
+  ASSERT_TRUE(async.ReadRecord(r).ok());
+  ASSERT_EQ(r.axes[0].position_counts, 250);
+  AsyncBoardTestAccess::HoldRecordWrite(async, true);
+  board::DataRecord during;
+  ASSERT_TRUE(async.ReadRecord(during).ok());
+  EXPECT_EQ(during.axes[0].position_counts, 250);  // the last record
+  EXPECT_EQ(async.contended_reads(), 1u);
+  AsyncBoardTestAccess::HoldRecordWrite(async, false);
+  ASSERT_TRUE(async.ReadRecord(r).ok());
+  EXPECT_EQ(async.contended_reads(), 1u);
 }
 
 }  // namespace

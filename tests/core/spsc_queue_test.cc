@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "snapshot_test_access.h"
+
 namespace tactus {
 namespace {
 
@@ -62,6 +64,20 @@ TEST(SnapshotTest, ReadersNeverSeeATornValue) {
   stop = true;
   writer.join();
   EXPECT_GT(s.Version(), 0u);
+}
+
+TEST(SnapshotTest, AReadDuringAWriteIsContendedNotEmpty) {
+  Snapshot<Sample> s;
+  Sample out{};
+  EXPECT_EQ(s.TryRead(&out), Snapshot<Sample>::ReadResult::kEmpty);
+  s.Publish({1, -1, 2, 1});
+  ASSERT_EQ(s.TryRead(&out), Snapshot<Sample>::ReadResult::kOk);
+  EXPECT_EQ(out.a, 1);
+  SnapshotTestAccess<Sample>::BeginWrite(s);  // the writer preempted mid-publish
+  EXPECT_EQ(s.TryRead(&out, 50), Snapshot<Sample>::ReadResult::kContended);
+  EXPECT_FALSE(s.Read(&out, 50));
+  SnapshotTestAccess<Sample>::EndWrite(s);
+  EXPECT_EQ(s.TryRead(&out), Snapshot<Sample>::ReadResult::kOk);
 }
 
 }  // namespace

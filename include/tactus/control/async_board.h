@@ -43,6 +43,9 @@ class AsyncBoard final : public board::MotionBoard {
   void Reset() { faulted_.store(false, std::memory_order_release); }
   bool faulted() const { return faulted_.load(std::memory_order_acquire); }
   std::uint64_t commands_executed() const { return executed_.load(std::memory_order_acquire); }
+  /// Reads that found the I/O thread mid-publish on every try and were
+  /// served the previous record (one I/O period older) instead.
+  std::uint64_t contended_reads() const { return contended_reads_; }
 
   // MotionBoard, called from the control thread: never block, never allocate.
   board::BoardResult ReadRecord(board::DataRecord& out) override;
@@ -110,6 +113,11 @@ class AsyncBoard final : public board::MotionBoard {
   board::MotionBoard* inner_;
   SpscQueue<Request, 1024> requests_;
   Snapshot<Observed> record_;
+  friend struct AsyncBoardTestAccess;  // tests hold the record's write open
+  // Control thread: the last record read, for a read the writer contends.
+  Observed last_{};
+  bool have_last_ = false;
+  std::uint64_t contended_reads_ = 0;
   // Control-thread counts of contour commands queued.
   std::uint64_t segments_queued_ = 0, modes_queued_ = 0, ends_queued_ = 0;
   // I/O-thread counts of contour commands executed.

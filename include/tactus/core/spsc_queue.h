@@ -73,24 +73,38 @@ class Snapshot {
     seq_.store(seq + 2, std::memory_order_release);  // even: stable
   }
 
-  /// Reader side: copies the newest value. Returns false if nothing was ever
-  /// published. Retries at most `max_tries` times under concurrent writes.
-  bool Read(T* out, int max_tries = 1000) const noexcept {
+  enum class ReadResult {
+    kOk,         ///< *out is the newest value
+    kEmpty,      ///< nothing was ever published
+    kContended,  ///< a write was under way for every try (the writer may be
+                 ///< preempted mid-write on a loaded machine); *out is unspecified
+  };
+
+  /// Reader side: copies the newest value, retrying at most `max_tries`
+  /// times under concurrent writes.
+  ReadResult TryRead(T* out, int max_tries = 1000) const noexcept {
     for (int i = 0; i < max_tries; ++i) {
       const unsigned before = seq_.load(std::memory_order_acquire);
-      if (before == 0) return false;
+      if (before == 0) return ReadResult::kEmpty;
       if ((before & 1u) != 0u) continue;
       CopyOut(out);
       std::atomic_thread_fence(std::memory_order_acquire);
-      if (seq_.load(std::memory_order_relaxed) == before) return true;
+      if (seq_.load(std::memory_order_relaxed) == before) return ReadResult::kOk;
     }
-    return false;
+    return ReadResult::kContended;
+  }
+
+  /// TryRead, true on kOk.
+  bool Read(T* out, int max_tries = 1000) const noexcept {
+    return TryRead(out, max_tries) == ReadResult::kOk;
   }
 
   /// Number of values published so far.
   unsigned Version() const noexcept { return seq_.load(std::memory_order_acquire) / 2; }
 
  private:
+  template <typename>
+  friend struct SnapshotTestAccess;  // tests hold a write open
   // Word-wise relaxed atomic copies keep the seqlock free of data races in
   // the C++ memory model (and quiet under ThreadSanitizer).
   static constexpr std::size_t kWords =
