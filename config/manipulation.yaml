@@ -48,6 +48,12 @@ reconfiguration:
   # sub_moves 1, limit_joint_speed false (`tactus manip reconfigure --seed`):
   # it fails the 15 deg move at the wrist (joint 4 to its -170 deg limit).
   sub_moves: 27                   # eps = (h/n)^(1/3): 27 sub-moves shrink each flow 3x
+  # Re-plan a refused roll (from a measured grasp, in the daemon) with the
+  # ball's chart turned by these angles about the rolling finger's contact
+  # before falling back to a regrasp: omega_x, omega_y are taken in the chart's
+  # frames, so SUPCI's path on the ball, and whether it takes the wrist near a
+  # singularity, depends on the chart (a plan costs ~5 ms).
+  retry_chart_turns_deg: [45, -45, 90]
   # Passes for every sub-move but the last (0: each steered to the tolerance).
   # The waypoints are absolute, so the next sub-move's pass corrects what one
   # pass left; a correction pass rolls nearly as far as a full one (eps ~ h^(1/3)).

@@ -481,30 +481,63 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
     const auto fi = static_cast<std::size_t>(f);
     if (((r.roll_mask >> f) & 1u) == 0) continue;
     const std::string finger = " (finger " + std::to_string(f + 1) + ")";
-    planning::Grasp grasp = measured;
-    grasp.squeeze_m =
-        planning::ContactFromJoints(bench_, f, r.from[fi], grasp.X_PO, grasp.object).depth_m;
-    const planning::MeasuredContact home =
-        planning::ContactFromJoints(bench_, f, r.to[fi], grasp.X_PO, grasp.object);
+    // The measured chart first, then each retry turn while refused.
     planning::ManipulationPlan plan;
-    try {
-      plan = planning::PlanReconfiguration(bench_, grasp, index, home.x, options);
-    } catch (const std::exception& e) {
-      *why = std::string("rolling reconfiguration: ") + e.what() + finger;
-      return nullptr;
+    planning::Grasp grasp;
+    std::string refused;  // the first refusal, reported if every attempt fails
+    const std::vector<double>& turns = options.reconfiguration.retry_chart_turns_rad;
+    double turn = 0.0;
+    bool planned = false;
+    for (std::size_t t = 0; t <= turns.size() && !planned; ++t) {
+      grasp = measured;
+      planning::ContactCoords target;
+      try {
+        if (t > 0) {
+          // The chart turned about this finger's contact direction (object frame).
+          turn = turns[t - 1];
+          const Vector3 dir_O = grasp.X_PO.inverse(Eigen::Isometry) *
+                                   (bench_.X_PS[fi] * kinematics::ForwardKinematics(
+                                                          bench_.model, r.from[fi], bench_.X_fF(f)))
+                                       .translation();
+          grasp.X_PO.linear() =
+              grasp.X_PO.linear() * Eigen::AngleAxisd(turn, dir_O.normalized()).matrix();
+          for (planning::GraspContact& c : grasp.contacts)
+            c.x = planning::ContactFromJoints(bench_, c.finger, r.from[static_cast<std::size_t>(
+                                                                   c.finger)],
+                                              grasp.X_PO, grasp.object)
+                      .x;
+        }
+        grasp.squeeze_m =
+            planning::ContactFromJoints(bench_, f, r.from[fi], grasp.X_PO, grasp.object).depth_m;
+        target = planning::ContactFromJoints(bench_, f, r.to[fi], grasp.X_PO, grasp.object).x;
+        plan = planning::PlanReconfiguration(bench_, grasp, index, target, options);
+      } catch (const std::exception& e) {
+        if (t == 0) {
+          *why = std::string("rolling reconfiguration: ") + e.what() + finger;
+          return nullptr;
+        }
+        std::fprintf(stderr, "tactusd: finger %d's roll with the chart turned %.0f deg: %s\n",
+                     f + 1, turn * 180.0 / std::numbers::pi, e.what());
+        continue;  // a holder near the turned chart's pole, say
+      }
+      const planning::PlanCheck check =
+          plan.build.ok() ? planning::CheckPlan(bench_, grasp, plan, options.checks) : plan.build;
+      planned = check.ok();
+      if (!planned) {
+        if (refused.empty()) refused = CheckText(check);
+        std::fprintf(stderr, "tactusd: finger %d's roll with the chart turned %.0f deg refused: %s\n",
+                     f + 1, turn * 180.0 / std::numbers::pi, CheckText(check).c_str());
+      }
     }
-    const planning::PlanCheck check = plan.build.ok()
-                                          ? planning::CheckPlan(bench_, grasp, plan, options.checks)
-                                          : plan.build;
-    if (!check.ok()) {
-      *why = "rolling reconfiguration: " + CheckText(check) + finger;
+    if (!planned) {
+      *why = "rolling reconfiguration: " + refused + finger;
       return nullptr;
     }
     std::fprintf(stderr,
-                 "tactusd: finger %d rolls home: %d SUPCI passes, %.0f s on the arm, %d samples, "
-                 "contact error %.1e rad\n",
-                 f + 1, plan.steering_iterations, plan.duration_s(), plan.samples(),
-                 plan.final_contact_error);
+                 "tactusd: finger %d rolls home (chart turned %.0f deg): %d SUPCI passes, %.0f s "
+                 "on the arm, %d samples, contact error %.1e rad\n",
+                 f + 1, turn * 180.0 / std::numbers::pi, plan.steering_iterations, plan.duration_s(),
+                 plan.samples(), plan.final_contact_error);
     period = plan.sample_period_s;
     // The plan's first sample is the IK of the measured contact, a hair from
     // the arm: carry that offset.

@@ -77,6 +77,12 @@ ManipulationOptions LoadManipulationConfig(const std::string& path) {
       f->Fail("expected a whole number in [1, 10000], got " + std::to_string(v));
     ro.sub_moves = static_cast<int>(v);
   }
+  if (const auto f = r.Find("retry_chart_turns_deg")) {
+    if (!f->IsSequence()) f->Fail("expected a list of angles in [-180, 180] deg");
+    for (std::size_t i = 0; i < f->Size(); ++i)
+      ro.retry_chart_turns_rad.push_back(f->At(i).NumberIn(-180.0, 180.0) * std::numbers::pi /
+                                         180.0);
+  }
   if (const auto f = r.Find("intermediate_passes")) {
     const long long v = f->Integer();
     if (v < 0 || v > 1000)

@@ -317,19 +317,19 @@ TEST(ScenarioTest, OppositeFingersRollHomeTogether) {
   ASSERT_EQ(r.outcome, "completed") << r.reason;
   EXPECT_FALSE(r.dropped) << r.drop_reason;
   EXPECT_EQ(r.faults, 0u);
-  // Fingers 1+2 roll together; of 3+4 the planner refuses finger 4 (the
-  // rolling stalls at the joint-speed limit, a wrist singularity ahead from
-  // that grasp), so finger 3 is regrasped instead and 4 then rolls alone
-  // (docs/results.md). Every finger is reconfigured once, and every refusal
-  // was replaced by a regrasp.
-  EXPECT_EQ(r.reconfigurations.rolled + r.reconfigurations.regrasped, 4);
-  EXPECT_GE(r.reconfigurations.rolled, 3);
-  EXPECT_EQ(r.reconfigurations.rolls_refused, r.reconfigurations.regrasped);
+  // Fingers 1+2 roll together, then 3+4. Finger 4's roll in the measured
+  // chart stalls at the joint-speed limit (SUPCI's path takes its wrist near
+  // the singularity); re-planned in the chart turned about its contact
+  // (manipulation.yaml retry_chart_turns_deg) it rolls, so nothing is
+  // refused and nothing regrasped (docs/results.md).
+  EXPECT_EQ(r.reconfigurations.rolled, 4);
+  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  EXPECT_EQ(r.reconfigurations.rolls_refused, 0);
   ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
   const double got = *r.rotation_about_axis_rad * 180.0 / 3.141592653589793;
   std::printf("rolling in pairs: commanded 10 deg about z, measured %.2f deg in %.0f s simulated\n",
               got, r.sim_time_s);
-  EXPECT_NEAR(got, 10.0, 2.0);  // 8.57°: two rolling at once turn the ball back more
+  EXPECT_NEAR(got, 10.0, 2.0);  // 8.78°: two rolling at once turn the ball back more
   EXPECT_GT(r.sim_time_s, 2 * 300.0);  // two rolls' time of ~350 s ...
   EXPECT_LT(r.sim_time_s, 3 * 360.0);  // ... not four
   EXPECT_TRUE(r.success) << r.success_detail;

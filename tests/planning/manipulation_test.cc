@@ -564,6 +564,10 @@ TEST(ManipulationConfigTest, ThrowsNamingFileFieldAndValueForBadReconfigurationS
        "max_interpolation_error", "-0.0127"},
       {"max_joint_accel_rad_s2: 3.6", "max_joint_accel_rad_s2: -3", "max_joint_accel_rad_s2",
        "-3"},
+      {"retry_chart_turns_deg: [45, -45, 90]", "retry_chart_turns_deg: [45, 270]",
+       "retry_chart_turns_deg", "270"},
+      {"retry_chart_turns_deg: [45, -45, 90]", "retry_chart_turns_deg: 45",
+       "retry_chart_turns_deg", "list"},
   };
   for (const auto& c : cases) {
     std::string text = shipped;
@@ -586,6 +590,14 @@ TEST(ManipulationConfigTest, ThrowsNamingFileFieldAndValueForBadReconfigurationS
     }
     std::remove(path.c_str());
   }
+}
+
+TEST(ManipulationConfigTest, RetryChartTurnsAreReadInRadians) {
+  const ManipulationOptions o = Options();
+  ASSERT_EQ(o.reconfiguration.retry_chart_turns_rad.size(), 3u);
+  EXPECT_NEAR(o.reconfiguration.retry_chart_turns_rad[0], 45 * kDeg, 1e-12);
+  EXPECT_NEAR(o.reconfiguration.retry_chart_turns_rad[1], -45 * kDeg, 1e-12);
+  EXPECT_NEAR(o.reconfiguration.retry_chart_turns_rad[2], 90 * kDeg, 1e-12);
 }
 
 TEST(ReconfigurationPlanTest, SingleBranchIkGivesTheSameJointsAsTheFullIk) {

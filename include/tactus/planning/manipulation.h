@@ -217,6 +217,13 @@ struct ReconfigurationOptions {
   /// nearly as much rolling as a full one (ε ∝ h^{1/3}), so 1 saves most of
   /// the rolling.
   int intermediate_passes = 0;
+  /// Turns of the ball's chart about the rolling finger's contact direction
+  /// [rad] to re-plan with, in order, when a roll from a measured grasp is
+  /// refused (the daemon's rolling reconfiguration). The rolling inputs ω_x,
+  /// ω_y are taken in the chart's frames, so SUPCI's path on the ball — and
+  /// whether it takes the wrist near a singularity — depends on the chart;
+  /// the start and the target contact do not. Empty: no retry.
+  std::vector<double> retry_chart_turns_rad;
   /// Fraction of the way the finger's own coordinates (u_f, v_f, ψ) go back
   /// to the target's, in [0, 1]: 1 is the seed's full return; 0 leaves them
   /// where rolling the object coordinates (u_o, v_o) straight to the target
