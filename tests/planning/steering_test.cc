@@ -373,6 +373,44 @@ TEST(SteerTest, NoPassAimsFartherThanTheCriticalDistance) {
   for (const Pass& p : r.passes) EXPECT_LE((p.goal - p.from).norm(), 0.3 + 1e-12);
 }
 
+TEST(SteerTest, APassExecutorReplacesSimulateAndCanStopSteering) {
+  const auto car = MakeSystem("car", {{"wheelbase_m", 1.0}});
+  const StateVector x0 = Vec({0, 0, 0, 0}), xf = Vec({1, 1, 0, 0});
+  IterativeOptions it;
+  it.tolerance = 1e-6;
+  it.critical_distance = 0.3;
+  const SteeringOptions o;
+  const SteeringResult plain = Steer(*car, x0, xf, o, it);
+  // An executor that simulates as the default does: the same passes, each
+  // started where the executor said the last one ended.
+  int calls = 0;
+  const PassExecutor same = [&](const StateVector& from, const std::vector<Segment>& segs) {
+    ++calls;
+    return std::optional<StateVector>(Simulate(*car, from, segs, o.flow_step_s));
+  };
+  const SteeringResult r = Steer(*car, x0, xf, o, it, &same);
+  ASSERT_EQ(r.iterations(), plain.iterations());
+  EXPECT_EQ(calls, r.iterations());
+  EXPECT_FALSE(r.aborted);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT((r.final_state - plain.final_state).norm(), 1e-12);
+  for (std::size_t k = 1; k < r.passes.size(); ++k)
+    EXPECT_EQ(r.passes[k].from, r.passes[k - 1].end);
+  // One that refuses the second pass: steering stops there, not converged.
+  calls = 0;
+  const PassExecutor refuse = [&](const StateVector& from,
+                                  const std::vector<Segment>& segs) -> std::optional<StateVector> {
+    if (++calls == 2) return std::nullopt;
+    return Simulate(*car, from, segs, o.flow_step_s);
+  };
+  const SteeringResult stopped = Steer(*car, x0, xf, o, it, &refuse);
+  EXPECT_TRUE(stopped.aborted);
+  EXPECT_FALSE(stopped.converged);
+  EXPECT_EQ(stopped.iterations(), 2);
+  EXPECT_EQ(calls, 2);
+  EXPECT_EQ(stopped.final_state, stopped.passes[1].from);  // where the refused pass began
+}
+
 TEST(SteerTest, WeightedNormChangesTheStoppingPoint) {
   StateNorm norm;
   EXPECT_DOUBLE_EQ(norm(Vec({3, 4})), 5.0);
