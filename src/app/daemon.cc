@@ -14,7 +14,9 @@
 
 #include "tactus/board/galil_tcp_board.h"
 #include "tactus/comms/wire.h"
+#include "tactus/contact/chart.h"
 #include "tactus/core/error.h"
+#include "tactus/core/units.h"
 #include "tactus/kinematics/forward_kinematics.h"
 #include "tactus/kinematics/inverse_kinematics.h"
 
@@ -304,7 +306,6 @@ void Daemon::ControlTick() {
 
 planning::Grasp Daemon::MeasuredGrasp(const control::PlanRequest& r,
                                      contact::FingerModel model) const {
-  const contact::ObjectSurface object = HeldObjectSurface();
   // The object's centre. Four fingers: the mean of the finger centres (the
   // seed's grasps are symmetric). Fewer: the least-squares point c and
   // distance k with c = F_i + k x_i for every finger of the hand (each
@@ -342,17 +343,25 @@ planning::Grasp Daemon::MeasuredGrasp(const control::PlanRequest& r,
   Pose X_PO = Pose::Identity();
   X_PO.linear() = planning::BallChartAwayFromPoles(R_PO_estimate_, directions);
   X_PO.translation() = centre;
+  return GraspInChart(r, X_PO, model);
+}
+
+planning::Grasp Daemon::GraspInChart(const control::PlanRequest& r, const Pose& X_PO,
+                                     contact::FingerModel model) const {
   planning::Grasp grasp;
-  grasp.object = object;
+  grasp.object = HeldObjectSurface();
   grasp.X_PO = X_PO;
   double depth = 0.0;
-  for (int f : hand) {
-    const planning::MeasuredContact mc =
-        planning::ContactFromJoints(bench_, f, r.from[static_cast<std::size_t>(f)], X_PO, object);
+  int fingers = 0;
+  for (int f = 0; f < 4; ++f) {
+    if (((r.fingers >> f) & 1u) == 0) continue;
+    const planning::MeasuredContact mc = planning::ContactFromJoints(
+        bench_, f, r.from[static_cast<std::size_t>(f)], X_PO, grasp.object);
     grasp.contacts.push_back({f, mc.x, model});
     depth += mc.depth_m;
+    ++fingers;
   }
-  grasp.squeeze_m = depth / static_cast<double>(hand.size());
+  grasp.squeeze_m = depth / static_cast<double>(fingers);
   return grasp;
 }
 
@@ -481,7 +490,12 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
     const auto fi = static_cast<std::size_t>(f);
     if (((r.roll_mask >> f) & 1u) == 0) continue;
     const std::string finger = " (finger " + std::to_string(f + 1) + ")";
-    // The measured chart first, then each retry turn while refused.
+    // The measured chart first, then each retry turn while refused: the chart
+    // turned about this finger's contact direction (object frame, from its
+    // measured (u_o, v_o)), every contact measured again in it.
+    const planning::ContactCoords& x_measured =
+        measured.contacts[static_cast<std::size_t>(index)].x;
+    const Vector3 dir_O = contact::SphereFrame(1.0, x_measured[2], x_measured[3]).point;
     planning::ManipulationPlan plan;
     planning::Grasp grasp;
     std::string refused;  // the first refusal, reported if every attempt fails
@@ -489,23 +503,15 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
     double turn = 0.0;
     bool planned = false;
     for (std::size_t t = 0; t <= turns.size() && !planned; ++t) {
-      grasp = measured;
       planning::ContactCoords target;
       try {
-        if (t > 0) {
-          // The chart turned about this finger's contact direction (object frame).
+        if (t == 0) {
+          grasp = measured;
+        } else {
           turn = turns[t - 1];
-          const Vector3 dir_O = grasp.X_PO.inverse(Eigen::Isometry) *
-                                   (bench_.X_PS[fi] * kinematics::ForwardKinematics(
-                                                          bench_.model, r.from[fi], bench_.X_fF(f)))
-                                       .translation();
-          grasp.X_PO.linear() =
-              grasp.X_PO.linear() * Eigen::AngleAxisd(turn, dir_O.normalized()).matrix();
-          for (planning::GraspContact& c : grasp.contacts)
-            c.x = planning::ContactFromJoints(bench_, c.finger, r.from[static_cast<std::size_t>(
-                                                                   c.finger)],
-                                              grasp.X_PO, grasp.object)
-                      .x;
+          Pose X_PO = measured.X_PO;
+          X_PO.linear() = X_PO.linear() * Eigen::AngleAxisd(turn, dir_O).matrix();
+          grasp = GraspInChart(r, X_PO, contact::FingerModel::kCompliantFinger);
         }
         grasp.squeeze_m =
             planning::ContactFromJoints(bench_, f, r.from[fi], grasp.X_PO, grasp.object).depth_m;
@@ -517,7 +523,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
           return nullptr;
         }
         std::fprintf(stderr, "tactusd: finger %d's roll with the chart turned %.0f deg: %s\n",
-                     f + 1, turn * 180.0 / std::numbers::pi, e.what());
+                     f + 1, units::RadiansToDegrees(turn), e.what());
         continue;  // a holder near the turned chart's pole, say
       }
       const planning::PlanCheck check =
@@ -525,8 +531,9 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
       planned = check.ok();
       if (!planned) {
         if (refused.empty()) refused = CheckText(check);
-        std::fprintf(stderr, "tactusd: finger %d's roll with the chart turned %.0f deg refused: %s\n",
-                     f + 1, turn * 180.0 / std::numbers::pi, CheckText(check).c_str());
+        std::fprintf(stderr,
+                     "tactusd: finger %d's roll with the chart turned %.0f deg refused: %s\n",
+                     f + 1, units::RadiansToDegrees(turn), CheckText(check).c_str());
       }
     }
     if (!planned) {
@@ -536,7 +543,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
     std::fprintf(stderr,
                  "tactusd: finger %d rolls home (chart turned %.0f deg): %d SUPCI passes, %.0f s "
                  "on the arm, %d samples, contact error %.1e rad\n",
-                 f + 1, turn * 180.0 / std::numbers::pi, plan.steering_iterations, plan.duration_s(),
+                 f + 1, units::RadiansToDegrees(turn), plan.steering_iterations, plan.duration_s(),
                  plan.samples(), plan.final_contact_error);
     period = plan.sample_period_s;
     // The plan's first sample is the IK of the measured contact, a hair from
@@ -560,7 +567,8 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
   traj->q.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     control::BenchJoints q = r.from;
-    for (const Roll& roll : rolls) q[roll.finger] = roll.q[std::min(k, roll.q.size() - 1)] + roll.offset;
+    for (const Roll& roll : rolls)
+      q[roll.finger] = roll.q[std::min(k, roll.q.size() - 1)] + roll.offset;
     traj->time_s.push_back(static_cast<double>(k) * period);
     traj->q.push_back(q);
   }

@@ -136,6 +136,10 @@ class Daemon {
   // (planner thread): centre, chart, every finger's contact and the mean
   // squeeze, each contact of the given model.
   planning::Grasp MeasuredGrasp(const control::PlanRequest& r, contact::FingerModel model) const;
+  // The hand's contacts and mean squeeze measured from the request's joints
+  // with the object at X_PO (its chart's orientation included).
+  planning::Grasp GraspInChart(const control::PlanRequest& r, const Pose& X_PO,
+                               contact::FingerModel model) const;
   // The rolling reconfiguration of the fingers of r.roll_mask, together, back
   // to the contacts of their joints r.to[f] (planner thread), each finger's
   // plan checked; null with *why when one is refused.
