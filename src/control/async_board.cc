@@ -17,6 +17,7 @@ BoardResult AsyncBoard::Start() {
   BoardResult result = inner_->ReadRecord(first.record);
   if (!result.ok()) return result;
   record_.Publish(first);
+  last_ = first;
   inner_->GetSampleTime(sample_time_us_);
   inner_->GetContourTime(contour_time_);
   stop_.store(false);
@@ -110,13 +111,12 @@ BoardResult AsyncBoard::ReadRecord(board::DataRecord& out) {
   switch (record_.TryRead(&seen)) {
     case Snapshot<Observed>::ReadResult::kOk:
       last_ = seen;
-      have_last_ = true;
       break;
     case Snapshot<Observed>::ReadResult::kContended:
       // The I/O thread was preempted mid-publish (a loaded machine): that is
-      // not a lost board. The previous record is one I/O period old; a board
-      // that really stops answering faults its thread (faulted_ above).
-      if (!have_last_) return BoardResult::Failed(BoardStatus::kTimeout);
+      // not a lost board. The previous record is one I/O period old (a writer
+      // exists only after Start, which read the first); a board that really
+      // stops answering faults its thread (faulted_ above).
       seen = last_;
       ++contended_reads_;
       break;

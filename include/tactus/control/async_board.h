@@ -114,9 +114,9 @@ class AsyncBoard final : public board::MotionBoard {
   SpscQueue<Request, 1024> requests_;
   Snapshot<Observed> record_;
   friend struct AsyncBoardTestAccess;  // tests hold the record's write open
-  // Control thread: the last record read, for a read the writer contends.
+  // Control thread: the last record read (Start's first one to begin with),
+  // for a read the writer contends.
   Observed last_{};
-  bool have_last_ = false;
   std::uint64_t contended_reads_ = 0;
   // Control-thread counts of contour commands queued.
   std::uint64_t segments_queued_ = 0, modes_queued_ = 0, ends_queued_ = 0;

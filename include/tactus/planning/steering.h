@@ -167,7 +167,7 @@ struct SteeringResult {
   double error = 0.0;
   bool converged = false;
   /// The executor refused a pass (its own record says why); the last pass
-  /// has no end.
+  /// then ends where it began (end = from, error the error there).
   bool aborted = false;
   int iterations() const { return static_cast<int>(passes.size()); }
 };

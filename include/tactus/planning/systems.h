@@ -136,12 +136,12 @@ struct SphereOnSphereModel {
       // a test holds them to the general form. Brackets take the AD path.
       g = contact::SphereRollingRates(x.template head<5>(), finger_radius_m, object_radius_m,
                                       i == 0 ? 1.0 : 0.0, i == 1 ? 1.0 : 0.0);
-      return;
+    } else {
+      const T rf = Constant<T>(finger_radius_m);
+      const T ro = Constant<T>(object_radius_m);
+      RollingField<T>(i, contact::SphereMetric<T>(rf, x[0]), contact::SphereMetric<T>(ro, x[2]),
+                      x[4], g);
     }
-    const T rf = Constant<T>(finger_radius_m);
-    const T ro = Constant<T>(object_radius_m);
-    RollingField<T>(i, contact::SphereMetric<T>(rf, x[0]), contact::SphereMetric<T>(ro, x[2]), x[4],
-                    g);
   }
 };
 
