@@ -34,6 +34,12 @@ TEST(GalilBackendTest, AcquireApproachRunsOverTcpAgainstTheSimulatedBoards) {
   config.acquire_close = false;    // the approach only: this test is about the TCP path
   config.galil_reply_timeout_s =
       2.0;  // a loaded CI machine may starve the server thread for a while
+  // ... and the daemon's threads too: at DT 3 the shipped 6-segment buffer is
+  // 48 ms of motion, less than a loaded 2-core machine may take from a thread
+  // (and the simulated boards then race to catch up), so the boards underran.
+  // This test is about the TCP path, not latency: 50 segments is 0.4 s.
+  config.streamer.buffer_low_segments = 25;
+  config.streamer.buffer_target_segments = 50;
   for (int b = 0; b < 3; ++b) {
     config.galil_hosts[static_cast<std::size_t>(b)] = "127.0.0.1";
     config.galil_ports[static_cast<std::size_t>(b)] = server.port(b);
