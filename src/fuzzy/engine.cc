@@ -89,8 +89,11 @@ double ExactCentroid(const Variable& out, Aggregation aggregation, std::size_t n
   for (std::size_t j = 0; j + 1 < nb; ++j) {
     const double a = bp[j];
     const double b = bp[j + 1];
-    if (!(b > a)) continue;
     const double mid = 0.5 * (a + b);
+    // Two breakpoints an ulp or two apart (a clip level crossing a term
+    // next to a knot) leave no room for a midpoint: the slope below would
+    // be 0/0 and poison the sum. Such a sliver holds no area worth having.
+    if (!(mid > a && mid < b)) continue;
     // Each clipped term is linear on (a, b): its value at a⁺ and its slope
     // from the midpoint (the value at b may belong to the next piece when a
     // term jumps there).

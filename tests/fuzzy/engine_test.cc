@@ -339,3 +339,43 @@ TEST(EngineTest, ExactCentroidMatchesQuadratureWhenRandomControllers) {
 
 }  // namespace
 }  // namespace tactus::fuzzy
+
+namespace tactus::fuzzy {
+namespace {
+
+// Every input in range gives an output, and a reused workspace gives what a
+// fresh one does. Found when the depth-input cube controller closed on an
+// edge: at (0 V, 0.01229 m) two breakpoints of the clipped output sets fell
+// an ulp apart, their midpoint rounded onto one of them, and the slope 0/0
+// made the centroid NaN ("no rule fired" with two rules firing).
+TEST(EngineTest, GivesAnOutputEverywhereInRangeAndAReusedWorkspaceAgrees) {
+  {
+    const Controller c = LoadController(ConfigPath("slip_cube_depth.yaml"));
+    Workspace ws(c);
+    const double in[2] = {0.0, 0.012291626492493768};
+    ASSERT_EQ(Evaluate(c, in, Defuzzifier::kExactCentroid, ws), EvalStatus::kOk);
+    // Rules P (0.782) and Z (0.218): between their centroids, nearer P.
+    EXPECT_GT(ws.outputs[0], InchesToMetres(0.25));
+    EXPECT_LT(ws.outputs[0], InchesToMetres(0.5));
+  }
+  for (const char* file : {"slip_cube_depth.yaml", "slip_ball_depth.yaml", "slip_cube.yaml",
+                           "slip_ball.yaml"}) {
+    const Controller c = LoadController(ConfigPath(file));
+    const Variable& p = c.inputs[1];
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> force(-0.5, 6.0), pos(p.min - 0.005, p.max + 0.005);
+    Workspace reused(c);
+    for (int k = 0; k < 2000; ++k) {
+      const double in[2] = {k % 3 == 0 ? 0.0 : force(rng), pos(rng)};
+      Workspace fresh(c);
+      const EvalStatus s_fresh = Evaluate(c, in, Defuzzifier::kExactCentroid, fresh);
+      const EvalStatus s_reused = Evaluate(c, in, Defuzzifier::kExactCentroid, reused);
+      ASSERT_EQ(s_fresh, EvalStatus::kOk) << file << " at " << in[0] << ", " << in[1];
+      ASSERT_EQ(s_reused, s_fresh) << file << " at " << in[0] << ", " << in[1];
+      ASSERT_EQ(reused.outputs[0], fresh.outputs[0]) << file << " at " << in[0] << ", " << in[1];
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tactus::fuzzy
