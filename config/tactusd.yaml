@@ -40,16 +40,20 @@ supervisor:
   lease_timeout_s: 0.25   # stop and hold when the motion's client stops heart-beating
   max_position_error_counts: 2000
   home_deg: [0, 0, 0, 0, 0, 0]     # joint angles of "home" (the zero offsets, seed 3.7)
-  acquire_object: ball              # approach pose from testbed.yaml `acquisition`
+  acquire_object: ball              # the object (testbed.yaml sim.objects)
+  acquire_grasp: ""                 # approach pose from testbed.yaml `acquisition`; "" the object's own (e.g. cube_edge)
   max_fingertip_force_n: 40         # any pad force above this halts every axis and latches a fault
 
 acquire:                  # after the approach: close under the slip controller, then lift (seed C.8, 5.3)
   close: true             # false: acquire is the approach only
   controller: fuzzy/slip_ball.yaml  # relative to this file
-  object_controllers:     # per object (supervisor.acquire_object, or a scenario's object), instead of controller
+  object_controllers:     # per grasp or object (testbed.yaml acquisition names; a scenario's object/grasp), instead of controller
     cube: fuzzy/slip_cube.yaml
+    cube_edge: fuzzy/slip_cube_depth.yaml   # on the edges: the depth input (seed 6.4.2), one controller for faces and edges
   tolerance_in: 0.05      # stop closing when every |delta| is below this (seed 5.3)
   gain: 0.3               # fraction of delta applied per step; the seed's 1.0 limit-cycles on a stiff ball
+  object_gains:           # per grasp or object, instead of gain
+    cube_edge: 0.15       # an edge loads the pads more steeply than a face: 0.3 limit-cycles there (0 <-> 6 V)
   max_iterations: 25
   travel_limit_in: 2      # past the approach with no pad loaded: fault, nothing is there
   lift_in: 5              # seed C.8

@@ -56,11 +56,25 @@ ik:
   max_joint_step_deg: 30   # continuity guard against "flip" solutions (seed 6.4.4)
 
 # Acquisition poses of the fingertip in each station frame (seed C.8), R = I.
+# Each names the object's nominal resting centre (palm frame; the sim's
+# objects below rest there) and the distance from that centre to the surface
+# the fingers close on, for the slip controller's depth input (docs/fuzzy.md).
+# The stations are 33 in from the centre (seed 5.1), so a fingertip touches
+# at station x = 33 in - surface distance (f is the tip's front, seed 5.4).
 acquisition:
   ball:
-    fingertip_in: [28, 0, 8.5]
+    fingertip_in: [28, 0, 8.5]      # [seed C.8]; touches at 28.75 in
+    centre_in: [47, 47, 8.5]
+    surface_distance_in: 4.25       # r_o [seed C.1]
   cube:
-    fingertip_in: [29, 0, 8.5]
+    fingertip_in: [29, 0, 8.5]      # [seed C.8]; touches a face at 30.125 in
+    centre_in: [47, 47, 8.5]
+    surface_distance_in: 2.875      # half width a [seed C.1]
+  cube_edge:                        # the cube turned 45 deg, grasped on its vertical edges (seed 6.1.2)
+    object: cube
+    fingertip_in: [27.8, 0, 8.5]    # [choice] 1.13 in outside the edge, as the face pose is outside the face
+    centre_in: [47, 47, 8.5]
+    surface_distance_in: 4.066      # a sqrt(2) [seed C.1: "4.066 to an edge"]
 
 # ---------------------------------------------------------------------------
 # Simulated test bed (tactus::sim, docs/sim.md). The kinematics loader ignores

@@ -110,31 +110,60 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
     sc.lower_rad[j] = bench_.model.joint(j).lower_rad;
     sc.upper_rad[j] = bench_.model.joint(j).upper_rad;
   }
-  const auto& target = bench_.Acquisition(config_.acquire_object);
+  const std::string& grasp = config_.AcquireGrasp();
+  const std::string grasp_field =
+      config_.acquire_grasp.empty() ? "supervisor.acquire_object" : "supervisor.acquire_grasp";
+  const kinematics::FingertipTarget* found = nullptr;
+  for (const auto& t : bench_.acquisition)
+    if (t.name == grasp) found = &t;
+  if (found == nullptr)
+    throw ConfigError(config.file + ": " + grasp_field + ": '" + grasp + "' is not an acquisition of " +
+                      bench_.file);
+  const kinematics::FingertipTarget& target = *found;
+  if (target.object != config_.acquire_object)
+    throw ConfigError(config.file + ": " + grasp_field + ": '" + grasp + "' grasps the " +
+                      target.object + ", not the " + config_.acquire_object);
+  // What the fingers close on: the cube's faces (its half width) or its
+  // edges (4.066 in, the bench's acquisition entry).
+  cube_grasp_distance_m_ = target.surface_distance_m;
   const auto sols = kinematics::SolveIk(bench_.model, target.X_Sf, bench_.ik);
   JointVector q;
   if (!kinematics::NearestSolution(bench_.model, sols, JointVector::Zero(), {}, &q))
-    throw ConfigError(config.file + ": supervisor.acquire_object: '" + config_.acquire_object +
+    throw ConfigError(config.file + ": " + grasp_field + ": '" + grasp +
                       "' has no reachable acquisition pose within the joint limits");
   for (auto& f : sc.acquire) f = q;
   supervisor_ =
       std::make_unique<control::Supervisor>(sc, streamer_.get(), &map_, &bench_.drive, boards_);
   if (config_.acquire_close) {
-    const std::string& controller_file = config_.ControllerFileFor(config_.acquire_object);
+    const std::string& controller_file =
+        config_.ControllerFileFor(grasp, config_.acquire_object);
     slip_ = std::make_unique<fuzzy::Controller>(fuzzy::LoadController(controller_file));
     const auto force = slip_->InputIndex("force");
     const auto x = slip_->InputIndex("x");
-    if (!force || !x || *force != 0 || *x != 1)
+    const auto depth = slip_->InputIndex("depth");
+    const auto position = x ? x : depth;
+    if (!force || !position || *force != 0 || *position != 1)
       throw ConfigError(controller_file +
-                        ": inputs: the slip controller needs inputs 'force' then 'x'");
+                        ": inputs: the slip controller needs inputs 'force' then 'x' (the "
+                        "seed's station x) or 'depth' (past the expected contact)");
     slip_ws_ = std::make_unique<fuzzy::Workspace>(*slip_);
     control::AcquireConfig acq;
+    if (depth) {
+      acq.position_input = control::AcquireConfig::PositionInput::kDepth;
+      for (std::size_t f = 0; f < 4; ++f) {
+        const Pose& X_PS = bench_.X_PS[f];
+        acq.centre_S[f] = X_PS.inverse() * target.p_PoOo_P;
+        acq.tip_radius_m[f] = bench_.tip_radius_m[f];
+        acq.touch_distance_m[f] = target.surface_distance_m + bench_.tip_radius_m[f];
+        acq.R_SP[f] = X_PS.linear().transpose();
+      }
+    }
     acq.model = &bench_.model;
     acq.controller = slip_.get();
     acq.workspace = slip_ws_.get();
     acq.ik = bench_.ik;
     acq.tolerance_m = config_.acquire_tolerance_m;
-    acq.gain = config_.acquire_gain;
+    acq.gain = config_.GainFor(grasp, config_.acquire_object);
     acq.max_iterations = config_.acquire_max_iterations;
     acq.travel_limit_m = config_.acquire_travel_limit_m;
     acq.lift_m = config_.acquire_lift_m;
@@ -362,6 +391,14 @@ planning::Grasp Daemon::GraspInChart(const control::PlanRequest& r, const Pose& 
     ++fingers;
   }
   grasp.squeeze_m = depth / static_cast<double>(fingers);
+  if (config_.acquire_object == "cube" && grasp.squeeze_m < 0.0) {
+    // The cube is no sphere: once turned, fingers closed again on its edges
+    // may sit farther out than √2 a. Its sphere then passes through them,
+    // on average, at touch (a sphere chart's coordinates do not depend on
+    // the radius), rather than being pressed in where nothing pushes.
+    grasp.object = contact::ObjectSurface::Sphere(grasp.object.radius - grasp.squeeze_m);
+    grasp.squeeze_m = 0.0;
+  }
   return grasp;
 }
 
@@ -456,7 +493,9 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
 }
 
 contact::ObjectSurface Daemon::HeldObjectSurface() const {
-  return contact::ObjectSurface::Sphere(config_.acquire_object == "cube" ? cube_half_width_m_
+  // The cube's fixed-point plans see it as the sphere through its contacts:
+  // the half width on its faces, the centre-to-edge distance on its edges.
+  return contact::ObjectSurface::Sphere(config_.acquire_object == "cube" ? cube_grasp_distance_m_
                                                                          : manip_.ball_radius_m);
 }
 
@@ -604,6 +643,10 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceSwitch(const control::
                                                                  std::string* why) {
   if (config_.acquire_object != "cube") {
     *why = "face switch: the held object is not the cube";
+    return nullptr;
+  }
+  if (cube_grasp_distance_m_ > 1.1 * cube_half_width_m_) {
+    *why = "face switch: the cube is held on its edges, not its faces";
     return nullptr;
   }
   const auto leg = static_cast<planning::FaceSwitchLeg>(r.face_leg);

@@ -1,5 +1,6 @@
 #include "tactus/app/daemon_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -138,6 +139,31 @@ void SaveZeroOffsetsFile(const std::string& path, const kinematics::BenchZeroOff
   std::filesystem::rename(tmp, path);  // whole or not at all
 }
 
+namespace {
+
+// The names the bench's `acquisition` entries give: each grasp and the
+// object it grasps (the daemon's full check of the bench comes later).
+std::vector<std::string> BenchGraspsAndObjects(const std::string& bench_file) {
+  std::vector<std::string> names;
+  const auto add = [&](const std::string& n) {
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  };
+  const Field acq = Field::LoadFile(bench_file)["acquisition"];
+  for (const std::string& grasp : acq.Keys()) {
+    add(grasp);
+    if (const auto o = acq[grasp].Find("object")) add(o->String());
+  }
+  return names;
+}
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+}  // namespace
+
 DaemonConfig LoadDaemonConfig(const std::string& path) {
   const Field root = Field::LoadFile(path);
   DaemonConfig c;
@@ -211,21 +237,35 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
   for (auto& q : c.supervisor.home)
     for (int j = 0; j < 6; ++j) q[j] = units::DegreesToRadians(home[static_cast<std::size_t>(j)]);
   c.acquire_object = sup["acquire_object"].String();
+  if (const auto g = sup.Find("acquire_grasp")) c.acquire_grasp = g->String();
   c.supervisor.max_fingertip_force_n = sup["max_fingertip_force_n"].NumberIn(0.1, 1000.0);
 
   const Field acq = root["acquire"];
   c.acquire_close = acq["close"].Bool();
   c.acquire_controller_file = Resolve(path, acq["controller"]);
   if (const auto per = acq.Find("object_controllers")) {
-    if (!per->IsMap()) per->Fail("expected a map object: controller file");
-    for (const std::string& object : per->Keys()) {
-      if (object != "ball" && object != "cube")
-        (*per)[object].Fail("unknown object '" + object + "' (ball | cube)");
-      c.acquire_object_controller_files[object] = Resolve(path, (*per)[object]);
+    // Keys name an object or a grasp of the bench's `acquisition`.
+    if (!per->IsMap()) per->Fail("expected a map object or grasp: controller file");
+    const std::vector<std::string> known = BenchGraspsAndObjects(c.bench_file);
+    for (const std::string& key : per->Keys()) {
+      if (std::find(known.begin(), known.end(), key) == known.end())
+        (*per)[key].Fail("unknown object or grasp '" + key + "' (" + c.bench_file + " has " +
+                         Joined(known) + ")");
+      c.acquire_object_controller_files[key] = Resolve(path, (*per)[key]);
     }
   }
   c.acquire_tolerance_m = config::ReadLength(acq, "tolerance");
   c.acquire_gain = acq["gain"].NumberIn(0.01, 1.0);
+  if (const auto per = acq.Find("object_gains")) {
+    if (!per->IsMap()) per->Fail("expected a map object or grasp: gain");
+    const std::vector<std::string> known = BenchGraspsAndObjects(c.bench_file);
+    for (const std::string& key : per->Keys()) {
+      if (std::find(known.begin(), known.end(), key) == known.end())
+        (*per)[key].Fail("unknown object or grasp '" + key + "' (" + c.bench_file + " has " +
+                         Joined(known) + ")");
+      c.acquire_object_gains[key] = (*per)[key].NumberIn(0.01, 1.0);
+    }
+  }
   c.acquire_max_iterations = static_cast<int>(acq["max_iterations"].NumberIn(1, 1000));
   c.acquire_travel_limit_m = config::ReadLength(acq, "travel_limit");
   c.acquire_lift_m = config::ReadLength(acq, "lift");

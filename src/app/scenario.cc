@@ -180,11 +180,13 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   cfg.lcm_url = "memq://";
   if (sc.seed) cfg.seed = *sc.seed;
   cfg.acquire_object = sc.object;
+  if (!sc.grasp.empty()) cfg.acquire_grasp = sc.grasp;
 
   // The simulated bench as the scenario wants it; the controller keeps the file's calibration.
   sim::SimModel model = sim::LoadSimModel(cfg.bench_file);
   sim::SelectObject(model, sc.object);
   if (sc.finger_type) sim::SelectFingerType(model, *sc.finger_type);
+  if (sc.object_yaw_rad) model.object.yaw_rad = *sc.object_yaw_rad;
   if (sc.pad_noise_sigma_v) model.pads.noise_sigma_v = *sc.pad_noise_sigma_v;
   // Perturbation: true joint = believed + δ, so the true motors are C⁻¹δ further
   // along than the encoders say; the fixed `zero_offset_error` reads the other way.
@@ -647,7 +649,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   for (const auto& q : r.controller_zero_offsets_rad) has_calibration |= !q.isZero();
   if (has_calibration) {
     const kinematics::BenchKinematics kin = kinematics::LoadBenchKinematics(cfg.bench_file);
-    const kinematics::FingertipTarget& acq = kin.Acquisition(sc.object);
+    const kinematics::FingertipTarget& acq = kin.Acquisition(cfg.AcquireGrasp());
     JointVector q_acq = JointVector::Zero();
     kinematics::NearestSolution(kin.model, kinematics::SolveIk(kin.model, acq.X_Sf, kin.ik),
                                 JointVector::Zero(), {}, &q_acq);
@@ -722,6 +724,8 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
       {"heartbeats", r.heartbeats},
       {"object",
        {{"name", sc.object},
+        {"grasp", cfg.AcquireGrasp()},
+        {"yaw_rad", model.object.yaw_rad},
         {"radius_m", model.object.shape == sim::ObjectShape::kSphere ? json(model.object.radius_m)
                                                                      : json(nullptr)},
         {"half_extents_m", model.object.shape == sim::ObjectShape::kSphere

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "tactus/app/scenario.h"
 #include "tactus/config/yaml.h"
@@ -234,7 +235,8 @@ ScenarioStep ReadStep(const Field& item) {
 
 Scenario LoadScenario(const std::string& path) {
   const Field root = Field::LoadFile(path);
-  CheckKeys(root, {"name", "description", "daemon_config", "object", "seed", "sim", "perturb",
+  CheckKeys(root, {"name", "description", "daemon_config", "object", "grasp", "seed", "sim",
+                   "perturb",
                    "report", "success", "limits", "steps"});
   Scenario sc;
   sc.file = path;
@@ -247,12 +249,23 @@ Scenario LoadScenario(const std::string& path) {
     sc.daemon_config_file = p.string();
   }
   if (const auto f = root.Find("object")) sc.object = f->OneOf({"ball", "cube"});
+  if (const auto f = root.Find("grasp")) {
+    sc.grasp = f->String();  // the daemon checks it against the bench's acquisitions
+    if (sc.grasp.empty()) f->Fail("must name an acquisition of the bench, got ''");
+  }
   if (const auto f = root.Find("seed"))
     sc.seed = static_cast<std::uint64_t>(f->NumberIn(0, 9.0e15));
 
   if (const auto sim = root.Find("sim")) {
     CheckKeys(*sim, {"pad_noise_sigma_v", "pad_noise_sigma_mv", "zero_offset_error_deg",
-                     "zero_offset_error_rad", "finger_type", "oracle_zero_offset_fraction"});
+                     "zero_offset_error_rad", "finger_type", "oracle_zero_offset_fraction",
+                     "object_yaw_deg", "object_yaw_rad"});
+    if (const auto q = config::FindQuantity(*sim, "object_yaw", {config::kAngleUnits})) {
+      const double yaw = q->to_si * q->field.Number();
+      if (!(std::abs(yaw) <= std::numbers::pi))
+        q->field.Fail("must be within ±180 deg, got " + std::to_string(yaw) + " rad");
+      sc.object_yaw_rad = yaw;
+    }
     if (const auto f = sim->Find("finger_type")) sc.finger_type = f->OneOf({"compliant", "rigid"});
     if (const auto f = sim->Find("oracle_zero_offset_fraction"))
       sc.oracle_zero_offset_fraction = f->NumberIn(0.0, 1.0);

@@ -203,7 +203,10 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
       motion_kind_ = c.kind;
       acquire_phase_ =
           c.kind == CommandKind::kAcquire ? AcquirePhase::kApproach : AcquirePhase::kNone;
-      if (c.kind == CommandKind::kAcquire) hand_mask_ = c.finger_mask;
+      if (c.kind == CommandKind::kAcquire) {
+        hand_mask_ = c.finger_mask;
+        object_moved_P_.setZero();  // the object rests where the bench says
+      }
       close_iterations_ = 0;
       lease_client_ = c.client_id;
       lease_seen_s_ = now_s;
@@ -291,6 +294,7 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
       } else {
         PlanRequest r = NewRequest(c.kind);
         r.displacement_m = c.displacement_m;
+        translation_P_ = c.kind == CommandKind::kTranslate ? c.displacement_m : Vector3::Zero();
         r.rotate = c.rotate;  // the finger model
         r.fingers = hand_mask_;
         rotate_ = c.rotate;
@@ -517,6 +521,8 @@ void Supervisor::Tick(double now_s, const Records& records) {
         } else if (calib_phase_ != CalibPhase::kNone) {
           NextCalibrationStep(now_s);
         } else {
+          if (motion_kind_ == CommandKind::kTranslate) object_moved_P_ += translation_P_;
+          translation_P_.setZero();
           lease_client_ = 0;
           Enter(SupervisorState::kIdle, now_s, "motion complete");
         }
@@ -570,7 +576,13 @@ bool Supervisor::ClosingStep(std::uint32_t mask, BenchJoints* target, bool* sett
   for (std::size_t f = 0; f < kFingers; ++f) {
     if (((mask >> f) & 1u) == 0) continue;
     const Pose X_Sf = kinematics::ForwardKinematics(model, joints_[f]);
-    const double inputs[2] = {max_volts_[f], X_Sf.translation().x()};
+    double position = X_Sf.translation().x();
+    if (acquire_.position_input == AcquireConfig::PositionInput::kDepth) {
+      const Vector3 F_S = X_Sf.translation() - acquire_.tip_radius_m[f] * X_Sf.linear().col(0);
+      const Vector3 c_S = acquire_.centre_S[f] + acquire_.R_SP[f] * object_moved_P_;
+      position = acquire_.touch_distance_m[f] - (F_S - c_S).norm();
+    }
+    const double inputs[2] = {max_volts_[f], position};
     const fuzzy::EvalStatus status = fuzzy::Evaluate(
         *acquire_.controller, inputs, fuzzy::Defuzzifier::kExactCentroid, *acquire_.workspace);
     const double delta = acquire_.workspace->outputs[0];
@@ -698,6 +710,7 @@ void Supervisor::NextAcquireStep(double now_s) {
     acquire_phase_ = AcquirePhase::kNone;
     lease_client_ = 0;
     holding_object_ = true;
+    object_moved_P_ = Vector3(0.0, 0.0, acquire_.lift_m);  // station z is palm z
     drop_check_armed_ = true;
     home_grasp_ = joints_;
     Enter(SupervisorState::kIdle, now_s, "acquired: closed and lifted");
@@ -1008,6 +1021,7 @@ void Supervisor::NextManipulationStep(double now_s) {
     }
     case ManipPhase::kOpen:
       holding_object_ = false;
+      object_moved_P_.setZero();  // put down where it was picked up
       finish("released");
       return;
     case ManipPhase::kSwitchSqueeze:

@@ -122,7 +122,25 @@ BenchKinematics LoadBenchKinematics(const std::string& testbed_yaml) {
     Pose X = Pose::Identity();
     X.translation() = config::ReadLength3(t, "fingertip");
     if (auto rot = t.Find("rotation")) X.linear() = config::ReadMatrix3(*rot);
-    b.acquisition.push_back({name, X});
+    FingertipTarget target{.name = name, .object = name, .X_Sf = X};
+    if (auto o = t.Find("object")) target.object = o->String();
+    target.p_PoOo_P = config::ReadLength3(t, "centre");
+    target.surface_distance_m = config::ReadLength(t, "surface_distance");
+    if (!(target.surface_distance_m > 0.0 && target.surface_distance_m < 1.0))
+      t.Fail("surface_distance must be in (0, 1) m, got " +
+             std::to_string(target.surface_distance_m) + " m");
+    // The fingers wait outside the object: every fingertip's centre farther
+    // from the centre than the surface plus the tip.
+    for (std::size_t i = 0; i < kNumFingers; ++i) {
+      const Vector3 c_S = b.X_PS[i].inverse() * target.p_PoOo_P;
+      const Vector3 F_S = (X * b.X_fF(static_cast<int>(i))).translation();
+      const double gap = (F_S - c_S).norm() - target.surface_distance_m - b.tip_radius_m[i];
+      if (!(gap > 0.0))
+        t.Fail("fingertip of arm " + std::to_string(i + 1) + " starts " +
+               std::to_string(-gap * 1e3) +
+               " mm inside the object (its centre and surface_distance); it must wait outside");
+    }
+    b.acquisition.push_back(std::move(target));
   }
   return b;
 }

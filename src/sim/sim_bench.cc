@@ -79,6 +79,11 @@ void ToOde(const Matrix3& R, dMatrix3 out) {
   }
 }
 
+// An object's orientation as it rests on its support: turned about palm z.
+Matrix3 RestingRotation(const ObjectModel& o) {
+  return Eigen::AngleAxisd(o.yaw_rad, Vector3::UnitZ()).toRotationMatrix();
+}
+
 Matrix3 FromOde(const dReal* R) {
   Matrix3 M;
   for (int i = 0; i < 3; ++i)
@@ -317,9 +322,9 @@ void SimBench::Impl::BuildObject() {
   object_geometry.radius_m = o.radius_m;
   object_geometry.half_extents_m = o.half_extents_m;
   dBodySetPosition(object_body, o.p_PoOo_P.x(), o.p_PoOo_P.y(), o.p_PoOo_P.z());
-  dMatrix3 I;
-  ToOde(Matrix3::Identity(), I);
-  dBodySetRotation(object_body, I);
+  dMatrix3 R;
+  ToOde(RestingRotation(o), R);
+  dBodySetRotation(object_body, R);
 }
 
 void SimBench::Impl::BuildArms() {
@@ -735,6 +740,7 @@ void SimBench::Impl::Step() {
 SimBench::SimBench(const SimModel& model, std::uint64_t seed)
     : impl_(std::make_unique<Impl>(model, seed)) {
   impl_->truth.X_PO.translation() = model.object.p_PoOo_P;
+  impl_->truth.X_PO.linear() = RestingRotation(model.object);
 }
 SimBench::~SimBench() = default;
 SimBench::SimBench(SimBench&&) noexcept = default;
@@ -791,9 +797,9 @@ void SimBench::ResetObject() {
   internal::ScopedOdeMessageLog scope(&impl_->messages);
   const Vector3 p = impl_->model.object.p_PoOo_P;
   dBodySetPosition(impl_->object_body, p.x(), p.y(), p.z());
-  dMatrix3 I;
-  ToOde(Matrix3::Identity(), I);
-  dBodySetRotation(impl_->object_body, I);
+  dMatrix3 R;
+  ToOde(RestingRotation(impl_->model.object), R);
+  dBodySetRotation(impl_->object_body, R);
   dBodySetLinearVel(impl_->object_body, 0.0, 0.0, 0.0);
   dBodySetAngularVel(impl_->object_body, 0.0, 0.0, 0.0);
 }

@@ -1,6 +1,7 @@
 #include "tactus/sim/sim_model.h"
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <string_view>
 
@@ -133,6 +134,11 @@ ObjectModel ReadObject(const std::string& name, const Field& f) {
   }
   o.mass_kg = f["mass_kg"].NumberIn(1e-3, 100.0);
   o.p_PoOo_P = config::ReadLength3(f, "centre");
+  if (config::FindQuantity(f, "yaw", {config::kAngleUnits})) {
+    o.yaw_rad = config::ReadAngle(f, "yaw");
+    if (!(std::abs(o.yaw_rad) <= std::numbers::pi))
+      f.Fail("yaw must be within ±180 deg, got " + std::to_string(o.yaw_rad) + " rad");
+  }
   o.material = ReadMaterial(f, true);
   o.support = f["support"].String();
   return o;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tactus/app/daemon.h"
 #include "tactus/app/daemon_config.h"
 #include "tactus/core/error.h"
 
@@ -37,6 +38,43 @@ TEST(DaemonConfigTest, ReconfigureNamesTheModes) {
   EXPECT_EQ(c.manipulate.roll_group, control::ManipulateConfig::RollGroup::kOne);
 }
 
+// The slip controller and gain go by grasp, then object, then the default:
+// the cube's edges get the depth-input controller (seed 6.4.2) and a lower
+// gain, its faces and the ball the seed's station-x controllers.
+TEST(DaemonConfigTest, ControllerAndGainGoByGraspThenObject) {
+  const DaemonConfig c = LoadDaemonConfig(Source("config/tactusd.yaml"));
+  const auto ends_with = [](const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  EXPECT_TRUE(ends_with(c.ControllerFileFor("cube_edge", "cube"), "fuzzy/slip_cube_depth.yaml"));
+  EXPECT_TRUE(ends_with(c.ControllerFileFor("cube", "cube"), "fuzzy/slip_cube.yaml"));
+  EXPECT_TRUE(ends_with(c.ControllerFileFor("ball", "ball"), "fuzzy/slip_ball.yaml"));
+  EXPECT_EQ(c.GainFor("cube_edge", "cube"), 0.15);
+  EXPECT_EQ(c.GainFor("cube", "cube"), 0.3);
+  EXPECT_EQ(c.AcquireGrasp(), "ball");  // acquire_grasp "": the object's own
+}
+
+// A grasp must be an acquisition of the bench and grasp the acquired object.
+TEST(DaemonConfigTest, AGraspOfAnotherObjectOrNoneIsRefused) {
+  DaemonConfig c = LoadDaemonConfig(Source("config/tactusd.yaml"));
+  c.acquire_object = "ball";
+  c.acquire_grasp = "cube_edge";
+  try {
+    Daemon d(c, std::make_shared<comms::LcmNode>("memq://"));
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("supervisor.acquire_grasp: 'cube_edge' grasps the cube, "
+                                         "not the ball"),
+              std::string::npos)
+        << e.what();
+  }
+  c.acquire_grasp = "cube_corner";
+  EXPECT_THROW(Daemon(c, std::make_shared<comms::LcmNode>("memq://")), ConfigError);
+  c.acquire_object = "cube";
+  c.acquire_grasp = "cube_edge";
+  EXPECT_NO_THROW(Daemon(c, std::make_shared<comms::LcmNode>("memq://")));
+}
+
 struct Bad {
   const char* name;
   const char* from;
@@ -56,7 +94,7 @@ const Bad kBad[] = {
      "max_velocity_counts_s[0]: must be positive"},
     {"missing_bench", "bench: testbed.yaml", "bench: nowhere.yaml", "does not exist"},
     {"controller_for_a_teapot", "    cube: fuzzy/slip_cube.yaml", "    teapot: fuzzy/slip_cube.yaml",
-     "unknown object 'teapot'"},
+     "unknown object or grasp 'teapot'"},
     {"unknown_reconfigure", "reconfigure: regrasp", "reconfigure: slide",
      "manipulate.reconfigure: value 'slide' is not one of"},
     {"unknown_roll_group", "roll_together: one ", "roll_together: two ",
@@ -72,6 +110,10 @@ const Bad kBad[] = {
     {"calibration_missing_load_file", "  load: \"\"", "  load: nowhere.yaml", "does not exist"},
     {"missing_cube_controller", "cube: fuzzy/slip_cube.yaml", "cube: fuzzy/none.yaml",
      "does not exist"},
+    {"gain_for_a_teapot", "    cube_edge: 0.15 ", "    teapot: 0.15 ",
+     "acquire.object_gains.teapot: unknown object or grasp 'teapot'"},
+    {"edge_gain_zero", "    cube_edge: 0.15 ", "    cube_edge: 0 ",
+     "acquire.object_gains.cube_edge: value 0 is outside"},
 };
 
 class BadDaemonConfigTest : public ::testing::TestWithParam<Bad> {};

@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 #include "scenario_files.h"
+#include "tactus/core/units.h"
 
 #include "tactus/core/error.h"
 #include "tactus/app/daemon_config.h"
@@ -282,6 +283,33 @@ TEST(ScenarioTest, CubeFaceSwitchFromFaceTwoToFiveCompletesWithTheCubeHeld) {
   const json j = json::parse(r.json);
   EXPECT_EQ(j["object"]["face_switches"][0]["final_face"], 5);
   EXPECT_EQ(j["object"]["contact_faces"], json::array({1, 3, 5, 4}));
+}
+
+// Table 6.2's edge grasps in CI (config/scenarios/ci/cube_edge_translate_x.yaml):
+// the cube turned 45°, the compliant fingers close on its vertical edges
+// under the depth-input slip controller (seed 6.4.2), lift it and carry it
+// 2 in along x. Judged from ground truth.
+TEST(ScenarioTest, CubeGraspedOnItsEdgesIsLiftedAndTranslated) {
+  const Scenario sc = LoadScenario(Source("config/scenarios/ci/cube_edge_translate_x.yaml"));
+  EXPECT_EQ(sc.grasp, "cube_edge");
+  ASSERT_TRUE(sc.object_yaw_rad.has_value());
+  EXPECT_NEAR(*sc.object_yaw_rad, units::kRadiansPerDegree * 45.0, 1e-12);
+  const ScenarioResult r = RunScenario(sc, {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  const double in = units::InchesToMetres(1.0);
+  std::printf("cube on its edges: translated (%.3f, %.3f, %.3f) in, turned %.2f deg\n",
+              r.translation_m.x() / in, r.translation_m.y() / in, r.translation_m.z() / in,
+              r.rotation_angle_rad / units::kRadiansPerDegree);
+  EXPECT_NEAR(r.translation_m.x(), 2.0 * in, 0.05 * in);
+  EXPECT_NEAR(r.translation_m.y(), 0.0, 0.05 * in);
+  EXPECT_NEAR(r.translation_m.z(), 5.0 * in, 0.1 * in);  // the lift
+  EXPECT_LT(r.rotation_angle_rad, units::kRadiansPerDegree * 1.0);  // from its turned rest
+  EXPECT_LT(r.max_finger_normal_force_n, 40.0);  // compliant tips: no position fight
+  const json j = json::parse(r.json);
+  EXPECT_EQ(j["object"]["grasp"], "cube_edge");
+  EXPECT_NEAR(j["object"]["yaw_rad"].get<double>(), units::kRadiansPerDegree * 45.0, 1e-12);
 }
 
 // Rolling reconfiguration in the sequence (manipulate.reconfigure: rolling):
@@ -606,6 +634,9 @@ TEST(ScenarioTest, MalformedFilesAreRefusedWithLineAndField) {
       {"switch_face_half_finger", "steps:\n  - switch-face: {finger: 2.5, to_face: 5}\n",
        "finger number"},
       {"bad_finger_type", "sim: {finger_type: wooden}\nsteps: [enable]\n", "wooden"},
+      {"empty_grasp", "grasp: ''\nsteps: [enable]\n", "must name an acquisition"},
+      {"yaw_past_half_turn", "sim: {object_yaw_deg: 200}\nsteps: [enable]\n",
+       "sim.object_yaw_deg: must be within"},
   };
   testing_files::ExpectRefused(cases);
   // `move` takes the finger list as `acquire` does, or the command's mask.

@@ -52,7 +52,8 @@ TEST_P(FuzzyliteCrossCheckTest, MatchesFuzzyliteWhenOnInputGrid) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SlipControllers, FuzzyliteCrossCheckTest,
-                         ::testing::Combine(::testing::Values("slip_ball.yaml", "slip_cube.yaml"),
+                         ::testing::Combine(::testing::Values("slip_ball.yaml", "slip_cube.yaml",
+                                                              "slip_ball_depth.yaml", "slip_cube_depth.yaml"),
                                             ::testing::Values(Aggregation::kMaximum,
                                                               Aggregation::kBoundedSum)),
                          [](const auto& param_info) {

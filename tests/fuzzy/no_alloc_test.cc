@@ -22,7 +22,8 @@ TEST(FuzzyNoAllocTest, CounterSeesAllocationsWhenTheyHappen) {
 }
 
 TEST(FuzzyNoAllocTest, EvaluateDoesNotAllocateWhenWorkspaceBuilt) {
-  for (const char* file : {"slip_ball.yaml", "slip_cube.yaml"}) {
+  for (const char* file :
+       {"slip_ball.yaml", "slip_cube.yaml", "slip_ball_depth.yaml", "slip_cube_depth.yaml"}) {
     const Controller c = LoadController(std::string(TACTUS_SOURCE_DIR) + "/config/fuzzy/" + file);
     Workspace ws(c);
     double sum = 0.0;

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -42,6 +43,28 @@ TEST(BenchKinematicsTest, AcquisitionFingertipsSurroundThePlatformCentre) {
   EXPECT_THROW(b.Acquisition("teapot"), InvalidArgument);
 }
 
+TEST(BenchKinematicsTest, AcquisitionsNameTheirObjectCentreAndSurface) {
+  const auto& b = Bench();
+  const Vector3 centre(InchesToMetres(47), InchesToMetres(47), InchesToMetres(8.5));
+  const auto& ball = b.Acquisition("ball");
+  EXPECT_EQ(ball.object, "ball");
+  EXPECT_NEAR(ball.surface_distance_m, InchesToMetres(4.25), 1e-12);
+  EXPECT_TRUE(ball.p_PoOo_P.isApprox(centre));
+  // The cube on its edges: the cube, turned, touched 4.066 in out (a √2).
+  const auto& edge = b.Acquisition("cube_edge");
+  EXPECT_EQ(edge.object, "cube");
+  EXPECT_NEAR(edge.surface_distance_m, std::sqrt(2.0) * InchesToMetres(2.875), 1e-5);
+  // Every acquisition waits outside what it grasps, closer than 1.5 in.
+  for (const auto& t : b.acquisition)
+    for (int i = 0; i < kNumFingers; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      const Vector3 F_P = (b.X_PS[u] * t.X_Sf * b.X_fF(i)).translation();
+      const double gap = (F_P - t.p_PoOo_P).norm() - t.surface_distance_m - b.tip_radius_m[u];
+      EXPECT_GT(gap, 0.0) << t.name << " finger " << i + 1;
+      EXPECT_LT(gap, InchesToMetres(1.5)) << t.name << " finger " << i + 1;
+    }
+}
+
 TEST(BenchKinematicsTest, FingerCentreIsOneRadiusBehindTheTip) {
   const auto& b = Bench();
   EXPECT_NEAR(b.tip_radius_m[0], InchesToMetres(1.375), 1e-15);
@@ -72,6 +95,12 @@ const BadBenchCase kBadBench[] = {
      "  - tip_radius_in: 1.375\n    tip_radius_m: 0.03", "give 'tip_radius' once"},
     {"missing_urdf", "urdf: ../models/puma560.urdf", "urdf: ../models/nope.urdf",
      "URDF file not found"},
+    {"acquisition_inside_the_object", "fingertip_in: [27.8, 0, 8.5]", "fingertip_in: [29.5, 0, 8.5]",
+     "acquisition.cube_edge: fingertip of arm 1 starts"},
+    {"acquisition_without_surface", "    surface_distance_in: 4.25       # r_o [seed C.1]\n", "",
+     "acquisition.ball: missing length 'surface_distance_m' (or 'surface_distance_in')"},
+    {"acquisition_surface_too_far", "surface_distance_in: 4.25 ", "surface_distance_in: 50 ",
+     "acquisition.ball: surface_distance must be in (0, 1) m"},
 };
 
 class BadBenchTest : public ::testing::TestWithParam<BadBenchCase> {};

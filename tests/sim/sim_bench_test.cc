@@ -341,6 +341,36 @@ RunLog GraspRun(std::uint64_t seed) {
   return log;
 }
 
+// The cube turned 45° on its pedestal (scenarios' sim.object_yaw_deg) rests
+// so, and puts an edge where the cube_edge acquisition expects it: the
+// fingertips closing from there feel it 2 mm past the edge's touch, at a
+// station x where the unturned cube's face (1.19 in further in) is not yet.
+TEST_F(SimBenchTest, ATurnedCubeRestsTurnedWithItsEdgesToTheFingers) {
+  for (const double yaw : {0.0, units::kRadiansPerDegree * 45.0}) {
+    SimModel m = testing::Model();
+    SelectObject(m, "cube");
+    m.object.yaw_rad = yaw;
+    SimBench b(m, 1);
+    const Matrix3 R0 = Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
+    EXPECT_TRUE(b.truth().X_PO.linear().isApprox(R0, 1e-12)) << "yaw " << yaw;
+    auto q = AcquisitionJoints(m, "cube_edge");
+    b.ResetArms(q);
+    b.StepSamples(300);
+    EXPECT_LT(Eigen::AngleAxisd(R0.transpose() * b.truth().X_PO.linear()).angle(), 1e-3);
+    const Vector3 from = m.bench.Acquisition("cube_edge").X_Sf.translation();
+    const double touch_x = units::InchesToMetres(33.0 - 4.066);  // stations 33 in out
+    MoveTips(b, from, Vector3(touch_x + 0.002, from.y(), from.z()), 0.5, q);
+    b.StepSamples(200);
+    for (int f = 0; f < kNumArms; ++f) {
+      if (yaw != 0.0)
+        EXPECT_GT(MaxPadVolts(b, f), 0.1) << "finger " << f + 1 << " on the edge";
+      else
+        EXPECT_LT(MaxPadVolts(b, f), 0.01) << "finger " << f + 1 << " short of the face";
+    }
+    Expect(b);
+  }
+}
+
 TEST_F(SimBenchTest, SameSeedGivesBitIdenticalRunsAndOtherSeedOtherNoise) {
   const RunLog a = GraspRun(7);
   const RunLog b = GraspRun(7);

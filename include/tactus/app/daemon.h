@@ -167,6 +167,7 @@ class Daemon {
   planning::ManipulationOptions manip_;  // fixed-point plans (planner thread)
   planning::FaceSwitchOptions face_switch_;  // face switches on the cube (planner thread)
   double cube_half_width_m_ = 0.0;           // as the planner believes it (manipulation.yaml)
+  double cube_grasp_distance_m_ = 0.0;       // centre to the grasped faces or edges (bench)
   planning::CubeHold cube_hold_;             // the cube at the start of the current face switch
   int switch_from_face_ = 0;                 // the face the switching finger leaves
   Matrix3 R_PO_estimate_ =

@@ -70,19 +70,39 @@ struct DaemonConfig {
   control::MovePlannerConfig planner;
   control::SupervisorConfig supervisor;  ///< home/acquire filled from the bench
   std::string acquire_object = "ball";
+  /// The acquisition entry (testbed.yaml `acquisition`) the fingers close
+  /// from, e.g. cube_edge; empty: the one named after `acquire_object`.
+  std::string acquire_grasp;
+  const std::string& AcquireGrasp() const {
+    return acquire_grasp.empty() ? acquire_object : acquire_grasp;
+  }
   bool acquire_close = true;
   std::string acquire_controller_file;  ///< resolved path of the slip controller
-  /// Per object (`acquire.object_controllers`, e.g. cube: fuzzy/slip_cube.yaml):
-  /// the slip controller used when `acquire_object` names that object,
-  /// instead of `acquire_controller_file` (seed 5.3: one controller per object).
+  /// Per object or grasp (`acquire.object_controllers`, e.g. cube:
+  /// fuzzy/slip_cube.yaml): the slip controller used for that grasp or
+  /// object instead of `acquire_controller_file` (seed 5.3: one per object).
   std::map<std::string, std::string> acquire_object_controller_files;
-  /// The slip controller for `object`: its entry, else `acquire_controller_file`.
-  const std::string& ControllerFileFor(const std::string& object) const {
-    const auto it = acquire_object_controller_files.find(object);
-    return it != acquire_object_controller_files.end() ? it->second : acquire_controller_file;
+  /// The slip controller for the grasp, else its object, else `acquire_controller_file`.
+  const std::string& ControllerFileFor(const std::string& grasp, const std::string& object) const {
+    for (const std::string* key : {&grasp, &object}) {
+      const auto it = acquire_object_controller_files.find(*key);
+      if (it != acquire_object_controller_files.end()) return it->second;
+    }
+    return acquire_controller_file;
   }
   double acquire_tolerance_m = 0.00127;
   double acquire_gain = 1.0;
+  /// Per object or grasp (`acquire.object_gains`, e.g. cube_edge: 0.15),
+  /// instead of `acquire_gain`: an edge loads the pads more steeply than a
+  /// face, and the face's gain limit-cycles there.
+  std::map<std::string, double> acquire_object_gains;
+  double GainFor(const std::string& grasp, const std::string& object) const {
+    for (const std::string* key : {&grasp, &object}) {
+      const auto it = acquire_object_gains.find(*key);
+      if (it != acquire_object_gains.end()) return it->second;
+    }
+    return acquire_gain;
+  }
   int acquire_max_iterations = 25;
   double acquire_travel_limit_m = 0.0508;
   double acquire_lift_m = 0.127;

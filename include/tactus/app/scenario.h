@@ -60,6 +60,12 @@ struct Scenario {
   std::string description;
   std::string daemon_config_file;     ///< resolved; relative paths are relative to the scenario
   std::string object = "ball";        ///< ball | cube (testbed.yaml `sim.objects`)
+  /// The acquisition the fingers close from (testbed.yaml `acquisition`,
+  /// e.g. cube_edge); empty: the object's own.
+  std::string grasp;
+  /// Overrides the object's resting yaw about palm z (`sim.object_yaw_deg`):
+  /// 45° turns the cube's edges to the fingers.
+  std::optional<double> object_yaw_rad;
   std::optional<std::uint64_t> seed;  ///< overrides the daemon config's `seed`
   std::optional<double> pad_noise_sigma_v;  ///< overrides `sim.pads.noise_sigma_v` [V]
   /// Overrides `sim.finger_type` (testbed.yaml `sim.finger_types`: compliant | rigid).

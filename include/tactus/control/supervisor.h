@@ -99,8 +99,22 @@ struct SupervisorConfig {
 /// `controller` is null.
 struct AcquireConfig {
   const kinematics::Puma560Model* model = nullptr;
-  const fuzzy::Controller* controller = nullptr;  ///< inputs "force" [V] and "x" [m], output Δ [m]
-  fuzzy::Workspace* workspace = nullptr;          ///< preallocated for `controller`
+  /// Inputs "force" [V] and a position [m], output Δ [m]. The position is
+  /// the seed's fingertip station x (`PositionInput::kStationX`) or the
+  /// depth past the expected contact (`kDepth`, seed 6.4.2's "position
+  /// difference"; docs/fuzzy.md).
+  const fuzzy::Controller* controller = nullptr;
+  fuzzy::Workspace* workspace = nullptr;  ///< preallocated for `controller`
+  enum class PositionInput : std::uint8_t { kStationX, kDepth };
+  PositionInput position_input = PositionInput::kStationX;
+  /// kDepth: the object's nominal resting centre in each station frame, and
+  /// each finger's centre-to-centre distance at touch (surface distance
+  /// along the approach + r_f). depth = distance − |F − c|, F the finger
+  /// centre, c the centre moved by the lift and the translations since.
+  std::array<Vector3, kFingers> centre_S{};
+  std::array<double, kFingers> touch_distance_m{};
+  std::array<double, kFingers> tip_radius_m{};
+  std::array<Matrix3, kFingers> R_SP{};  ///< palm → station rotations, for translations
   kinematics::IkOptions ik;
   double tolerance_m = 0.00127;  ///< |Δ| < 0.05 in ends the closing (seed 5.3)
   /// Fraction of Δ applied per step. The seed applied all of it (gain 1),
@@ -392,6 +406,10 @@ class Supervisor {
   int close_iterations_ = 0;
   std::array<double, kFingers> max_volts_{};
   std::array<double, kFingers> approach_x_m_{};
+  // kDepth: how far the object has been moved from its resting centre (palm
+  // frame): the lift, then each completed translation; zero again on release.
+  Vector3 object_moved_P_ = Vector3::Zero();
+  Vector3 translation_P_ = Vector3::Zero();  // the translation under way
   bool holding_object_ = false;  // acquired and not released since
   // The manipulation sequence.
   enum class ManipPhase : std::uint8_t {

@@ -17,10 +17,19 @@ namespace tactus::kinematics {
 
 inline constexpr int kNumFingers = 4;
 
-/// A named fingertip target in the station frame (seed C.8's acquisition).
+/// A named fingertip target in the station frame (seed C.8's acquisition):
+/// where the fingers wait before closing on an object, and what they close
+/// on. One object may have several (the cube on its faces or on its edges).
 struct FingertipTarget {
-  std::string name;  ///< object it is for, e.g. "ball"
-  Pose X_Sf;         ///< fingertip pose in the station frame
+  std::string name;    ///< the grasp, e.g. "ball", "cube_edge"
+  std::string object;  ///< the object it grasps (its name, unless the entry says)
+  Pose X_Sf;           ///< fingertip pose in the station frame
+  /// The object's nominal resting centre, palm frame.
+  Vector3 p_PoOo_P = Vector3::Zero();
+  /// From the object's centre to its surface along the approach: r_o for
+  /// the ball, the half width on a cube face, √2 times it on an edge. A
+  /// fingertip closing straight in touches at this distance plus r_f.
+  double surface_distance_m = 0.0;
 };
 
 struct BenchKinematics {
@@ -37,8 +46,9 @@ struct BenchKinematics {
 
   /// X_fF: the finger centre F in the fingertip frame of finger i (0-based).
   Pose X_fF(int finger) const;
-  /// Acquisition target by object name. @throws InvalidArgument listing the names.
-  const FingertipTarget& Acquisition(const std::string& object) const;
+  /// Acquisition target by grasp name (an object's own name is its default
+  /// grasp). @throws InvalidArgument listing the names.
+  const FingertipTarget& Acquisition(const std::string& grasp) const;
 };
 
 /// Loads and validates the bench. The URDF path in the file is relative to

@@ -90,6 +90,7 @@ struct ObjectModel {
   Vector3 half_extents_m = Vector3::Zero();  ///< box half widths
   double mass_kg = 0.0;
   Vector3 p_PoOo_P = Vector3::Zero();  ///< resting centre on its support
+  double yaw_rad = 0.0;  ///< resting turn about the palm's z (a box: 45° puts its edges to the fingers)
   SurfaceMaterial material;
   std::string support;  ///< name of a SupportModel
 };
