@@ -377,5 +377,40 @@ TEST(EngineTest, GivesAnOutputEverywhereInRangeAndAReusedWorkspaceAgrees) {
   }
 }
 
+// The depth-input controllers (seed 6.4.2) are the seed's with the input
+// shifted to the contact: ball touched at station x 28.75 in (stations 33
+// in out, r_o 4.25 in), cube's face at 30.125 in (a = 2.875 in). At the
+// acquisition, depth = x − contact, and the outputs agree.
+TEST(EngineTest, DepthControllersAreTheSeedsShiftedToTheContact) {
+  const struct {
+    const char* seed;
+    const char* depth;
+    double contact_in;
+  } pairs[] = {{"slip_ball.yaml", "slip_ball_depth.yaml", 28.75},
+               {"slip_cube.yaml", "slip_cube_depth.yaml", 30.125}};
+  for (const auto& p : pairs) {
+    const Controller seed = LoadController(ConfigPath(p.seed));
+    const Controller depth = LoadController(ConfigPath(p.depth));
+    ASSERT_EQ(depth.inputs[1].name, "depth");
+    EXPECT_NEAR(depth.inputs[1].min, seed.inputs[1].min - InchesToMetres(p.contact_in), 1e-12);
+    EXPECT_NEAR(depth.inputs[1].max, seed.inputs[1].max - InchesToMetres(p.contact_in), 1e-12);
+    Workspace ws_seed(seed), ws_depth(depth);
+    const Variable& f = seed.inputs[0];
+    const Variable& x = seed.inputs[1];
+    for (const Defuzzifier d : {Defuzzifier::kExactCentroid, Defuzzifier::kSeed})
+      for (int i = 0; i <= 40; ++i)
+        for (int j = 0; j <= 40; ++j) {
+          const double force = f.min + (f.max - f.min) * i / 40.0;
+          const double x_m = x.min + (x.max - x.min) * j / 40.0;
+          const double in_seed[2] = {force, x_m};
+          const double in_depth[2] = {force, x_m - InchesToMetres(p.contact_in)};
+          ASSERT_EQ(Evaluate(seed, in_seed, d, ws_seed), EvalStatus::kOk);
+          ASSERT_EQ(Evaluate(depth, in_depth, d, ws_depth), EvalStatus::kOk);
+          EXPECT_NEAR(ws_depth.outputs[0], ws_seed.outputs[0], 1e-9)
+              << p.depth << " at " << force << " V, x " << MetresToInches(x_m) << " in";
+        }
+  }
+}
+
 }  // namespace
 }  // namespace tactus::fuzzy
