@@ -148,6 +148,7 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
                         "seed's station x) or 'depth' (past the expected contact)");
     slip_ws_ = std::make_unique<fuzzy::Workspace>(*slip_);
     control::AcquireConfig acq;
+    acq.centre_P = target.p_PoOo_P;
     if (depth) {
       acq.position_input = control::AcquireConfig::PositionInput::kDepth;
       for (std::size_t f = 0; f < 4; ++f) {

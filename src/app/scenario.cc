@@ -537,6 +537,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   const Pose& X_PO = bench.truth().X_PO;
   r.translation_m = X_PO.translation() - X_PO0.translation();
   r.final_object_position_m = X_PO.translation();
+  r.expected_object_centre_m = daemon.supervisor().expected_object_centre_P();
   r.rotation_angle_rad = Eigen::AngleAxisd(X_PO0.linear().transpose() * X_PO.linear()).angle();
   if (axis_P) {
     r.rotation_about_axis_rad = rotation_integral;
@@ -741,6 +742,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
         {"rotation_error_rad", opt(r.rotation_error_rad)},
         {"off_axis_rotation_rad", axis_P ? json(r.off_axis_rotation_rad) : json(nullptr)},
         {"final_position_m", Vec(r.final_object_position_m)},
+        {"expected_centre_m", Vec(r.expected_object_centre_m)},
         {"lifted_height_m", opt(r.lifted_height_m)},
         {"dropped", r.dropped},
         {"dropped_at_s", r.dropped ? json(r.dropped_at_s) : json(nullptr)},

@@ -521,7 +521,13 @@ void Supervisor::Tick(double now_s, const Records& records) {
         } else if (calib_phase_ != CalibPhase::kNone) {
           NextCalibrationStep(now_s);
         } else {
-          if (motion_kind_ == CommandKind::kTranslate) object_moved_P_ += translation_P_;
+          if (motion_kind_ == CommandKind::kTranslate) {
+            // A fixed-point translation keeps every contact: where the
+            // fingers are now is the home grasp of the moved object (the
+            // regrasps and rolls of later rotations return there).
+            object_moved_P_ += translation_P_;
+            home_grasp_ = joints_;
+          }
           translation_P_.setZero();
           lease_client_ = 0;
           Enter(SupervisorState::kIdle, now_s, "motion complete");

@@ -307,9 +307,34 @@ TEST(ScenarioTest, CubeGraspedOnItsEdgesIsLiftedAndTranslated) {
   EXPECT_NEAR(r.translation_m.z(), 5.0 * in, 0.1 * in);  // the lift
   EXPECT_LT(r.rotation_angle_rad, units::kRadiansPerDegree * 1.0);  // from its turned rest
   EXPECT_LT(r.max_finger_normal_force_n, 40.0);  // compliant tips: no position fight
+  // The depth input's expected centre (nominal + lift + the translation)
+  // is where the cube truly is.
+  EXPECT_LT((r.expected_object_centre_m - r.final_object_position_m).norm(), 0.005)
+      << r.expected_object_centre_m.transpose() << " vs " << r.final_object_position_m.transpose();
   const json j = json::parse(r.json);
   EXPECT_EQ(j["object"]["grasp"], "cube_edge");
   EXPECT_NEAR(j["object"]["yaw_rad"].get<double>(), units::kRadiansPerDegree * 45.0, 1e-12);
+}
+
+// A translation moves the home grasp with the object: the regrasps of a
+// later rotation return the fingers to where the translation left them
+// (config/scenarios/ci/translate_then_rotate_ball.yaml). Before, they went
+// back to the acquire's joints, 1 in away, and the ball was dropped.
+TEST(ScenarioTest, RotationAfterATranslationRegraspsWhereTheBallIs) {
+  const ScenarioResult r =
+      RunScenario(LoadScenario(Source("config/scenarios/ci/translate_then_rotate_ball.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.reconfigurations.regrasped, 4);  // one round between the two 15° steps
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  EXPECT_NEAR(*r.rotation_about_axis_rad, units::kRadiansPerDegree * 30.0,
+              units::kRadiansPerDegree * 1.5);
+  const double in = units::InchesToMetres(1.0);
+  EXPECT_NEAR(r.translation_m.x(), 1.0 * in, 0.15 * in);
+  EXPECT_NEAR(r.translation_m.z(), 5.0 * in, 0.15 * in);  // the lift
+  // The supervisor's expected centre followed: nominal + lift + 1 in.
+  EXPECT_LT((r.expected_object_centre_m - r.final_object_position_m).norm(), 0.005);
 }
 
 // Rolling reconfiguration in the sequence (manipulate.reconfigure: rolling):

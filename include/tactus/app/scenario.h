@@ -184,6 +184,9 @@ struct ScenarioResult {
   double max_pad_force_n = 0.0;            ///< largest true load on one pad
   double max_finger_normal_force_n = 0.0;  ///< largest object normal force on a tip
   Vector3 final_object_position_m = Vector3::Zero();
+  /// Where the supervisor expects the centre at the end (its dead reckoning
+  /// through the lift and translations, decision 52), against the truth above.
+  Vector3 expected_object_centre_m = Vector3::Zero();
 
   double sim_time_s = 0.0;
   std::int64_t ticks = 0;

@@ -111,6 +111,7 @@ struct AcquireConfig {
   /// each finger's centre-to-centre distance at touch (surface distance
   /// along the approach + r_f). depth = distance − |F − c|, F the finger
   /// centre, c the centre moved by the lift and the translations since.
+  Vector3 centre_P = Vector3::Zero();  ///< the nominal resting centre, palm frame
   std::array<Vector3, kFingers> centre_S{};
   std::array<double, kFingers> touch_distance_m{};
   std::array<double, kFingers> tip_radius_m{};
@@ -312,6 +313,10 @@ class Supervisor {
   std::int64_t lease_client() const { return lease_client_; }
   /// True after an acquire completed (the object is held) until the hand moves away.
   bool holding_object() const { return holding_object_; }
+  /// Where the supervisor expects the object's centre (palm frame): the
+  /// acquisition's nominal centre moved by the lift and the completed
+  /// translations since acquire (the depth input's c, decision 52).
+  Vector3 expected_object_centre_P() const { return acquire_.centre_P + object_moved_P_; }
   /// Rotation done so far by the current (or last) rotate command [rad]: the
   /// sum of the completed fixed-point steps as planned.
   double rotated_rad() const { return rotated_rad_; }
