@@ -506,10 +506,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
     *why = "rolling reconfiguration: a rolling finger is not in the hand";
     return nullptr;
   }
-  if (config_.acquire_object == "cube") {  // its faces need the sphere-on-plane system
-    *why = "rolling reconfiguration: only on the ball (the cube regrasps)";
-    return nullptr;
-  }
+  if (config_.acquire_object == "cube") return PlanRollingOnCubeFaces(r, why);
   // The measured grasp (the model of the holders does not enter the plan).
   // Each rolling finger is planned on its own against the still object —
   // pressed in as far as it is now, to the contact its home joints make with
@@ -518,12 +515,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
   // resting at its end until the longest is done.
   const planning::Grasp measured = MeasuredGrasp(r, contact::FingerModel::kCompliantFinger);
   const planning::ManipulationOptions& options = manip_;
-  struct Roll {
-    std::size_t finger;
-    std::vector<JointVector> q;
-    JointVector offset;
-  };
-  std::vector<Roll> rolls;
+  std::vector<PlannedRoll> rolls;
   double period = 0.0;
   for (int index = 0; index < static_cast<int>(measured.contacts.size()); ++index) {
     const int f = measured.contacts[static_cast<std::size_t>(index)].finger;
@@ -592,6 +584,85 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
     const JointVector offset = r.from[fi] - q.front();
     rolls.push_back({fi, std::move(q), offset});
   }
+  return MergeRolls(r, rolls, period, why);
+}
+
+std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeFaces(
+    const control::PlanRequest& r, std::string* why) {
+  // Lie brackets on the cube's faces (seed 5.9): each rolling finger rolls
+  // on the face under it as a sphere on a plane (that face's chart), to the
+  // contact its home joints make with that face's plane now. The cube as
+  // the hand holds it: centre = mean of the finger centres, orientation
+  // dead-reckoned (as the face switch, decision 27).
+  if (cube_grasp_distance_m_ > 1.1 * cube_half_width_m_) {
+    // Seed 5.9's first case (the edge taken as part of the face the flow
+    // goes onto) is not planned here.
+    *why = "rolling reconfiguration: the cube is held on its edges (it regrasps)";
+    return nullptr;
+  }
+  const planning::CubeGeometry cube(cube_half_width_m_);
+  std::array<Vector3, 4> F{};
+  Vector3 centre = Vector3::Zero();
+  int n = 0;
+  for (std::size_t f = 0; f < 4; ++f) {
+    if (((r.fingers >> f) & 1u) == 0) continue;
+    F[f] = (bench_.X_PS[f] *
+            kinematics::ForwardKinematics(bench_.model, r.from[f], bench_.X_fF(static_cast<int>(f))))
+               .translation();
+    centre += F[f];
+    ++n;
+  }
+  Pose X_PO = Pose::Identity();
+  X_PO.linear() = R_PO_estimate_;
+  X_PO.translation() = centre / static_cast<double>(n);
+  const planning::ManipulationOptions& options = manip_;
+  std::vector<PlannedRoll> rolls;
+  double period = 0.0;
+  for (std::size_t f = 0; f < 4; ++f) {
+    if (((r.roll_mask >> f) & 1u) == 0) continue;
+    const int fi = static_cast<int>(f);
+    const std::string finger = " (finger " + std::to_string(f + 1) + ")";
+    const int face = planning::FaceUnderFinger(cube, X_PO, F[f]);
+    planning::Grasp grasp;
+    grasp.object = contact::ObjectSurface::Plane();
+    grasp.X_PO = X_PO * cube.face(face).X_OC;
+    planning::ManipulationPlan plan;
+    try {
+      const planning::MeasuredContact now =
+          planning::ContactFromJoints(bench_, fi, r.from[f], grasp.X_PO, grasp.object);
+      grasp.contacts.push_back({fi, now.x, contact::FingerModel::kCompliantFinger});
+      grasp.squeeze_m = std::max(0.0, now.depth_m);
+      const planning::ContactCoords target =
+          planning::ContactFromJoints(bench_, fi, r.to[f], grasp.X_PO, grasp.object).x;
+      plan = planning::PlanReconfiguration(bench_, grasp, 0, target, options);
+    } catch (const std::exception& e) {
+      *why = std::string("rolling reconfiguration: ") + e.what() + finger;
+      return nullptr;
+    }
+    const planning::PlanCheck check =
+        plan.build.ok() ? planning::CheckPlan(bench_, grasp, plan, options.checks) : plan.build;
+    if (!check.ok()) {
+      *why = "rolling reconfiguration: " + CheckText(check) + finger;
+      return nullptr;
+    }
+    std::fprintf(stderr,
+                 "tactusd: finger %zu rolls home on face %d: %d SUPCI passes, %.0f s on the arm, "
+                 "%d samples, contact error %.1e\n",
+                 f + 1, face, plan.steering_iterations, plan.duration_s(), plan.samples(),
+                 plan.final_contact_error);
+    period = plan.sample_period_s;
+    std::vector<JointVector>& q = plan.fingers.front().q;
+    const JointVector offset = r.from[f] - q.front();
+    rolls.push_back({f, std::move(q), offset});
+  }
+  return MergeRolls(r, rolls, period, why);
+}
+
+std::unique_ptr<control::BenchTrajectory> Daemon::MergeRolls(const control::PlanRequest& r,
+                                                             std::vector<PlannedRoll>& rolls,
+                                                             double period,
+                                                             std::string* why) const {
+  const planning::ManipulationOptions& options = manip_;
   if (rolls.empty()) {
     *why = "rolling reconfiguration: no finger to roll";
     return nullptr;
@@ -600,38 +671,45 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
   // of the boards), at rest at both ends and slowed at every switch of input
   // (planning::PlanReconfiguration).
   std::size_t n = 0;
-  for (const Roll& roll : rolls) n = std::max(n, roll.q.size());
+  for (const PlannedRoll& roll : rolls) n = std::max(n, roll.q.size());
   auto traj = std::make_unique<control::BenchTrajectory>();
   traj->segment_time_s = period;
   traj->time_s.reserve(n);
   traj->q.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     control::BenchJoints q = r.from;
-    for (const Roll& roll : rolls)
+    for (const PlannedRoll& roll : rolls)
       q[roll.finger] = roll.q[std::min(k, roll.q.size() - 1)] + roll.offset;
     traj->time_s.push_back(static_cast<double>(k) * period);
     traj->q.push_back(q);
   }
-  // Each plan was checked against the others standing still; fingers that
-  // roll together are checked against each other as they move.
-  for (std::size_t a = 0; a < rolls.size(); ++a)
-    for (std::size_t b = a + 1; b < rolls.size(); ++b)
+  // Every rolling finger against every other finger of the hand, as they
+  // move: rolling ones against each other, and holders standing still (a
+  // ball plan checked those already; a plan on one of the cube's faces knows
+  // only its own finger).
+  for (const PlannedRoll& roll : rolls)
+    for (std::size_t other = 0; other < 4; ++other) {
+      if (other == roll.finger || ((r.fingers >> other) & 1u) == 0) continue;
+      const bool other_rolls = ((r.roll_mask >> other) & 1u) != 0;
+      if (other_rolls && other < roll.finger) continue;  // the pair is checked once
+      const std::size_t fa = roll.finger;
       for (std::size_t k = 0; k < n; ++k) {
         const control::BenchJoints& q = traj->q[k];
-        const std::size_t fa = rolls[a].finger, fb = rolls[b].finger;
         const double gap =
             planning::ArmClearance(bench_, options.checks.arm, static_cast<int>(fa), q[fa],
-                                   static_cast<int>(fb), q[fb]);
+                                   static_cast<int>(other), q[other]);
         if (gap < options.checks.min_arm_clearance_m) {
           char text[128];
           std::snprintf(text, sizeof text,
                         "rolling reconfiguration: fingers %zu and %zu come within %.1f mm at "
-                        "%.0f s (rolling together)",
-                        fa + 1, fb + 1, gap * 1e3, static_cast<double>(k) * period);
+                        "%.0f s (%s)",
+                        fa + 1, other + 1, gap * 1e3, static_cast<double>(k) * period,
+                        other_rolls ? "rolling together" : "one holding");
           *why = text;
           return nullptr;
         }
       }
+    }
   const std::string problem = streamer_->Validate(*traj, r.start_counts);
   if (!problem.empty()) {
     *why = "rolling reconfiguration: " + problem;

@@ -316,6 +316,29 @@ TEST(ScenarioTest, CubeGraspedOnItsEdgesIsLiftedAndTranslated) {
   EXPECT_NEAR(j["object"]["yaw_rad"].get<double>(), units::kRadiansPerDegree * 45.0, 1e-12);
 }
 
+// Lie brackets on the cube's faces (config/scenarios/ci/cube_rolling_faces.yaml):
+// between two 5° steps each finger rolls home on the face under it, a sphere
+// on that face's plane, while the other three hold. Every roll is planned
+// and none refused, the cube is held; the rolls turn it back (about 1° each
+// here, docs/results.md), so the rotation is checked loosely.
+TEST(ScenarioTest, CubeFingersRollHomeOnTheirFaces) {
+  const ScenarioResult r =
+      RunScenario(LoadScenario(Source("config/scenarios/ci/cube_rolling_faces.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.reconfigurations.rolled, 4);
+  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  EXPECT_EQ(r.reconfigurations.rolls_refused, 0);
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+  std::printf("cube rolled home on its faces: %.2f deg of 10 deg about z\n", got);
+  EXPECT_GT(got, 4.0);
+  EXPECT_LT(got, 11.0);
+  // Still held at the lift: it did not slide out of the grasp.
+  EXPECT_NEAR(r.translation_m.z(), units::InchesToMetres(5.0), units::InchesToMetres(0.3));
+}
+
 // A translation moves the home grasp with the object: the regrasps of a
 // later rotation return the fingers to where the translation left them
 // (config/scenarios/ci/translate_then_rotate_ball.yaml). Before, they went

@@ -145,13 +145,28 @@ class Daemon {
   // plan checked; null with *why when one is refused.
   std::unique_ptr<control::BenchTrajectory> PlanRollingReconfiguration(
       const control::PlanRequest& r, std::string* why);
+  // Rolling on the cube's faces (sphere on plane, one face per finger).
+  std::unique_ptr<control::BenchTrajectory> PlanRollingOnCubeFaces(const control::PlanRequest& r,
+                                                                   std::string* why);
+  // One finger's rolling plan: its joints, and the offset from the measured
+  // joints that its first sample is carried by.
+  struct PlannedRoll {
+    std::size_t finger;
+    std::vector<JointVector> q;
+    JointVector offset;
+  };
+  // The rolls side by side (each resting at its end until the longest is
+  // done), checked for arm clearance and by the streamer.
+  std::unique_ptr<control::BenchTrajectory> MergeRolls(const control::PlanRequest& r,
+                                                       std::vector<PlannedRoll>& rolls,
+                                                       double period, std::string* why) const;
   // A face switch's leg (planner thread): the planning layer's plan from the
   // current joints, checked, as a trajectory; null with `why` when refused.
   std::unique_ptr<control::BenchTrajectory> PlanFaceSwitch(const control::PlanRequest& r,
                                                            std::string* why);
   // The planner's contact surface for the held object: the ball, or the
-  // cube's inscribed sphere (fixed-point plans keep the finger centres in
-  // the object frame; decisions.md).
+  // sphere through the cube's grasped faces or edges (fixed-point plans keep
+  // the finger centres in the object frame; decisions 44, 53).
   contact::ObjectSurface HeldObjectSurface() const;
   void OnCommandBytes(const void* data, std::size_t size);
   void PublishAck(std::int64_t client, std::int64_t seq, std::int8_t kind, const comms::Verdict& v);
