@@ -162,6 +162,20 @@ std::string Joined(const std::vector<std::string>& names) {
   return s;
 }
 
+// The keys of a per-grasp map (`object: value`): each must name an object or
+// a grasp of the bench's `acquisition`.
+std::vector<std::string> GraspKeys(const Field& per, const std::string& value,
+                                   const std::string& bench_file) {
+  if (!per.IsMap()) per.Fail("expected a map object or grasp: " + value);
+  const std::vector<std::string> known = BenchGraspsAndObjects(bench_file);
+  std::vector<std::string> keys = per.Keys();
+  for (const std::string& key : keys)
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      per[key].Fail("unknown object or grasp '" + key + "' (" + bench_file + " has " +
+                    Joined(known) + ")");
+  return keys;
+}
+
 }  // namespace
 
 DaemonConfig LoadDaemonConfig(const std::string& path) {
@@ -243,29 +257,14 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
   const Field acq = root["acquire"];
   c.acquire_close = acq["close"].Bool();
   c.acquire_controller_file = Resolve(path, acq["controller"]);
-  if (const auto per = acq.Find("object_controllers")) {
-    // Keys name an object or a grasp of the bench's `acquisition`.
-    if (!per->IsMap()) per->Fail("expected a map object or grasp: controller file");
-    const std::vector<std::string> known = BenchGraspsAndObjects(c.bench_file);
-    for (const std::string& key : per->Keys()) {
-      if (std::find(known.begin(), known.end(), key) == known.end())
-        (*per)[key].Fail("unknown object or grasp '" + key + "' (" + c.bench_file + " has " +
-                         Joined(known) + ")");
+  if (const auto per = acq.Find("object_controllers"))
+    for (const std::string& key : GraspKeys(*per, "controller file", c.bench_file))
       c.acquire_object_controller_files[key] = Resolve(path, (*per)[key]);
-    }
-  }
   c.acquire_tolerance_m = config::ReadLength(acq, "tolerance");
   c.acquire_gain = acq["gain"].NumberIn(0.01, 1.0);
-  if (const auto per = acq.Find("object_gains")) {
-    if (!per->IsMap()) per->Fail("expected a map object or grasp: gain");
-    const std::vector<std::string> known = BenchGraspsAndObjects(c.bench_file);
-    for (const std::string& key : per->Keys()) {
-      if (std::find(known.begin(), known.end(), key) == known.end())
-        (*per)[key].Fail("unknown object or grasp '" + key + "' (" + c.bench_file + " has " +
-                         Joined(known) + ")");
+  if (const auto per = acq.Find("object_gains"))
+    for (const std::string& key : GraspKeys(*per, "gain", c.bench_file))
       c.acquire_object_gains[key] = (*per)[key].NumberIn(0.01, 1.0);
-    }
-  }
   c.acquire_max_iterations = static_cast<int>(acq["max_iterations"].NumberIn(1, 1000));
   c.acquire_travel_limit_m = config::ReadLength(acq, "travel_limit");
   c.acquire_lift_m = config::ReadLength(acq, "lift");
