@@ -348,7 +348,9 @@ void RegisterKinematicsCommands(CLI::App& app, GlobalOptions& g) {
   CLI::App* acq = app.add_subcommand(
       "acquire-pose",
       "solve the seed's acquisition pose (C.8) for each arm and show it in the palm frame");
-  acq->add_option("--object", *object, "ball or cube (as in config/testbed.yaml)");
+  acq->add_option("--object", *object,
+                  "an acquisition of config/testbed.yaml: ball, cube, cube_edge "
+                  "(the cube turned 45 deg)");
   AddCommon(acq, *acq_opts);
   acq->callback([&g, acq_opts, object] { RunAcquire(g, *acq_opts, *object); });
 }
