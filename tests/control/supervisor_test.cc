@@ -1,6 +1,7 @@
 #include "tactus/control/supervisor.h"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -10,6 +11,8 @@
 #include "tactus/board/fake_board.h"
 #include "tactus/control/move_planner.h"
 #include "tactus/kinematics/bench.h"
+#include "tactus/kinematics/inverse_kinematics.h"
+#include "tactus/fuzzy/load.h"
 
 namespace tactus::control {
 namespace {
@@ -284,6 +287,87 @@ TEST(SupervisorTest, AFingertipForceOverTheLimitHaltsAndLatches) {
   rig.sup_->ObserveForces({1.0, rig.config_.max_fingertip_force_n + 1.0, 0.0, 0.0}, rig.t_);
   EXPECT_EQ(rig.sup_->state(), SupervisorState::kFault);
   EXPECT_NE(rig.sup_->faults() & kFaultForce, 0u);
+}
+
+// The acquire's closing under the slip controller runs in the tick: with the
+// depth input (decision 52) it neither allocates nor throws. The fake boards'
+// pads read 0 V, so the fingers squeeze step after step until the travel
+// limit latches a fault (that path is counted too). Plans are served, and
+// allocate, outside the counted ticks, as on the daemon's planner thread.
+TEST(SupervisorTest, ClosingWithTheDepthInputDoesNotAllocate) {
+  Rig rig;
+  const kinematics::BenchKinematics bench =
+      kinematics::LoadBenchKinematics(Source("config/testbed.yaml"));
+  const kinematics::FingertipTarget& ball = bench.Acquisition("ball");
+  JointVector q;
+  ASSERT_TRUE(kinematics::NearestSolution(bench.model, kinematics::SolveIk(bench.model, ball.X_Sf,
+                                                                           bench.ik),
+                                          JointVector::Zero(), {}, &q));
+  for (auto& f : rig.config_.acquire) f = q;
+  rig.sup_ = std::make_unique<Supervisor>(rig.config_, rig.streamer_.get(), &rig.map_,
+                                          &rig.drives_, rig.boards_);
+  const fuzzy::Controller controller =
+      fuzzy::LoadController(Source("config/fuzzy/slip_ball_depth.yaml"));
+  fuzzy::Workspace workspace(controller);
+  AcquireConfig acq;
+  acq.model = &bench.model;
+  acq.controller = &controller;
+  acq.workspace = &workspace;
+  acq.ik = bench.ik;
+  acq.gain = 0.3;
+  acq.position_input = AcquireConfig::PositionInput::kDepth;
+  acq.centre_P = ball.p_PoOo_P;
+  for (std::size_t f = 0; f < 4; ++f) {
+    acq.centre_S[f] = bench.X_PS[f].inverse() * ball.p_PoOo_P;
+    acq.tip_radius_m[f] = bench.tip_radius_m[f];
+    acq.touch_distance_m[f] = ball.surface_distance_m + bench.tip_radius_m[f];
+    acq.R_SP[f] = bench.X_PS[f].linear().transpose();
+  }
+  rig.sup_->SetAcquisition(acq);
+  Supervisor& sup = *rig.sup_;
+  rig.Tick();
+  ASSERT_EQ(rig.Send(CommandKind::kEnable), RejectCode::kNone);
+  rig.Tick();
+  ASSERT_EQ(rig.Send(CommandKind::kAcquire), RejectCode::kNone);
+  std::size_t allocations = 0;
+  int closings = 0;
+  bool travel_limit = false;
+  for (int k = 0; k < 60000 && sup.state() != SupervisorState::kFault; ++k) {
+    ContourStreamer::Records r{};
+    for (std::size_t b = 0; b < 3; ++b) rig.fake_[b].ReadRecord(r[b]);
+    {
+      tactus::testing::AllocationCounter counter;
+      sup.Tick(rig.t_, r);
+      Command hb;
+      hb.kind = CommandKind::kHeartbeat;
+      hb.client_id = 1;
+      sup.OnCommand(hb, rig.t_);
+      allocations += counter.count();
+    }
+    PlanRequest req;
+    while (sup.plan_requests().TryPop(&req)) {
+      std::string why;
+      rig.plans_.push_back(rig.planner_->Plan(req, &why));
+      sup.OnPlan({req.id, rig.plans_.back().get()});
+    }
+    const BenchTrajectory* done = nullptr;
+    while (sup.retired_plans().TryPop(&done)) {
+    }
+    SupervisorEvent e;
+    while (sup.events().TryPop(&e)) {
+      const std::string text = e.text.data();
+      closings += text.find("closing under the slip controller") != std::string::npos;
+      travel_limit |= text.find("travel limit reached with nothing touched") != std::string::npos;
+    }
+    for (auto& b : rig.fake_) b.Step(1);
+    rig.t_ += 1e-3;
+  }
+  EXPECT_GE(closings, 3);  // nothing to touch: step after step of squeezing
+  EXPECT_EQ(sup.state(), SupervisorState::kFault);
+  EXPECT_TRUE(travel_limit);  // then the travel limit, not some other fault
+  EXPECT_NE(sup.faults() & kFaultAcquire, 0u);
+  EXPECT_EQ(allocations, 0u);
+  std::printf("closing steps %d, %.1f s simulated\n", closings, rig.t_);
 }
 
 TEST(SupervisorTest, TickAndCommandsDoNotAllocate) {
