@@ -1,5 +1,6 @@
 #include "tactus/app/daemon.h"
 
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -113,13 +114,13 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
   const std::string& grasp = config_.AcquireGrasp();
   const std::string grasp_field =
       config_.acquire_grasp.empty() ? "supervisor.acquire_object" : "supervisor.acquire_grasp";
-  const kinematics::FingertipTarget* found = nullptr;
-  for (const auto& t : bench_.acquisition)
-    if (t.name == grasp) found = &t;
-  if (found == nullptr)
-    throw ConfigError(config.file + ": " + grasp_field + ": '" + grasp + "' is not an acquisition of " +
-                      bench_.file);
-  const kinematics::FingertipTarget& target = *found;
+  const kinematics::FingertipTarget& target = [&]() -> const kinematics::FingertipTarget& {
+    try {
+      return bench_.Acquisition(grasp);
+    } catch (const InvalidArgument& e) {
+      throw ConfigError(config.file + ": " + grasp_field + ": " + e.what() + " in " + bench_.file);
+    }
+  }();
   if (target.object != config_.acquire_object)
     throw ConfigError(config.file + ": " + grasp_field + ": '" + grasp + "' grasps the " +
                       target.object + ", not the " + config_.acquire_object);
@@ -587,6 +588,23 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
   return MergeRolls(r, rolls, period, why);
 }
 
+Pose Daemon::HeldCubePose(const control::PlanRequest& r, std::array<Vector3, 4>* F) const {
+  Vector3 centre = Vector3::Zero();
+  int n = 0;
+  for (std::size_t f = 0; f < 4; ++f) {
+    if (((r.fingers >> f) & 1u) == 0) continue;
+    (*F)[f] = (bench_.X_PS[f] * kinematics::ForwardKinematics(bench_.model, r.from[f],
+                                                             bench_.X_fF(static_cast<int>(f))))
+                  .translation();
+    centre += (*F)[f];
+    ++n;
+  }
+  Pose X_PO = Pose::Identity();
+  X_PO.linear() = R_PO_estimate_;
+  X_PO.translation() = centre / static_cast<double>(n);
+  return X_PO;
+}
+
 std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeFaces(
     const control::PlanRequest& r, std::string* why) {
   // Lie brackets on the cube's faces (seed 5.9): each rolling finger rolls
@@ -594,7 +612,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeFaces(
   // contact its home joints make with that face's plane now. The cube as
   // the hand holds it: centre = mean of the finger centres, orientation
   // dead-reckoned (as the face switch, decision 27).
-  if (cube_grasp_distance_m_ > 1.1 * cube_half_width_m_) {
+  if (CubeHeldOnEdges()) {
     // Seed 5.9's first case (the edge taken as part of the face the flow
     // goes onto) is not planned here.
     *why = "rolling reconfiguration: the cube is held on its edges (it regrasps)";
@@ -602,19 +620,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeFaces(
   }
   const planning::CubeGeometry cube(cube_half_width_m_);
   std::array<Vector3, 4> F{};
-  Vector3 centre = Vector3::Zero();
-  int n = 0;
-  for (std::size_t f = 0; f < 4; ++f) {
-    if (((r.fingers >> f) & 1u) == 0) continue;
-    F[f] = (bench_.X_PS[f] *
-            kinematics::ForwardKinematics(bench_.model, r.from[f], bench_.X_fF(static_cast<int>(f))))
-               .translation();
-    centre += F[f];
-    ++n;
-  }
-  Pose X_PO = Pose::Identity();
-  X_PO.linear() = R_PO_estimate_;
-  X_PO.translation() = centre / static_cast<double>(n);
+  const Pose X_PO = HeldCubePose(r, &F);
   const planning::ManipulationOptions& options = manip_;
   std::vector<PlannedRoll> rolls;
   double period = 0.0;
@@ -724,7 +730,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceSwitch(const control::
     *why = "face switch: the held object is not the cube";
     return nullptr;
   }
-  if (cube_grasp_distance_m_ > 1.1 * cube_half_width_m_) {
+  if (CubeHeldOnEdges()) {
     *why = "face switch: the cube is held on its edges, not its faces";
     return nullptr;
   }
@@ -734,23 +740,11 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceSwitch(const control::
     // The cube as the four fingers hold it now: centre = mean of the finger
     // centres (decision 27), orientation dead-reckoned; squeeze = the mean
     // depth of the finger centres under their faces.
-    std::array<Vector3, 4> F;
-    Vector3 centre = Vector3::Zero();
-    int n = 0;
-    for (int f = 0; f < 4; ++f) {
-      if (((r.fingers >> f) & 1u) == 0) continue;
-      const auto fi = static_cast<std::size_t>(f);
-      F[fi] = (bench_.X_PS[fi] * kinematics::ForwardKinematics(bench_.model, r.from[fi],
-                                                              bench_.X_fF(f)))
-                  .translation();
-      centre += F[fi];
-      ++n;
-    }
-    centre /= static_cast<double>(n);
+    std::array<Vector3, 4> F{};
     cube_hold_.half_width_m = cube_half_width_m_;
-    cube_hold_.X_PO = Pose::Identity();
-    cube_hold_.X_PO.linear() = R_PO_estimate_;
-    cube_hold_.X_PO.translation() = centre;
+    cube_hold_.X_PO = HeldCubePose(r, &F);
+    const Vector3 centre = cube_hold_.X_PO.translation();
+    const int n = std::popcount(static_cast<unsigned>(r.fingers) & 0xFu);
     double depth = 0.0;
     for (int f = 0; f < 4; ++f) {
       if (((r.fingers >> f) & 1u) == 0) continue;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "tactus/config/yaml.h"
@@ -163,11 +164,13 @@ std::string Joined(const std::vector<std::string>& names) {
 }
 
 // The keys of a per-grasp map (`object: value`): each must name an object or
-// a grasp of the bench's `acquisition`.
+// a grasp of the bench's `acquisition` (`known`, read once for every map).
 std::vector<std::string> GraspKeys(const Field& per, const std::string& value,
-                                   const std::string& bench_file) {
+                                   const std::string& bench_file,
+                                   std::optional<std::vector<std::string>>* known_cache) {
   if (!per.IsMap()) per.Fail("expected a map object or grasp: " + value);
-  const std::vector<std::string> known = BenchGraspsAndObjects(bench_file);
+  if (!*known_cache) *known_cache = BenchGraspsAndObjects(bench_file);
+  const std::vector<std::string>& known = **known_cache;
   std::vector<std::string> keys = per.Keys();
   for (const std::string& key : keys)
     if (std::find(known.begin(), known.end(), key) == known.end())
@@ -257,13 +260,14 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
   const Field acq = root["acquire"];
   c.acquire_close = acq["close"].Bool();
   c.acquire_controller_file = Resolve(path, acq["controller"]);
+  std::optional<std::vector<std::string>> bench_names;  // the bench's grasps and objects
   if (const auto per = acq.Find("object_controllers"))
-    for (const std::string& key : GraspKeys(*per, "controller file", c.bench_file))
+    for (const std::string& key : GraspKeys(*per, "controller file", c.bench_file, &bench_names))
       c.acquire_object_controller_files[key] = Resolve(path, (*per)[key]);
   c.acquire_tolerance_m = config::ReadLength(acq, "tolerance");
   c.acquire_gain = acq["gain"].NumberIn(0.01, 1.0);
   if (const auto per = acq.Find("object_gains"))
-    for (const std::string& key : GraspKeys(*per, "gain", c.bench_file))
+    for (const std::string& key : GraspKeys(*per, "gain", c.bench_file, &bench_names))
       c.acquire_object_gains[key] = (*per)[key].NumberIn(0.01, 1.0);
   c.acquire_max_iterations = static_cast<int>(acq["max_iterations"].NumberIn(1, 1000));
   c.acquire_travel_limit_m = config::ReadLength(acq, "travel_limit");
