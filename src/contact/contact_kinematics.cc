@@ -26,10 +26,11 @@ Pose LocalFrame(const ChartGeometry<double>& g) {
   return X;
 }
 
-Pose FingerFromContact(const ContactVector<double>& x, double r_f, const ObjectSurface& object) {
-  const ChartFrame<double> go = object.Frame(x[2], x[3]);
-  const ChartFrame<double> gf = SphereFrame(r_f, x[0], x[1]);
-  const double c = std::cos(x[4]), s = std::sin(x[4]);
+namespace {
+
+// X_OF from the object's and the finger's frames at the contact and cos ψ, sin ψ.
+Pose FingerFromFrames(const ChartFrame<double>& go, const ChartFrame<double>& gf, double c,
+                      double s) {
   // The finger's Gauss frame at the contact, expressed in O.
   Matrix3 G_F;
   G_F.col(0) = c * go.gauss.col(0) - s * go.gauss.col(1);
@@ -40,6 +41,23 @@ Pose FingerFromContact(const ContactVector<double>& x, double r_f, const ObjectS
   X_OF.linear() = G_F * gf.gauss.transpose();
   X_OF.translation() = go.point - X_OF.linear() * gf.point;
   return X_OF;
+}
+
+}  // namespace
+
+Pose FingerFromContact(const ContactVector<double>& x, double r_f, const ObjectSurface& object) {
+  return FingerFromFrames(object.Frame(x[2], x[3]), SphereFrame(r_f, x[0], x[1]), std::cos(x[4]),
+                          std::sin(x[4]));
+}
+
+Pose FingerFromContact(const ContactVector<double>& x, const ContactTrig& t, double r_f,
+                       const ObjectSurface& object) {
+  const ChartFrame<double> go =
+      object.kind == ObjectSurface::Kind::kSphere
+          ? SphereFrameFromTrig(object.radius, t.cos[2], t.sin[2], t.cos[3], t.sin[3])
+          : object.Frame(x[2], x[3]);
+  return FingerFromFrames(go, SphereFrameFromTrig(r_f, t.cos[0], t.sin[0], t.cos[1], t.sin[1]),
+                          t.cos[4], t.sin[4]);
 }
 
 ContactVector<double> ContactFromPoses(const Pose& X_OF, double r_f, const ObjectSurface& object) {

@@ -111,17 +111,15 @@ double IntoLimits(double a, const RevoluteJoint& j, int i, std::uint8_t* mask) {
 
 namespace {
 
-// All solutions (only < 0) or the one of branch `only`. One body for both, so
-// a branch's solution is bit-identical either way: the filter only skips the
-// sub-problems of other branches (θ3 and the (θ1, θ2) pair are chosen by
-// their indicator signs before the wrist is solved).
-IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions& options,
-                        int only) {
-  IkSolutions out;
-  if (!X_Sf.matrix().allFinite()) {
-    out.status = IkStatus::kInvalidPose;
-    return out;
-  }
+// All solutions (only < 0) or the one of branch `only`, each handed to
+// `emit`. One body for both, so a branch's solution is bit-identical either
+// way: the filter only skips the sub-problems of other branches (θ3 and the
+// (θ1, θ2) pair are chosen by their indicator signs before the wrist is
+// solved). False for a non-finite pose.
+template <class Emit>
+bool SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions& options, int only,
+                 Emit&& emit) {
+  if (!X_Sf.matrix().allFinite()) return false;
   const auto& j = m.joints();
   const Vector3& p_b = m.p_shoulder_S();
   const Vector3& p_w = m.p_wrist_S();
@@ -134,7 +132,7 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
 
   // θ3 from the shoulder–wrist distance (eqs. 5.9–5.10): subproblem 3.
   const pk::Sp3Result sp3 = pk::Subproblem3(j[2].w_S, j[2].q_S, p_w, p_b, d_shoulder.norm());
-  if (sp3.count == 0) return out;
+  if (sp3.count == 0) return true;
 
   // Fixed pieces of the branch indicators (see IndicatorsFrom).
   const Vector3& w3 = j[2].w_S;
@@ -240,9 +238,22 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
         if (sol.shoulder_sine < options.shoulder_singular_sine) sol.flags |= kIkShoulderSingular;
         if (sol.elbow_sine < options.elbow_singular_sine) sol.flags |= kIkElbowSingular;
         if (sol.wrist_sine < options.wrist_singular_sine) sol.flags |= kIkWristSingular;
-        out.solutions[static_cast<std::size_t>(out.count++)] = sol;
+        emit(sol);
       }
     }
+  }
+  return true;
+}
+
+}  // namespace
+
+IkSolutions SolveIk(const Puma560Model& m, const Pose& X_Sf, const IkOptions& options) {
+  IkSolutions out;
+  if (!SolveIkImpl(m, X_Sf, options, -1, [&out](const IkSolution& sol) {
+        out.solutions[static_cast<std::size_t>(out.count++)] = sol;
+      })) {
+    out.status = IkStatus::kInvalidPose;
+    return out;
   }
   // At most 2 × 2 × 2 entries were written. Sort by branch (insertion sort:
   // tiny, allocation-free).
@@ -256,15 +267,11 @@ IkSolutions SolveIkImpl(const Puma560Model& m, const Pose& X_Sf, const IkOptions
   return out;
 }
 
-}  // namespace
-
-IkSolutions SolveIk(const Puma560Model& m, const Pose& X_Sf, const IkOptions& options) {
-  return SolveIkImpl(m, X_Sf, options, -1);
-}
-
-IkSolutions SolveIkBranch(const Puma560Model& m, const Pose& X_Sf, std::uint8_t branch,
-                          const IkOptions& options) {
-  return SolveIkImpl(m, X_Sf, options, branch & 7u);
+std::optional<IkSolution> SolveIkBranch(const Puma560Model& m, const Pose& X_Sf,
+                                        std::uint8_t branch, const IkOptions& options) {
+  std::optional<IkSolution> out;
+  SolveIkImpl(m, X_Sf, options, branch & 7u, [&out](const IkSolution& sol) { out = sol; });
+  return out;
 }
 
 std::uint8_t BranchOf(const Puma560Model& m, const JointVector& q) {
@@ -276,6 +283,27 @@ std::uint8_t BranchOf(const Puma560Model& m, const JointVector& q) {
   return static_cast<std::uint8_t>((b_s ? 1u : 0u) | (b_e ? 2u : 0u) | (b_w ? 4u : 0u));
 }
 
+bool RepresentativeNear(const Puma560Model& m, const IkSolution& s, const JointVector& q_ref,
+                        const NearestOptions& options, JointVector* q_out, double* step) {
+  if (!options.allow_singular && s.NearSingular()) return false;
+  JointVector q = s.q;
+  bool in_limits = true;
+  for (int i = 0; i < kNumJoints; ++i) {
+    const auto& jt = m.joint(i);
+    double shifted = q[i];
+    if (ShiftIntoLimits(s.q[i], jt.lower_rad, jt.upper_rad, q_ref[i], &shifted)) {
+      q[i] = shifted;
+    } else {
+      in_limits = false;
+      q[i] = s.q[i] + kTwoPi * std::round((q_ref[i] - s.q[i]) / kTwoPi);
+    }
+  }
+  if (!in_limits && !options.allow_limit_violation) return false;
+  *q_out = q;
+  *step = (q - q_ref).cwiseAbs().maxCoeff();
+  return true;
+}
+
 std::optional<int> NearestSolution(const Puma560Model& m, const IkSolutions& solutions,
                                    const JointVector& q_ref, const NearestOptions& options,
                                    JointVector* q_out) {
@@ -283,22 +311,11 @@ std::optional<int> NearestSolution(const Puma560Model& m, const IkSolutions& sol
   double best_step = std::numeric_limits<double>::infinity();
   JointVector best_q = JointVector::Zero();
   for (int k = 0; k < solutions.count; ++k) {
-    const IkSolution& s = solutions.solutions[static_cast<std::size_t>(k)];
-    if (!options.allow_singular && s.NearSingular()) continue;
-    JointVector q = s.q;
-    bool in_limits = true;
-    for (int i = 0; i < kNumJoints; ++i) {
-      const auto& jt = m.joint(i);
-      double shifted = q[i];
-      if (ShiftIntoLimits(s.q[i], jt.lower_rad, jt.upper_rad, q_ref[i], &shifted)) {
-        q[i] = shifted;
-      } else {
-        in_limits = false;
-        q[i] = s.q[i] + kTwoPi * std::round((q_ref[i] - s.q[i]) / kTwoPi);
-      }
-    }
-    if (!in_limits && !options.allow_limit_violation) continue;
-    const double step = (q - q_ref).cwiseAbs().maxCoeff();
+    JointVector q;
+    double step = 0.0;
+    if (!RepresentativeNear(m, solutions.solutions[static_cast<std::size_t>(k)], q_ref, options,
+                            &q, &step))
+      continue;
     if (step < best_step) {
       best_step = step;
       best = k;

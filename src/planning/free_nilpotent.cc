@@ -93,10 +93,12 @@ void FreeNilpotentAlgebra::MultiplyInto(const Eigen::VectorXd& a, const Eigen::V
 }
 
 Eigen::VectorXd FreeNilpotentAlgebra::Exp(const Eigen::VectorXd& a, int min_length) const {
-  Eigen::VectorXd result = Eigen::VectorXd::Unit(a.size(), 0);  // the empty word, 1
-  Eigen::VectorXd term = result, next;
-  // aⁿ has no word shorter than n · min_length: zero once that passes k.
-  for (int n = 1; n * min_length <= k_; ++n) {
+  // 1 + a (a has no constant term), then the higher powers; aⁿ has no word
+  // shorter than n · min_length: zero once that passes k.
+  Eigen::VectorXd result = a;
+  result[0] += 1.0;
+  Eigen::VectorXd term = a, next;
+  for (int n = 2; n * min_length <= k_; ++n) {
     MultiplyInto(term, a, next);
     term = next / static_cast<double>(n);
     result += term;

@@ -40,12 +40,17 @@ PlanStatus SolveSample(const kinematics::BenchKinematics& bench, const Pose& X_S
     const std::uint8_t b = branch != nullptr && *branch <= 7u
                                ? *branch
                                : kinematics::BranchOf(bench.model, q_prev);
-    const kinematics::IkSolutions one = kinematics::SolveIkBranch(bench.model, X_Sf, b, bench.ik);
-    if (one.count == 1) {
-      const kinematics::IkSolution& s = one.solutions[0];
+    if (const std::optional<kinematics::IkSolution> one =
+            kinematics::SolveIkBranch(bench.model, X_Sf, b, bench.ik)) {
+      const kinematics::IkSolution& s = *one;
       const double m = fast->single_branch_min_sine;
+      JointVector q_near;
+      double step = 0.0;
       if (s.shoulder_sine >= m && s.elbow_sine >= m && s.wrist_sine >= m &&
-          kinematics::NearestSolution(bench.model, one, q_prev, bench.continuity, q)) {
+          kinematics::RepresentativeNear(bench.model, s, q_prev, bench.continuity, &q_near,
+                                         &step) &&
+          step <= bench.continuity.max_joint_step_rad) {
+        *q = q_near;
         if (branch != nullptr) *branch = b;
         keep_trig(s);
         return PlanStatus::kOk;
@@ -310,6 +315,18 @@ ContactCoords RollingRates(const ContactCoords& x, double r_f, const ObjectSurfa
 ContactCoords Rk4Roll(const ContactCoords& x, double r_f, const ObjectSurface& object, double wx,
                       double wy, double h, const ContactCoords* k1_at_x = nullptr) {
   const ContactCoords k1 = k1_at_x != nullptr ? *k1_at_x : RollingRates(x, r_f, object, wx, wy);
+  if (object.kind == ObjectSurface::Kind::kSphere && (wx == 0.0 || wy == 0.0)) {
+    // One input (a SUPCI segment): the stages share cos u_f, sin u_f (u_f
+    // stays put under ω_x; under ω_y they multiply ω_x = 0).
+    const double cf = wy == 0.0 ? std::cos(x[0]) : 1.0, sf = wy == 0.0 ? std::sin(x[0]) : 0.0;
+    auto rates = [&](const ContactCoords& y) {
+      return contact::SphereRollingRatesOneInput(y, cf, sf, r_f, object.radius, wx, wy);
+    };
+    const ContactCoords k2 = rates(x + 0.5 * h * k1);
+    const ContactCoords k3 = rates(x + 0.5 * h * k2);
+    const ContactCoords k4 = rates(x + h * k3);
+    return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
   const ContactCoords k2 = RollingRates(x + 0.5 * h * k1, r_f, object, wx, wy);
   const ContactCoords k3 = RollingRates(x + 0.5 * h * k2, r_f, object, wx, wy);
   const ContactCoords k4 = RollingRates(x + h * k3, r_f, object, wx, wy);
@@ -390,18 +407,27 @@ const char* PlanStatusName(PlanStatus status) {
   return "unknown";
 }
 
-Pose FingerCentreInObject(const ContactCoords& x, double r_f, const ObjectSurface& object,
-                          double squeeze_m) {
-  Pose X_OF = contact::FingerFromContact(x, r_f, object);
+namespace {
+
+// The finger centre at rigid contact moved squeeze_m into the object.
+void Squeeze(double r_f, const ObjectSurface& object, double squeeze_m, Pose* X_OF) {
   // The object's Gauss z points into the object (docs/contact.md): −ĉ(u_o, v_o)
   // on the sphere chart c = r ĉ, +z on a plane face. On the sphere the centre
   // at rigid contact is (r_o + r_f) ĉ, so moving it squeeze_m along −ĉ scales
   // it (no second evaluation of ĉ).
   if (object.kind == ObjectSurface::Kind::kSphere) {
-    X_OF.translation() *= 1.0 - squeeze_m / (object.radius + r_f);
+    X_OF->translation() *= 1.0 - squeeze_m / (object.radius + r_f);
   } else {
-    X_OF.translation().z() += squeeze_m;
+    X_OF->translation().z() += squeeze_m;
   }
+}
+
+}  // namespace
+
+Pose FingerCentreInObject(const ContactCoords& x, double r_f, const ObjectSurface& object,
+                          double squeeze_m) {
+  Pose X_OF = contact::FingerFromContact(x, r_f, object);
+  Squeeze(r_f, object, squeeze_m, &X_OF);
   return X_OF;
 }
 
@@ -712,6 +738,12 @@ class RollingSampler {
   // failed (plan.build says why).
   std::optional<StateVector> Execute(const std::vector<Segment>& segments) {
     const bool resume = Finished();
+    // This pass's first-sample ratios predict the next pass's: consecutive
+    // passes (sub-moves a fraction of a degree apart) run the same sequence
+    // from nearly the same contact.
+    previous_pass_.swap(this_pass_);
+    this_pass_.assign(segments.size(), FirstSample{});
+    pass_start_ = plan_.segments.size();
     plan_.segments.insert(plan_.segments.end(), segments.begin(), segments.end());
     if (resume && !Finished()) cursor_.left = plan_.segments[cursor_.seg].duration_s;
     while (!Finished()) {
@@ -724,6 +756,24 @@ class RollingSampler {
 
  private:
   bool Finished() const { return Done(cursor_, plan_.segments); }
+
+  // Joint-speed cap of a sample: next to a switch (or the start or end, at
+  // rest) the joints turn or stop within one streamer segment, half the
+  // velocity change each side.
+  double CapAt(bool at_switch) const {
+    return at_switch && corner_cap_ > 0.0 ? std::min(speed_cap_, corner_cap_) : speed_cap_;
+  }
+
+  // Joint speed per unit rolling of the first sample of the segment at the
+  // same place in the previous pass, when that segment had the same input;
+  // 0 when there is none.
+  double PredictedFirstRatio(std::size_t seg_index) const {
+    if (seg_index < pass_start_) return 0.0;
+    const std::size_t i = seg_index - pass_start_;
+    if (i >= previous_pass_.size()) return 0.0;
+    const FirstSample& f = previous_pass_[i];
+    return f.input == plan_.segments[seg_index].input ? f.ratio : 0.0;
+  }
 
   bool Fail(PlanStatus st, int k, double value, const char* why) {
     plan_.build = {st, k, finger_, -1, value, why};
@@ -738,17 +788,31 @@ class RollingSampler {
       return Fail(PlanStatus::kJointSpeed, k, static_cast<double>(k),
                   "the rolling needs more samples than reconfiguration.max_samples");
     const bool segment_start = cursor_.left == plan_.segments[cursor_.seg].duration_s;
-    if (segment_start) reach_ = nominal_;  // another input: the joints' speed ratio changes
+    const std::size_t seg_index = cursor_.seg;
+    const Segment& seg = plan_.segments[seg_index];
+    if (segment_start) {  // another input: the joints' speed ratio changes
+      reach_ = nominal_;
+      ratio_ = PredictedFirstRatio(seg_index);
+    }
     const double left = cursor_.left;
     double amount = left / std::max(1.0, std::ceil(left / reach_ - 1e-9));
+    // Sized to the cap from the predicted joint speed per unit rolling, so
+    // that the cap seldom has to shrink a solved attempt (an IK and a roll
+    // each time). Only a sample predicted clearly over the cap is shrunk,
+    // and to just under it: a prediction is a few per cent off either way,
+    // and shrinking on a wrong one would cost samples (time on the arm). A
+    // prediction too low is caught below as before.
+    if (ro_.limit_joint_speed && ratio_ > 0.0) {
+      const double cap = CapAt(segment_start || amount == left);
+      if (ratio_ * amount > kPredictionSlack * cap) amount = kPredictedMargin * cap / ratio_;
+    }
     RollCursor next;
     JointVector q;
     PlanStatus st = PlanStatus::kOk;
     double value = 0.0;
     const char* why = nullptr;
     double error = 0.0;
-    const std::size_t seg_index = cursor_.seg;
-    const Segment& seg = plan_.segments[seg_index];
+    double speed = 0.0;
     const double wx = seg.input == 0 ? seg.value : 0.0, wy = seg.input == 1 ? seg.value : 0.0;
     const ObjectSurface& object = grasp_.object;
     // The rolling rates at the sample's start: RK4's first stage and the
@@ -758,6 +822,7 @@ class RollingSampler {
     bool have_rate1 = false;
     std::uint8_t branch = branch_prev_;
     detail::SampleTrig trig;
+    contact::ContactTrig trig_end;
     for (int attempt = 0;; ++attempt) {
       next = cursor_;
       have_rate1 = false;
@@ -768,8 +833,13 @@ class RollingSampler {
         value = next.x[0];
         break;
       }
-      const Pose X_OF = FingerCentreInObject(next.x, r_f_, object, grasp_.squeeze_m);
+      // On the ball the pose and the end rates share the end's trigonometry.
+      if (sphere_) trig_end = contact::TrigOf(next.x);
+      Pose X_OF = sphere_ ? contact::FingerFromContact(next.x, trig_end, r_f_, object)
+                          : contact::FingerFromContact(next.x, r_f_, object);
+      Squeeze(r_f_, object, grasp_.squeeze_m, &X_OF);
       branch = branch_prev_;
+      ++plan_.sample_attempts;
       // FingertipInStation with its constant factors taken out of the loop.
       st = SolveSample(bench_, X_SO_ * X_OF * X_Ff_, tr_.q.back(), &q, &value, &ro_, &branch,
                        &trig);
@@ -779,19 +849,16 @@ class RollingSampler {
       }
       if (st != PlanStatus::kOk || !adapt_) break;
       double shrink = 1.0;
-      const double speed = (q - tr_.q.back()).cwiseAbs().maxCoeff() / dt_;
-      // Next to a switch (or the start or end, at rest) the joints turn or
-      // stop within one streamer segment: half the velocity change each side.
-      const bool at_switch = segment_start || amount == left;
-      const double cap =
-          at_switch && corner_cap_ > 0.0 ? std::min(speed_cap_, corner_cap_) : speed_cap_;
-      if (ro_.limit_joint_speed && speed > cap) shrink = 0.98 * cap / speed;
+      speed = (q - tr_.q.back()).cwiseAbs().maxCoeff() / dt_;
+      const double cap = CapAt(segment_start || amount == left);
+      if (ro_.limit_joint_speed && speed > cap) shrink = kSpeedMargin * cap / speed;
       // A sample the speed shrinks is tried again, and its midpoint measured then.
       if (bound_ > 0.0 && shrink == 1.0) {
         // The rolled path's midpoint by cubic Hermite interpolation of the
         // contact coordinates (rates at both ends; its error, ~h⁴/384 · |x⁗|,
         // is far below the bound).
-        rate1_ = RollingRates(next.x, r_f_, object, wx, wy);
+        rate1_ = sphere_ ? contact::SphereRollingRates(trig_end, r_f_, object.radius, wx, wy)
+                         : RollingRates(next.x, r_f_, object, wx, wy);
         have_rate1 = true;
         const ContactCoords x_mid =
             0.5 * (cursor_.x + next.x) + (amount / 8.0) * (rate0_ - rate1_);
@@ -829,7 +896,11 @@ class RollingSampler {
       return Fail(PlanStatus::kJointSpeed, k, amount / dt_,
                   "the rolling stalls at the joint-speed limit (a singularity ahead)");
     reach_ = std::min(nominal_, 1.25 * amount);
-    have_rate0_ = have_rate1 && next.seg == seg_index;
+    const bool same_segment = next.seg == seg_index;
+    ratio_ = same_segment && amount > 0.0 ? speed / amount : 0.0;
+    if (segment_start && seg_index >= pass_start_ && amount > 0.0)
+      this_pass_[seg_index - pass_start_] = {seg.input, speed / amount};
+    have_rate0_ = have_rate1 && same_segment;
     if (have_rate0_) rate0_ = rate1_;
     branch_prev_ = branch;
     trig_prev_ = trig;
@@ -868,6 +939,21 @@ class RollingSampler {
   detail::SampleTrig trig_prev_;     // cos and sin of the last sample's joints
   ContactCoords rate0_, rate1_;      // rolling rates at the sample's start and end (unit speed)
   bool have_rate0_ = false;
+  // A solved sample over a cap is shrunk to this fraction of it; one only
+  // predicted over it by more than the slack, to the predicted margin. On
+  // the 15 deg move along the ball and 17 other moves (+-10, 12, 15 deg on
+  // u_o, v_o, psi) these gave 16 % fewer attempts for -0.1 % of arm time
+  // (0.98 / 1.0: 17 % fewer, +0.3 %). docs/benchmarks.md.
+  static constexpr double kSpeedMargin = 0.98;
+  static constexpr double kPredictionSlack = 1.02;
+  static constexpr double kPredictedMargin = 0.99;
+  double ratio_ = 0.0;  // predicted joint speed per unit rolling (0: unknown)
+  struct FirstSample {
+    int input = -1;
+    double ratio = 0.0;  // joint speed per unit rolling of a segment's first sample
+  };
+  std::vector<FirstSample> this_pass_, previous_pass_;  // by segment index in the pass
+  std::size_t pass_start_ = 0;  // this pass's first segment in plan_.segments
 };
 
 }  // namespace

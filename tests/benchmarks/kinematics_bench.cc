@@ -116,8 +116,9 @@ void BM_TactusIkSingleBranchNearest(benchmark::State& state) {
   JointVector q;
   for (auto _ : state) {
     const std::size_t i = k++ & 1023;
-    IkSolutions s = SolveIkBranch(Model(), poses[i], BranchOf(Model(), qs[i]));
-    benchmark::DoNotOptimize(NearestSolution(Model(), s, qs[i], {}, &q));
+    const std::optional<IkSolution> s = SolveIkBranch(Model(), poses[i], BranchOf(Model(), qs[i]));
+    double step = 0.0;
+    benchmark::DoNotOptimize(s && RepresentativeNear(Model(), *s, qs[i], {}, &q, &step));
   }
 }
 BENCHMARK(BM_TactusIkSingleBranchNearest);

@@ -41,6 +41,7 @@ void Report(benchmark::State& state, const ManipulationPlan& p) {
   state.counters["final_contact_error_rad"] = p.final_contact_error;
   state.counters["interpolation_error_m"] = p.interpolation_error_m;
   state.counters["built_ok"] = p.build.ok() ? 1 : 0;
+  state.counters["attempts"] = p.sample_attempts;
 }
 
 // Arg: coordinate (3 = v_o, 4 = psi) and degrees; range(2): sample spacing in
@@ -83,6 +84,38 @@ BENCHMARK(BM_Reconfiguration)
     ->Args({3, 15, 256, 0})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
+
+// Eighteen configured reconfigurations of finger 1 (u_o, v_o, psi by +-10,
+// +-12, +-15 deg, the 15 deg ones above among them): the total time on the
+// arm and samples, for judging a change to how samples are sized against
+// the plans' chaotic spread (one plan's arm time moves by ~1 % when SUPCI's
+// passes start a little elsewhere).
+void BM_ReconfigurationSet(benchmark::State& state) {
+  const ManipulationOptions o = Options(8e-3);
+  const Grasp g = SeedBallGrasp({0, 1, 2, 3}, o.ball_radius_m, o.ball_centre_P_m, o.squeeze_m,
+                                contact::FingerModel::kPointWithFriction);
+  double arm_time = 0.0;
+  int samples = 0, built = 0, plans = 0;
+  for (auto _ : state) {
+    arm_time = 0.0;
+    samples = built = plans = 0;
+    for (int coordinate : {2, 3, 4})
+      for (int degrees : {10, -10, 12, -12, 15, -15}) {
+        ContactCoords target = g.contacts[0].x;
+        target[coordinate] += degrees * kDeg;
+        const ManipulationPlan p = PlanReconfiguration(Bench(), g, 0, target, o);
+        arm_time += p.duration_s();
+        samples += p.samples();
+        built += p.build.ok() ? 1 : 0;
+        ++plans;
+      }
+  }
+  state.counters["plans"] = plans;
+  state.counters["built_ok"] = built;
+  state.counters["arm_time_s"] = arm_time;
+  state.counters["samples"] = samples;
+}
+BENCHMARK(BM_ReconfigurationSet)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 // SUPCI alone for the 15 deg move (no samples, no IK): the configured
 // sub-moves and the seed's single run.

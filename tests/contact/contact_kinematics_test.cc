@@ -95,6 +95,22 @@ TEST(ContactRatesTest, SphereRollingRatesIsTheGeneralFormOnTwoSpheres) {
                                       x[4], V);
     const Vec5 fast = SphereRollingRates(x, rf, ro, wx, wy);
     EXPECT_LT((fast - general).norm(), 1e-12 * (1.0 + general.norm())) << "sample " << k;
+    // From the contact's trigonometry: the same arithmetic, bit for bit.
+    EXPECT_EQ(SphereRollingRates(TrigOf(x), rf, ro, wx, wy), fast) << "sample " << k;
+  }
+}
+
+TEST(ContactGeometryTest, FingerFromContactFromTrigIsBitIdentical) {
+  std::mt19937 rng(kSeed + 9);
+  const double rf = 0.035;
+  for (bool plane : {false, true}) {
+    const ObjectSurface obj = plane ? ObjectSurface::Plane() : ObjectSurface::Sphere(0.108);
+    for (int k = 0; k < 200; ++k) {
+      const Vec5 x = RandomContact(rng, plane);
+      const Pose a = FingerFromContact(x, rf, obj);
+      const Pose b = FingerFromContact(x, TrigOf(x), rf, obj);
+      EXPECT_EQ(a.matrix(), b.matrix()) << (plane ? "plane " : "sphere ") << x.transpose();
+    }
   }
 }
 

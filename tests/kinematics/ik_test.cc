@@ -210,31 +210,47 @@ TEST(InverseKinematicsTest, SingleBranchIkEqualsThatBranchOfTheFullIk) {
     const Pose X = ForwardKinematics(Model(), q);
     const IkSolutions all = SolveIk(Model(), X);
     for (std::uint8_t b = 0; b < 8; ++b) {
-      const IkSolutions one = SolveIkBranch(Model(), X, b);
+      const std::optional<IkSolution> one = SolveIkBranch(Model(), X, b);
       int match = -1;
       for (int i = 0; i < all.count; ++i)
         if (all.solutions[static_cast<std::size_t>(i)].branch == b) match = i;
       if (match < 0) {
-        EXPECT_EQ(one.count, 0) << "k " << k << " branch " << int(b);
+        EXPECT_FALSE(one.has_value()) << "k " << k << " branch " << int(b);
         continue;
       }
-      ASSERT_EQ(one.count, 1) << "k " << k << " branch " << int(b);
-      const IkSolution& x = one.solutions[0];
+      ASSERT_TRUE(one.has_value()) << "k " << k << " branch " << int(b);
+      const IkSolution& x = *one;
       const IkSolution& y = all.solutions[static_cast<std::size_t>(match)];
       EXPECT_EQ(x.q, y.q) << "k " << k << " branch " << int(b);  // bit-identical
       EXPECT_EQ(x.flags, y.flags);
       EXPECT_EQ(x.limit_mask, y.limit_mask);
       EXPECT_EQ(x.wrist_sine, y.wrist_sine);
+      EXPECT_EQ(x.cos_q, y.cos_q);
+      EXPECT_EQ(x.sin_q, y.sin_q);
+      // The nearest representative of the one is the all's nearest of that branch.
+      JointVector q_one, q_all;
+      double step_one = 0.0, step_all = 0.0;
+      const bool ok = RepresentativeNear(Model(), x, q, {}, &q_one, &step_one);
+      ASSERT_EQ(ok, RepresentativeNear(Model(), y, q, {}, &q_all, &step_all));
+      if (ok) {
+        EXPECT_EQ(q_one, q_all);
+        EXPECT_EQ(step_one, step_all);
+      }
       ++compared;
     }
     // The generating configuration's label, from its indicators.
     const std::uint8_t b = BranchOf(Model(), q);
-    const IkSolutions own = SolveIkBranch(Model(), X, b);
+    const std::optional<IkSolution> own = SolveIkBranch(Model(), X, b);
     const BranchIndicators ind = ComputeBranchIndicators(Model(), q);
     if (std::abs(ind.shoulder) > kSingularMargin && std::abs(ind.elbow) > kSingularMargin &&
         std::abs(ind.wrist) > kSingularMargin) {
-      ASSERT_EQ(own.count, 1);
-      EXPECT_LT(JointDistanceMod2Pi(own.solutions[0].q, q), 1e-7) << "k " << k;
+      ASSERT_TRUE(own.has_value());
+      EXPECT_LT(JointDistanceMod2Pi(own->q, q), 1e-7) << "k " << k;
+      // Its representative near the generating configuration is that configuration.
+      JointVector q_near;
+      double step = 1.0;
+      ASSERT_TRUE(RepresentativeNear(Model(), *own, q, {}, &q_near, &step));
+      EXPECT_LT(step, 1e-7) << "k " << k;
     }
   }
   EXPECT_GT(compared, 10000);

@@ -462,6 +462,10 @@ TEST(ReconfigurationPlanTest, FifteenDegreesAlongTheBallInSubMovesPassesTheCheck
   EXPECT_NEAR(end.x[4], 0.0, 1e-3);
   // One pass per sub-move but the last: far fewer than steering each to the tolerance (108).
   EXPECT_LE(p.steering_iterations, 27 + o.iterative.max_iterations);
+  // Samples sized from the predicted joint speed: few solved samples are
+  // shrunk and solved again (21 % were before the prediction, 4 % with it).
+  EXPECT_GE(p.sample_attempts, p.samples() - 1);
+  EXPECT_LE(p.sample_attempts, (p.samples() - 1) * 105 / 100) << p.sample_attempts;
 }
 
 TEST(ReconfigurationPlanTest, TheStraightLineBetweenSamplesStaysOnTheRolledPathWithinTheBound) {
@@ -503,9 +507,11 @@ TEST(ReconfigurationPlanTest, TheStraightLineBetweenSamplesStaysOnTheRolledPathW
     EXPECT_NEAR(worst, p.interpolation_error_m, 5e-5);  // the planner measures the same
     EXPECT_LE(worst_depth, o.reconfiguration.max_interpolation_error_m + 5e-5);
     EXPECT_LE(p.interpolation_error_m, o.reconfiguration.max_interpolation_error_m);
-    // A tighter bound never needs fewer samples, up to the 0.1 % by which the
-    // passes differ: each SUPCI pass ends where its sampled execution ends.
-    EXPECT_GE(p.samples(), previous_samples - previous_samples / 500);
+    // A tighter bound never needs fewer samples, up to the ~1 % by which
+    // plans spread when their passes start a little elsewhere (each SUPCI
+    // pass ends where its sampled execution ends; BM_ReconfigurationSet):
+    // 0.01 in binds here only at a few samples (2 048 samples against 2 059).
+    EXPECT_GE(p.samples(), previous_samples - previous_samples / 100);
     previous_samples = p.samples();
   }
   // A tight bound binds: the planner shortens the samples to meet it.

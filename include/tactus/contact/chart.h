@@ -82,18 +82,23 @@ struct ChartFrame {
   Mat3<S> gauss;  ///< Gauss frame, columns x, y, z (z = the seed's normal)
 };
 
-/// The point and Gauss frame of SphereChart(r, u, v) alone.
+/// SphereFrame from cos u, sin u, cos v, sin v (for callers that have them).
 template <typename S>
-ChartFrame<S> SphereFrame(const S& r, const S& u, const S& v) {
-  using std::cos;
-  using std::sin;
-  const S cu = cos(u), su = sin(u), cv = cos(v), sv = sin(v);
+ChartFrame<S> SphereFrameFromTrig(const S& r, const S& cu, const S& su, const S& cv, const S& sv) {
   ChartFrame<S> f;
   f.point << r * cu * cv, r * cu * sv, r * su;
   f.gauss.col(0) << -su * cv, -su * sv, cu;
   f.gauss.col(1) << -sv, cv, Constant<S>(0.0);
   f.gauss.col(2) << -cu * cv, -cu * sv, -su;  // x × y: the inward normal
   return f;
+}
+
+/// The point and Gauss frame of SphereChart(r, u, v) alone.
+template <typename S>
+ChartFrame<S> SphereFrame(const S& r, const S& u, const S& v) {
+  using std::cos;
+  using std::sin;
+  return SphereFrameFromTrig<S>(r, cos(u), sin(u), cos(v), sin(v));
 }
 
 /// The seed's sphere chart of radius r (4.2, 5.4): c = r (cos u cos v, cos u sin v, sin u),

@@ -69,6 +69,21 @@ ContactVector<S> ContactRates(const SurfaceMetric<S>& finger, const SurfaceMetri
   return rates;
 }
 
+namespace detail {
+// SphereRollingRates from cos and sin of u_f, u_o and ψ.
+inline ContactVector<double> SphereRollingRatesFrom(double cf, double sf, double co, double so,
+                                                    double c, double s, double r_f, double r_o,
+                                                    double wx, double wy) {
+  const double k = r_f * r_o / (r_f + r_o);
+  const double mf0 = k * wy, mf1 = -k * wx;
+  const double mo0 = c * mf0 - s * mf1, mo1 = -s * mf0 - c * mf1;
+  ContactVector<double> rates;
+  rates << mf0 / r_f, mf1 / (r_f * cf), mo0 / r_o, mo1 / (r_o * co),
+      -(sf / cf) * mf1 / r_f - (so / co) * mo1 / r_o;
+  return rates;
+}
+}  // namespace detail
+
 /// ContactRates for the seed's sphere charts on both sides (finger radius r_f,
 /// object radius r_o) and pure rolling V = (0, 0, 0, ω_x, ω_y, 0), written out:
 /// both curvatures are −I/r and R_ψ is a reflection, so K̃_o = −I/r_o and
@@ -78,16 +93,42 @@ ContactVector<S> ContactRates(const SurfaceMetric<S>& finger, const SurfaceMetri
 /// calls (the planner's sampler calls this ~10⁴ times per reconfiguration).
 inline ContactVector<double> SphereRollingRates(const ContactVector<double>& x, double r_f,
                                                 double r_o, double wx, double wy) {
-  const double k = r_f * r_o / (r_f + r_o);
-  const double cf = std::cos(x[0]), sf = std::sin(x[0]);
-  const double co = std::cos(x[2]), so = std::sin(x[2]);
-  const double c = std::cos(x[4]), s = std::sin(x[4]);
-  const double mf0 = k * wy, mf1 = -k * wx;
-  const double mo0 = c * mf0 - s * mf1, mo1 = -s * mf0 - c * mf1;
-  ContactVector<double> rates;
-  rates << mf0 / r_f, mf1 / (r_f * cf), mo0 / r_o, mo1 / (r_o * co),
-      -(sf / cf) * mf1 / r_f - (so / co) * mo1 / r_o;
-  return rates;
+  return detail::SphereRollingRatesFrom(std::cos(x[0]), std::sin(x[0]), std::cos(x[2]),
+                                        std::sin(x[2]), std::cos(x[4]), std::sin(x[4]), r_f, r_o,
+                                        wx, wy);
+}
+
+/// cos and sin of each contact coordinate, for callers that need the
+/// trigonometry of one contact several times (the sampler's rates and
+/// finger pose at a sample's end).
+struct ContactTrig {
+  ContactVector<double> cos, sin;
+};
+inline ContactTrig TrigOf(const ContactVector<double>& x) {
+  ContactTrig t;
+  for (int i = 0; i < 5; ++i) {
+    t.cos[i] = std::cos(x[i]);
+    t.sin[i] = std::sin(x[i]);
+  }
+  return t;
+}
+
+/// SphereRollingRates from the contact's trigonometry (the same arithmetic).
+inline ContactVector<double> SphereRollingRates(const ContactTrig& t, double r_f, double r_o,
+                                                double wx, double wy) {
+  return detail::SphereRollingRatesFrom(t.cos[0], t.sin[0], t.cos[2], t.sin[2], t.cos[4],
+                                        t.sin[4], r_f, r_o, wx, wy);
+}
+
+/// SphereRollingRates for one input at a time (ω_x = 0 or ω_y = 0, as along
+/// a SUPCI segment) with cos u_f, sin u_f given: under ω_x alone u_f does not
+/// move (u̇_f = k ω_y / r_f), so one RK4 step's stages share them; under ω_y
+/// alone they multiply ω_x = 0 and any values do (pass 1, 0). Two sincos.
+inline ContactVector<double> SphereRollingRatesOneInput(const ContactVector<double>& x,
+                                                        double cf, double sf, double r_f,
+                                                        double r_o, double wx, double wy) {
+  return detail::SphereRollingRatesFrom(cf, sf, std::cos(x[2]), std::sin(x[2]), std::cos(x[4]),
+                                        std::sin(x[4]), r_f, r_o, wx, wy);
 }
 
 /// The object's surface: a sphere of radius r (the seed's chart) or a plane
@@ -116,6 +157,9 @@ Pose LocalFrame(const ChartGeometry<double>& g);
 /// contact with the object at contact coordinates x (the inverse of
 /// `ContactFromPoses`). Real-time safe.
 Pose FingerFromContact(const ContactVector<double>& x, double r_f, const ObjectSurface& object);
+/// The same from the contact's trigonometry `t` = TrigOf(x) (bit-identical).
+Pose FingerFromContact(const ContactVector<double>& x, const ContactTrig& t, double r_f,
+                       const ObjectSurface& object);
 
 /// Contact coordinates of a spherical fingertip (centre pose X_OF in the
 /// object frame) against the object, from the geometry of the closest points:

@@ -95,8 +95,8 @@ IkSolutions SolveIk(const Puma560Model& model, const Pose& X_Sf, const IkOptions
 /// skipping the other branches' sub-problems — about 2–3× cheaper. For
 /// sample-to-sample tracking: stay on the branch of the previous sample
 /// (`BranchOf`) and fall back to SolveIk + NearestSolution near a singular set.
-IkSolutions SolveIkBranch(const Puma560Model& model, const Pose& X_Sf, std::uint8_t branch,
-                          const IkOptions& options = {});
+std::optional<IkSolution> SolveIkBranch(const Puma560Model& model, const Pose& X_Sf,
+                                        std::uint8_t branch, const IkOptions& options = {});
 
 /// The branch label (shoulder | elbow << 1 | wrist << 2) of a configuration,
 /// from the signs of its indicators (as SolveIk labels its solutions).
@@ -110,6 +110,13 @@ struct NearestOptions {
   /// joint move larger than this (the "flip" solutions of seed 6.4.4) [rad].
   double max_joint_step_rad = std::numeric_limits<double>::infinity();
 };
+
+/// `s` with each angle shifted by 2πk to its representative nearest q_ref
+/// that stays in limits, and its largest single-joint move from q_ref; false
+/// when `options` exclude it (singular, or outside the limits). The
+/// continuity guard is the caller's (NearestSolution applies it).
+bool RepresentativeNear(const Puma560Model& model, const IkSolution& s, const JointVector& q_ref,
+                        const NearestOptions& options, JointVector* q_out, double* step);
 
 /// The solution closest to `q_ref` by the largest single-joint move, each angle
 /// shifted by 2πk to its representative nearest q_ref that stays in limits.

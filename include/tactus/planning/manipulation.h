@@ -170,6 +170,10 @@ struct ManipulationPlan {
   /// the rolled path over all samples [m] (measured when
   /// reconfiguration.max_interpolation_error_m > 0, else 0).
   double interpolation_error_m = 0.0;
+  /// Reconfiguration: samples the sampler solved (IK and roll), accepted or
+  /// not; above samples() − 1 by the attempts a cap or the continuity guard
+  /// shrank (a planning-cost diagnostic).
+  int sample_attempts = 0;
 
   int samples() const { return fingers.empty() ? 0 : static_cast<int>(fingers.front().q.size()); }
   double duration_s() const { return samples() > 0 ? (samples() - 1) * sample_period_s : 0.0; }
