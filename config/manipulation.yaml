@@ -39,9 +39,11 @@ reconfiguration:
   h_integration: exact
   h_steps: 50                     # RK4 steps of dh/dt = Q(h) v per pass (rk4 only)
   # RK4 step [rad of rolling at unit speed] when SUPCI simulates a pass, and
-  # the largest step when a plan rolls between samples (one step per 256 ms
-  # sample at 0.5 rad/s). 0.2 lands the 15 deg move on the same final contact
-  # as 1e-3 to 4e-8 rad (4.53e-6 vs 4.57e-6 rad from the target; 0.3: 4.34e-6).
+  # the largest step when a plan rolls between samples on a cube face (one
+  # step per 256 ms sample at 0.5 rad/s; on the ball the sampler rolls in
+  # closed form, contact::SphereRollOneInput). 0.2 landed the 15 deg move on
+  # the same final contact as 1e-3 to 4e-8 rad (4.53e-6 vs 4.57e-6 rad from
+  # the target; 0.3: 4.34e-6).
   flow_step_s: 0.2
   # What makes a move along the ball executable on finger 1's wrist
   # (docs/manipulation.md, "What the arm can execute"). The seed's method is

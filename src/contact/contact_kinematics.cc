@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <string>
+
+#include "tactus/core/error.h"
+#include "tactus/core/se3.h"
 
 namespace tactus::contact {
 namespace {
@@ -58,6 +63,67 @@ Pose FingerFromContact(const ContactVector<double>& x, const ContactTrig& t, dou
           : object.Frame(x[2], x[3]);
   return FingerFromFrames(go, SphereFrameFromTrig(r_f, t.cos[0], t.sin[0], t.cos[1], t.sin[1]),
                           t.cos[4], t.sin[4]);
+}
+
+ContactVector<double> SphereRollOneInput(const ContactVector<double>& x, double r_f, double r_o,
+                                         double wx, double wy, double t) {
+  ContactTrig end;
+  return SphereRollOneInput(x, TrigOf(x), r_f, r_o, wx, wy, t, &end);
+}
+
+ContactVector<double> SphereRollOneInput(const ContactVector<double>& x, const ContactTrig& tx,
+                                         double r_f, double r_o, double wx, double wy, double t,
+                                         ContactTrig* end) {
+  if (wx != 0.0 && wy != 0.0)
+    throw InvalidArgument("SphereRollOneInput: one input at a time (omega_x " +
+                          std::to_string(wx) + ", omega_y " + std::to_string(wy) + ")");
+  const double k = r_f * r_o / (r_f + r_o);
+  const double mf0 = k * wy, mf1 = -k * wx;
+  const double cf = tx.cos[0], tan_uf = tx.sin[0] / tx.cos[0];
+  // H(0) from the object's chart at (u_o, v_o) and ψ.
+  const double cu = tx.cos[2], su = tx.sin[2], cv = tx.cos[3], sv = tx.sin[3];
+  const double c = tx.cos[4], s = tx.sin[4];
+  const Vector3 ex(-su * cv, -su * sv, cu), ey(-sv, cv, 0.0), n(cu * cv, cu * sv, su);
+  Matrix3 H;
+  H.col(0) = c * ex - s * ey;
+  H.col(1) = -s * ex - c * ey;
+  H.col(2) = n;
+  const Vector3 omega(-mf1 / r_o, mf0 / r_o, -tan_uf * mf1 / r_f);
+  const double rate = omega.norm(), angle = t * rate;
+  if (angle != 0.0) H = H * RotationAbout(omega / rate, std::cos(angle), std::sin(angle));
+  // Read back: ĉ = H e_z gives (u_o, v_o); H e_x · (e_x, e_y) gives (cos ψ, −sin ψ).
+  const Vector3 n1 = H.col(2);
+  const double cu1 = std::sqrt(n1.x() * n1.x() + n1.y() * n1.y());
+  const double cv1 = n1.x() / cu1, sv1 = n1.y() / cu1, su1 = n1.z();
+  const Vector3 ex1(-su1 * cv1, -su1 * sv1, cu1), ey1(-sv1, cv1, 0.0);
+  const double c1 = H.col(0).dot(ex1), s1 = -H.col(0).dot(ey1);
+  // v_o and ψ continue from x (each moves less than π in one roll).
+  auto continue_from = [](double from, double raw) {
+    constexpr double kPi = std::numbers::pi, kTwoPi = 2.0 * std::numbers::pi;
+    double d = raw - from;
+    if (d > kPi || d < -kPi) d = std::remainder(d, kTwoPi);
+    return from + d;
+  };
+  ContactVector<double> out;
+  out[0] = x[0] + t * mf0 / r_f;
+  out[1] = x[1] + t * mf1 / (r_f * cf);
+  out[2] = std::atan2(su1, cu1);
+  out[3] = continue_from(x[3], std::atan2(sv1, cv1));
+  out[4] = continue_from(x[4], std::atan2(s1, c1));
+  // The end's trigonometry: the finger's moved coordinate anew, the rest
+  // from H (unit to rounding).
+  end->cos[0] = mf0 != 0.0 ? std::cos(out[0]) : tx.cos[0];
+  end->sin[0] = mf0 != 0.0 ? std::sin(out[0]) : tx.sin[0];
+  end->cos[1] = mf1 != 0.0 ? std::cos(out[1]) : tx.cos[1];
+  end->sin[1] = mf1 != 0.0 ? std::sin(out[1]) : tx.sin[1];
+  end->cos[2] = cu1;
+  end->sin[2] = su1;
+  end->cos[3] = cv1;
+  end->sin[3] = sv1;
+  const double norm_psi = std::sqrt(c1 * c1 + s1 * s1);
+  end->cos[4] = c1 / norm_psi;
+  end->sin[4] = s1 / norm_psi;
+  return out;
 }
 
 ContactVector<double> ContactFromPoses(const Pose& X_OF, double r_f, const ObjectSurface& object) {

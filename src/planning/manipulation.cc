@@ -315,18 +315,6 @@ ContactCoords RollingRates(const ContactCoords& x, double r_f, const ObjectSurfa
 ContactCoords Rk4Roll(const ContactCoords& x, double r_f, const ObjectSurface& object, double wx,
                       double wy, double h, const ContactCoords* k1_at_x = nullptr) {
   const ContactCoords k1 = k1_at_x != nullptr ? *k1_at_x : RollingRates(x, r_f, object, wx, wy);
-  if (object.kind == ObjectSurface::Kind::kSphere && (wx == 0.0 || wy == 0.0)) {
-    // One input (a SUPCI segment): the stages share cos u_f, sin u_f (u_f
-    // stays put under ω_x; under ω_y they multiply ω_x = 0).
-    const double cf = wy == 0.0 ? std::cos(x[0]) : 1.0, sf = wy == 0.0 ? std::sin(x[0]) : 0.0;
-    auto rates = [&](const ContactCoords& y) {
-      return contact::SphereRollingRatesOneInput(y, cf, sf, r_f, object.radius, wx, wy);
-    };
-    const ContactCoords k2 = rates(x + 0.5 * h * k1);
-    const ContactCoords k3 = rates(x + 0.5 * h * k2);
-    const ContactCoords k4 = rates(x + h * k3);
-    return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  }
   const ContactCoords k2 = RollingRates(x + 0.5 * h * k1, r_f, object, wx, wy);
   const ContactCoords k3 = RollingRates(x + 0.5 * h * k2, r_f, object, wx, wy);
   const ContactCoords k4 = RollingRates(x + h * k3, r_f, object, wx, wy);
@@ -345,16 +333,25 @@ bool Done(const RollCursor& c, const std::vector<Segment>& segments) {
   return c.seg >= segments.size();
 }
 
-// Rolls `amount` rad (≤ c.left) along the current segment, RK4 in steps of
-// at most `max_step` rad; moves to the next segment when this one is used up.
-// `rates` (may be null): the rolling rates at c.x for this segment's input.
+// Rolls `amount` rad (≤ c.left) along the current segment: on the ball in
+// closed form (one input at a time, contact::SphereRollOneInput), on a plane
+// face by RK4 in steps of at most `max_step` rad; moves to the next segment
+// when this one is used up. `rates` (may be null): the rolling rates at c.x
+// for this segment's input. On the ball, `trig` is TrigOf(c.x) and becomes
+// that of the end.
 void RollWithin(RollCursor& c, double amount, const std::vector<Segment>& segments, double r_f,
-                const ObjectSurface& object, double max_step, const ContactCoords* rates) {
+                const ObjectSurface& object, double max_step, const ContactCoords* rates,
+                contact::ContactTrig* trig) {
   const Segment& s = segments[c.seg];
-  const int steps = std::max(1, static_cast<int>(std::ceil(amount / max_step)));
   const double wx = s.input == 0 ? s.value : 0.0, wy = s.input == 1 ? s.value : 0.0;
-  for (int j = 0; j < steps; ++j)
-    c.x = Rk4Roll(c.x, r_f, object, wx, wy, amount / steps, j == 0 ? rates : nullptr);
+  if (object.kind == ObjectSurface::Kind::kSphere) {
+    const contact::ContactTrig start = *trig;
+    c.x = contact::SphereRollOneInput(c.x, start, r_f, object.radius, wx, wy, amount, trig);
+  } else {
+    const int steps = std::max(1, static_cast<int>(std::ceil(amount / max_step)));
+    for (int j = 0; j < steps; ++j)
+      c.x = Rk4Roll(c.x, r_f, object, wx, wy, amount / steps, j == 0 ? rates : nullptr);
+  }
   c.left -= amount;
   if (c.left <= 0.0) {
     ++c.seg;
@@ -721,6 +718,7 @@ class RollingSampler {
     const JointVector& q0 = plan->fingers[U(contact_index)].q.back();
     trig_prev_.cos_q = q0.array().cos();
     trig_prev_.sin_q = q0.array().sin();
+    trig_at_cursor_ = contact::TrigOf(moving.x);
   }
 
   // Reserves the trajectories for about `samples` more samples.
@@ -818,7 +816,9 @@ class RollingSampler {
     // The rolling rates at the sample's start: RK4's first stage and the
     // Hermite midpoint's start slope (carried over from the last sample's end
     // within a segment).
-    if (!have_rate0_) rate0_ = RollingRates(cursor_.x, r_f_, object, wx, wy);
+    if (!have_rate0_)
+      rate0_ = sphere_ ? contact::SphereRollingRates(trig_at_cursor_, r_f_, object.radius, wx, wy)
+                       : RollingRates(cursor_.x, r_f_, object, wx, wy);
     bool have_rate1 = false;
     std::uint8_t branch = branch_prev_;
     detail::SampleTrig trig;
@@ -827,14 +827,15 @@ class RollingSampler {
       next = cursor_;
       have_rate1 = false;
       // Up to the switch exactly when this sample ends the segment.
-      RollWithin(next, amount, plan_.segments, r_f_, object, max_step_, &rate0_);
+      trig_end = trig_at_cursor_;
+      RollWithin(next, amount, plan_.segments, r_f_, object, max_step_, &rate0_, &trig_end);
       if (std::abs(next.x[0]) >= kPi / 2 || (sphere_ && std::abs(next.x[2]) >= kPi / 2)) {
         st = PlanStatus::kSteeringFailed;
         value = next.x[0];
         break;
       }
-      // On the ball the pose and the end rates share the end's trigonometry.
-      if (sphere_) trig_end = contact::TrigOf(next.x);
+      // On the ball the pose and the end rates share the end's trigonometry
+      // (the closed-form roll's).
       Pose X_OF = sphere_ ? contact::FingerFromContact(next.x, trig_end, r_f_, object)
                           : contact::FingerFromContact(next.x, r_f_, object);
       Squeeze(r_f_, object, grasp_.squeeze_m, &X_OF);
@@ -904,6 +905,7 @@ class RollingSampler {
     if (have_rate0_) rate0_ = rate1_;
     branch_prev_ = branch;
     trig_prev_ = trig;
+    trig_at_cursor_ = trig_end;
     plan_.interpolation_error_m = std::max(plan_.interpolation_error_m, error);
     cursor_ = next;
     tr_.q.push_back(q);
@@ -937,6 +939,7 @@ class RollingSampler {
   int k_ = 0;     // samples taken (1-based index of the next one's failure)
   std::uint8_t branch_prev_ = 0xff;  // IK branch of the last sample (0xff: unknown)
   detail::SampleTrig trig_prev_;     // cos and sin of the last sample's joints
+  contact::ContactTrig trig_at_cursor_;  // cos and sin of cursor_.x (kept on the ball)
   ContactCoords rate0_, rate1_;      // rolling rates at the sample's start and end (unit speed)
   bool have_rate0_ = false;
   // A solved sample over a cap is shrunk to this fraction of it; one only

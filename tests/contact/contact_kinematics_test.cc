@@ -1,11 +1,13 @@
 #include "tactus/contact/contact_kinematics.h"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "tactus/contact/grasp.h"
+#include "tactus/core/error.h"
 #include "test_fixtures.h"
 
 namespace tactus::contact {
@@ -98,6 +100,48 @@ TEST(ContactRatesTest, SphereRollingRatesIsTheGeneralFormOnTwoSpheres) {
     // From the contact's trigonometry: the same arithmetic, bit for bit.
     EXPECT_EQ(SphereRollingRates(TrigOf(x), rf, ro, wx, wy), fast) << "sample " << k;
   }
+}
+
+// The closed-form flow against a fine RK4 of the rates it solves, for each
+// input alone, both signs, over rolls up to 0.6 rad (a sampler's are ≤ 0.13).
+TEST(ContactRatesTest, SphereRollOneInputIsTheFlowOfSphereRollingRates) {
+  std::mt19937 rng(kSeed + 12);
+  std::uniform_real_distribution<double> w(-1.5, 1.5), r(0.02, 0.15), t(0.0, 0.6);
+  double worst = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    const Vec5 x0 = RandomContact(rng, false);
+    const double rf = r(rng), ro = r(rng), w_in = w(rng), time = t(rng);
+    const bool about_x = k % 2 == 0;
+    const double wx = about_x ? w_in : 0.0, wy = about_x ? 0.0 : w_in;
+    Vec5 x = x0;
+    const int steps = 2000;
+    const double h = time / steps;
+    for (int i = 0; i < steps; ++i) {
+      const Vec5 k1 = SphereRollingRates(x, rf, ro, wx, wy);
+      const Vec5 k2 = SphereRollingRates(Vec5(x + 0.5 * h * k1), rf, ro, wx, wy);
+      const Vec5 k3 = SphereRollingRates(Vec5(x + 0.5 * h * k2), rf, ro, wx, wy);
+      const Vec5 k4 = SphereRollingRates(Vec5(x + h * k3), rf, ro, wx, wy);
+      x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    if (std::abs(x[0]) > 1.4 || std::abs(x[2]) > 1.4) continue;  // near a pole: skip
+    const Vec5 exact = SphereRollOneInput(x0, rf, ro, wx, wy, time);
+    worst = std::max(worst, (exact - x).cwiseAbs().maxCoeff());
+    // The trigonometric form: the same roll, and the end's cos and sin.
+    ContactTrig end;
+    const Vec5 same = SphereRollOneInput(x0, TrigOf(x0), rf, ro, wx, wy, time, &end);
+    EXPECT_EQ(same, exact);
+    const ContactTrig want = TrigOf(same);
+    EXPECT_LT((end.cos - want.cos).cwiseAbs().maxCoeff(), 1e-14) << "sample " << k;
+    EXPECT_LT((end.sin - want.sin).cwiseAbs().maxCoeff(), 1e-14) << "sample " << k;
+    EXPECT_LT((exact - x).cwiseAbs().maxCoeff(), 1e-9)
+        << "sample " << k << (about_x ? " omega_x " : " omega_y ") << w_in << " t " << time
+        << "\n  exact " << exact.transpose() << "\n  rk4   " << x.transpose();
+  }
+  std::printf("closed-form roll vs RK4 (2000 steps): worst %.1e\n", worst);
+  const Vec5 start = RandomContact(rng, false);
+  EXPECT_LT((SphereRollOneInput(start, 0.03, 0.1, 0.4, 0.0, 0.0) - start).cwiseAbs().maxCoeff(),
+            1e-14);  // no time, no motion
+  EXPECT_THROW(SphereRollOneInput(Vec5::Zero(), 0.03, 0.1, 0.4, 0.2, 0.1), InvalidArgument);
 }
 
 TEST(ContactGeometryTest, FingerFromContactFromTrigIsBitIdentical) {

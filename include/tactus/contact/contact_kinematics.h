@@ -113,22 +113,32 @@ inline ContactTrig TrigOf(const ContactVector<double>& x) {
   return t;
 }
 
+/// The exact flow of SphereRollingRates for one input (ω_x = 0 or ω_y = 0)
+/// over time t: the contact after rolling at that constant input. The
+/// finger's contact frame expressed in the object, H = [c e_x − s e_y,
+/// −s e_x − c e_y, ĉ(u_o, v_o)] (c, s of ψ; e_x, e_y the object chart's
+/// unit tangents), moves with a constant body velocity: the contact slides
+/// at (m_f0, m_f1) = (k ω_y, −k ω_x) in H's own axes, so H turns about them
+/// at Ω_xy = (−m_f1, m_f0)/r_o, and about its normal at Ω_z = ψ̇ + sin u_o v̇_o
+/// = −tan u_f m_f1/r_f, which is constant because u_f stays put under ω_x
+/// and m_f1 = 0 under ω_y. So H(t) = H(0) exp(t Ω̂); (u_o, v_o, ψ) are read
+/// back from it and (u_f, v_f) move linearly (u̇_f = m_f0/r_f, v̇_f =
+/// m_f1/(r_f cos u_f)). v_o and ψ continue from x without wrapping (as an
+/// integrator's would). @throws InvalidArgument if both inputs are nonzero.
+ContactVector<double> SphereRollOneInput(const ContactVector<double>& x, double r_f, double r_o,
+                                         double wx, double wy, double t);
+/// The same from the start's trigonometry `tx` = TrigOf(x), writing the
+/// end's to *end (from the rotation: cos, sin of u_o, v_o, ψ to rounding,
+/// without sincos) — two sincos a roll where four RK4 stages take nine.
+ContactVector<double> SphereRollOneInput(const ContactVector<double>& x, const ContactTrig& tx,
+                                         double r_f, double r_o, double wx, double wy, double t,
+                                         ContactTrig* end);
+
 /// SphereRollingRates from the contact's trigonometry (the same arithmetic).
 inline ContactVector<double> SphereRollingRates(const ContactTrig& t, double r_f, double r_o,
                                                 double wx, double wy) {
   return detail::SphereRollingRatesFrom(t.cos[0], t.sin[0], t.cos[2], t.sin[2], t.cos[4],
                                         t.sin[4], r_f, r_o, wx, wy);
-}
-
-/// SphereRollingRates for one input at a time (ω_x = 0 or ω_y = 0, as along
-/// a SUPCI segment) with cos u_f, sin u_f given: under ω_x alone u_f does not
-/// move (u̇_f = k ω_y / r_f), so one RK4 step's stages share them; under ω_y
-/// alone they multiply ω_x = 0 and any values do (pass 1, 0). Two sincos.
-inline ContactVector<double> SphereRollingRatesOneInput(const ContactVector<double>& x,
-                                                        double cf, double sf, double r_f,
-                                                        double r_o, double wx, double wy) {
-  return detail::SphereRollingRatesFrom(cf, sf, std::cos(x[2]), std::sin(x[2]), std::cos(x[4]),
-                                        std::sin(x[4]), r_f, r_o, wx, wy);
 }
 
 /// The object's surface: a sphere of radius r (the seed's chart) or a plane
