@@ -829,7 +829,13 @@ class RollingSampler {
       // Up to the switch exactly when this sample ends the segment.
       trig_end = trig_at_cursor_;
       RollWithin(next, amount, plan_.segments, r_f_, object, max_step_, &rate0_, &trig_end);
-      if (std::abs(next.x[0]) >= kPi / 2 || (sphere_ && std::abs(next.x[2]) >= kPi / 2)) {
+      // Off the finger's chart, or on the ball past (or within ~5° of) its
+      // chart's pole: the closed-form roll reads u_o back inside (−π/2, π/2),
+      // so crossing the pole shows as v_o turning by more than π/2 in one
+      // sample (≤ 0.13 rad of rolling).
+      if (std::abs(next.x[0]) >= kPi / 2 ||
+          (sphere_ && (std::abs(next.x[2]) >= kPi / 2 ||
+                       std::abs(next.x[3] - cursor_.x[3]) > kPi / 2))) {
         st = PlanStatus::kSteeringFailed;
         value = next.x[0];
         break;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -138,6 +139,17 @@ TEST(ContactRatesTest, SphereRollOneInputIsTheFlowOfSphereRollingRates) {
         << "\n  exact " << exact.transpose() << "\n  rk4   " << x.transpose();
   }
   std::printf("closed-form roll vs RK4 (2000 steps): worst %.1e\n", worst);
+  // Over the pole of the object's chart: u_o is read back inside (−π/2,
+  // π/2) and v_o turns by π (what the sampler takes for leaving the chart).
+  {
+    const double rf = 0.03, ro = 0.1, k = rf * ro / (rf + ro);
+    Vec5 x;
+    x << 0.0, 0.0, 1.45, 0.3, 0.0;  // ψ = 0, ω_y: along the meridian, north
+    const double time = 0.3 * ro / k;  // 0.3 rad on the object: to u_o = 1.75
+    const Vec5 over = SphereRollOneInput(x, rf, ro, 0.0, 1.0, time);
+    EXPECT_NEAR(over[2], std::numbers::pi - 1.75, 1e-12);
+    EXPECT_NEAR(std::abs(over[3] - x[3]), std::numbers::pi, 1e-12);
+  }
   const Vec5 start = RandomContact(rng, false);
   EXPECT_LT((SphereRollOneInput(start, 0.03, 0.1, 0.4, 0.0, 0.0) - start).cwiseAbs().maxCoeff(),
             1e-14);  // no time, no motion
