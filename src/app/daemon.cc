@@ -337,12 +337,10 @@ void Daemon::ControlTick() {
 
 planning::Grasp Daemon::MeasuredGrasp(const control::PlanRequest& r,
                                      contact::FingerModel model) const {
-  // The object's centre. Four fingers: the mean of the finger centres (the
-  // seed's grasps are symmetric). Fewer: the least-squares point c and
-  // distance k with c = F_i + k x_i for every finger of the hand (each
-  // fingertip's x axis points at the centre after acquire and CF steps).
-  // Its orientation: dead reckoning of the motions planned so far (the
-  // seed's approach, 5.4).
+  // The object's centre from the finger centres (planning::HandCentre: their
+  // mean with four fingers, least squares along the fingertips' x axes with
+  // fewer). Its orientation: dead reckoning of the motions planned so far
+  // (the seed's approach, 5.4).
   std::vector<int> hand;
   std::vector<Pose> X_PF;  // the hand's finger centres F in the palm frame
   for (int f = 0; f < 4; ++f) {
@@ -352,21 +350,7 @@ planning::Grasp Daemon::MeasuredGrasp(const control::PlanRequest& r,
                    kinematics::ForwardKinematics(bench_.model, r.from[static_cast<std::size_t>(f)],
                                                  bench_.X_fF(f)));
   }
-  Vector3 centre = Vector3::Zero();
-  if (hand.size() == 4) {
-    for (const Pose& X : X_PF) centre += X.translation();
-    centre /= 4.0;
-  } else {
-    Eigen::Matrix4d AtA = Eigen::Matrix4d::Zero();
-    Eigen::Vector4d Atb = Eigen::Vector4d::Zero();
-    for (const Pose& X : X_PF) {
-      Eigen::Matrix<double, 3, 4> A;
-      A << Matrix3::Identity(), -X.linear().col(0);
-      AtA += A.transpose() * A;
-      Atb += A.transpose() * X.translation();
-    }
-    centre = AtA.ldlt().solve(Atb).head<3>();
-  }
+  const Vector3 centre = planning::HandCentre(X_PF);
   // The chart: the dead-reckoned orientation, turned away from the contacts
   // when one nears its pole (the joints of the plan do not depend on it).
   std::vector<Vector3> directions;
@@ -589,19 +573,16 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
 }
 
 Pose Daemon::HeldCubePose(const control::PlanRequest& r, std::array<Vector3, 4>* F) const {
-  Vector3 centre = Vector3::Zero();
-  int n = 0;
+  std::vector<Pose> X_PF;
   for (std::size_t f = 0; f < 4; ++f) {
     if (((r.fingers >> f) & 1u) == 0) continue;
-    (*F)[f] = (bench_.X_PS[f] * kinematics::ForwardKinematics(bench_.model, r.from[f],
-                                                             bench_.X_fF(static_cast<int>(f))))
-                  .translation();
-    centre += (*F)[f];
-    ++n;
+    X_PF.push_back(bench_.X_PS[f] * kinematics::ForwardKinematics(
+                                        bench_.model, r.from[f], bench_.X_fF(static_cast<int>(f))));
+    (*F)[f] = X_PF.back().translation();
   }
   Pose X_PO = Pose::Identity();
   X_PO.linear() = R_PO_estimate_;
-  X_PO.translation() = centre / static_cast<double>(n);
+  X_PO.translation() = planning::HandCentre(X_PF);
   return X_PO;
 }
 
@@ -610,8 +591,8 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeFaces(
   // Lie brackets on the cube's faces (seed 5.9): each rolling finger rolls
   // on the face under it as a sphere on a plane (that face's chart), to the
   // contact its home joints make with that face's plane now. The cube as
-  // the hand holds it: centre = mean of the finger centres, orientation
-  // dead-reckoned (as the face switch, decision 27).
+  // the hand holds it: centre from the finger centres (HandCentre),
+  // orientation dead-reckoned (as the face switch, decision 27).
   if (CubeHeldOnEdges()) {
     // Seed 5.9's first case (the edge taken as part of the face the flow
     // goes onto) is not planned here.
@@ -892,11 +873,17 @@ void Daemon::PlannerStep() {
       while (!plan_replies_.TryPush(reply)) std::this_thread::yield();
       continue;
     }
-    std::unique_ptr<control::BenchTrajectory> traj =
-        (req.kind == control::CommandKind::kRotate || req.kind == control::CommandKind::kTranslate)
-            ? PlanObjectMotion(req, &why)
-        : req.kind == control::CommandKind::kSwitchFace ? PlanFaceSwitch(req, &why)
-                                                         : planner_->Plan(req, &why);
+    std::unique_ptr<control::BenchTrajectory> traj;
+    try {
+      traj = (req.kind == control::CommandKind::kRotate ||
+              req.kind == control::CommandKind::kTranslate)
+                 ? PlanObjectMotion(req, &why)
+             : req.kind == control::CommandKind::kSwitchFace ? PlanFaceSwitch(req, &why)
+                                                              : planner_->Plan(req, &why);
+    } catch (const std::exception& e) {  // a refusal, never a dead planner thread
+      traj.reset();
+      why = std::string("planner: ") + e.what();
+    }
     control::PlanReply reply{req.id, traj.get()};
     if (traj) {
       plan_ids_[traj.get()] = req.id;

@@ -445,6 +445,26 @@ Pose FingertipInStation(const BenchKinematics& bench, int finger, const Pose& X_
          bench.X_fF(finger).inverse(Eigen::Isometry);
 }
 
+Vector3 HandCentre(const std::vector<Pose>& X_PF) {
+  if (X_PF.size() < 2 || X_PF.size() > 4)
+    throw InvalidArgument("HandCentre: " + std::to_string(X_PF.size()) +
+                          " fingers (a hand holds with 2 to 4)");
+  Vector3 centre = Vector3::Zero();
+  if (X_PF.size() == 4) {
+    for (const Pose& X : X_PF) centre += X.translation();
+    return centre / 4.0;
+  }
+  Eigen::Matrix4d AtA = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d Atb = Eigen::Vector4d::Zero();
+  for (const Pose& X : X_PF) {
+    Eigen::Matrix<double, 3, 4> A;
+    A << Matrix3::Identity(), -X.linear().col(0);
+    AtA += A.transpose() * A;
+    Atb += A.transpose() * X.translation();
+  }
+  return AtA.ldlt().solve(Atb).head<3>();
+}
+
 MeasuredContact ContactFromJoints(const BenchKinematics& bench, int finger, const JointVector& q,
                                   const Pose& X_PO, const ObjectSurface& object) {
   const double r_f = TipRadius(bench, finger);

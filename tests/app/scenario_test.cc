@@ -339,6 +339,28 @@ TEST(ScenarioTest, CubeFingersRollHomeOnTheirFaces) {
   EXPECT_NEAR(r.translation_m.z(), units::InchesToMetres(5.0), units::InchesToMetres(0.3));
 }
 
+// The same with a three-finger hand
+// (config/scenarios/ci/cube_rolling_faces_three_fingers.yaml): the cube's
+// centre is where the fingertips point (planning::HandCentre). With the mean
+// of the three finger centres the first roll was refused (finger 1 37 mm
+// deep in its face); now every roll runs (9.1° of 10° measured).
+TEST(ScenarioTest, CubeFingersRollHomeOnTheirFacesWithThreeFingers) {
+  const ScenarioResult r = RunScenario(
+      LoadScenario(Source("config/scenarios/ci/cube_rolling_faces_three_fingers.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.reconfigurations.rolled, 3);
+  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  EXPECT_EQ(r.reconfigurations.rolls_refused, 0);
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+  std::printf("three fingers rolled home on the cube's faces: %.2f deg of 10 deg about z\n", got);
+  EXPECT_GT(got, 6.0);
+  EXPECT_LT(got, 11.0);
+  EXPECT_NEAR(r.translation_m.z(), units::InchesToMetres(5.0), units::InchesToMetres(0.3));
+}
+
 // A translation moves the home grasp with the object: the regrasps of a
 // later rotation return the fingers to where the translation left them
 // (config/scenarios/ci/translate_then_rotate_ball.yaml). Before, they went

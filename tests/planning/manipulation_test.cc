@@ -141,6 +141,44 @@ struct RotationCase {
   FingerModel model;
 };
 
+// The held object's centre from the finger centres: fingertips whose x axes
+// point at a centre (radially, as after the acquire) give it back with two,
+// three or four fingers; four give their mean.
+TEST(HandCentreTest, FindsTheCentreTheFingertipsPointAt) {
+  constexpr unsigned kSeed = 4712;
+  std::mt19937 rng(kSeed);
+  SCOPED_TRACE("seed " + std::to_string(kSeed));
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> d(0.08, 0.15);
+  auto finger_at = [&](const Vector3& centre, const Vector3& from_centre, double distance) {
+    // x axis toward the centre, the rest of the frame arbitrary.
+    const Vector3 x = -from_centre.normalized();
+    const Vector3 y = x.unitOrthogonal();
+    Pose X = Pose::Identity();
+    X.linear() << x, y, x.cross(y);
+    X.translation() = centre + distance * from_centre.normalized();
+    return X;
+  };
+  for (int trial = 0; trial < 50; ++trial) {
+    const Vector3 c(g(rng), g(rng), g(rng));
+    const double k = d(rng);  // the same distance for every finger (one squeeze)
+    std::vector<Pose> hand;
+    for (int f = 0; f < 3; ++f) hand.push_back(finger_at(c, Vector3(g(rng), g(rng), g(rng)), k));
+    EXPECT_LT((HandCentre(hand) - c).norm(), 1e-12) << "three fingers, trial " << trial;
+    // Two opposite fingers: the midpoint.
+    const Vector3 u(g(rng), g(rng), g(rng));
+    const std::vector<Pose> pair = {finger_at(c, u, k), finger_at(c, -u, k)};
+    EXPECT_LT((HandCentre(pair) - c).norm(), 1e-12) << "two fingers, trial " << trial;
+    // Four: the mean of the centres, whatever their axes.
+    hand.push_back(finger_at(c, Vector3(g(rng), g(rng), g(rng)), 2.0 * k));
+    Vector3 mean = Vector3::Zero();
+    for (const Pose& X : hand) mean += X.translation() / 4.0;
+    EXPECT_LT((HandCentre(hand) - mean).norm(), 1e-12) << "four fingers, trial " << trial;
+  }
+  EXPECT_THROW(HandCentre({Pose::Identity()}), InvalidArgument);
+  EXPECT_THROW(HandCentre({}), InvalidArgument);
+}
+
 TEST(FixedPointPlanTest, KeepsContactWithinToleranceWhenRotating30Degrees) {
   // Tolerance: the finger centre stays within 1 µm of its place in the
   // object frame, so the contact point on the ball and the 0.75 in squeeze

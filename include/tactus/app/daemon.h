@@ -145,9 +145,10 @@ class Daemon {
   // plan checked; null with *why when one is refused.
   std::unique_ptr<control::BenchTrajectory> PlanRollingReconfiguration(
       const control::PlanRequest& r, std::string* why);
-  // The cube as the hand holds it (decision 27): centre = the mean of the
-  // hand's finger centres (returned in *F, palm frame), orientation
-  // dead-reckoned. For the face switch and the rolls on the faces.
+  // The cube as the hand holds it (decision 27): centre from the hand's
+  // finger centres (planning::HandCentre; the centres returned in *F, palm
+  // frame), orientation dead-reckoned. For the face switch and the rolls on
+  // the faces.
   Pose HeldCubePose(const control::PlanRequest& r, std::array<Vector3, 4>* F) const;
   // The acquisition closes on the cube's edges (centre to surface a√2, not a).
   bool CubeHeldOnEdges() const { return cube_grasp_distance_m_ > 1.1 * cube_half_width_m_; }

@@ -72,6 +72,15 @@ Vector3 FingerCentrePointInObject(const ContactCoords& x, double r_f,
 Pose FingertipInStation(const kinematics::BenchKinematics& bench, int finger, const Pose& X_PO,
                         const Pose& X_OF);
 
+/// The centre of the object the hand holds, from the poses of its finger
+/// centres X_PF in the palm frame: with four fingers their mean (the seed's
+/// grasps are symmetric); with two or three, the least-squares point c and
+/// distance k with c = F_i + k x_i for every finger (each fingertip's x axis
+/// points at the centre after the acquire and the rigid steps: radially at
+/// the ball, along the face normal at the cube). @throws InvalidArgument for
+/// fewer than two fingers or more than four.
+Vector3 HandCentre(const std::vector<Pose>& X_PF);
+
 /// What the arm's joints actually produce: the contact coordinates of the
 /// finger centre FK(q)·X_fF against the object at X_PO (`ContactFromPoses`)
 /// and the compression depth (r_o + r_f − |p_OF| for a sphere, r_f − (−z) for
