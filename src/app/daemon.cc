@@ -335,21 +335,23 @@ void Daemon::ControlTick() {
   ticks_done_.store(tick_, std::memory_order_release);
 }
 
+std::vector<Pose> Daemon::HandFingerCentres(const control::PlanRequest& r) const {
+  std::vector<Pose> X_PF;
+  for (std::size_t f = 0; f < 4; ++f) {
+    if (((r.fingers >> f) & 1u) == 0) continue;
+    X_PF.push_back(bench_.X_PS[f] * kinematics::ForwardKinematics(
+                                        bench_.model, r.from[f], bench_.X_fF(static_cast<int>(f))));
+  }
+  return X_PF;
+}
+
 planning::Grasp Daemon::MeasuredGrasp(const control::PlanRequest& r,
                                      contact::FingerModel model) const {
   // The object's centre from the finger centres (planning::HandCentre: their
   // mean with four fingers, least squares along the fingertips' x axes with
   // fewer). Its orientation: dead reckoning of the motions planned so far
   // (the seed's approach, 5.4).
-  std::vector<int> hand;
-  std::vector<Pose> X_PF;  // the hand's finger centres F in the palm frame
-  for (int f = 0; f < 4; ++f) {
-    if (((r.fingers >> f) & 1u) == 0) continue;
-    hand.push_back(f);
-    X_PF.push_back(bench_.X_PS[static_cast<std::size_t>(f)] *
-                   kinematics::ForwardKinematics(bench_.model, r.from[static_cast<std::size_t>(f)],
-                                                 bench_.X_fF(f)));
-  }
+  const std::vector<Pose> X_PF = HandFingerCentres(r);
   const Vector3 centre = planning::HandCentre(X_PF);
   // The chart: the dead-reckoned orientation, turned away from the contacts
   // when one nears its pole (the joints of the plan do not depend on it).
@@ -573,13 +575,10 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
 }
 
 Pose Daemon::HeldCubePose(const control::PlanRequest& r, std::array<Vector3, 4>* F) const {
-  std::vector<Pose> X_PF;
-  for (std::size_t f = 0; f < 4; ++f) {
-    if (((r.fingers >> f) & 1u) == 0) continue;
-    X_PF.push_back(bench_.X_PS[f] * kinematics::ForwardKinematics(
-                                        bench_.model, r.from[f], bench_.X_fF(static_cast<int>(f))));
-    (*F)[f] = X_PF.back().translation();
-  }
+  const std::vector<Pose> X_PF = HandFingerCentres(r);
+  std::size_t i = 0;
+  for (std::size_t f = 0; f < 4; ++f)
+    if (((r.fingers >> f) & 1u) != 0) (*F)[f] = X_PF[i++].translation();
   Pose X_PO = Pose::Identity();
   X_PO.linear() = R_PO_estimate_;
   X_PO.translation() = planning::HandCentre(X_PF);

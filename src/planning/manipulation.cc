@@ -297,27 +297,32 @@ Vector3 FingerCentreInStation(const BenchKinematics& bench, int finger, const Jo
   return p;
 }
 
-// Contact-coordinate rates for rolling at (ω_x, ω_y) (Montana, eq. 3.25).
-ContactCoords RollingRates(const ContactCoords& x, double r_f, const ObjectSurface& object,
-                           double wx, double wy) {
-  if (object.kind == ObjectSurface::Kind::kSphere)
-    return contact::SphereRollingRates(x, r_f, object.radius, wx, wy);
+// Contact-coordinate rates for rolling on a plane face at (ω_x, ω_y)
+// (Montana, eq. 3.25).
+ContactCoords PlaneRollingRates(const ContactCoords& x, double r_f, double wx, double wy) {
   Eigen::Matrix<double, 6, 1> V;
   V << 0.0, 0.0, 0.0, wx, wy, 0.0;
-  const contact::SurfaceMetric<double> mf = contact::SphereMetric(r_f, x[0]);
-  const contact::SurfaceMetric<double> mo = object.kind == ObjectSurface::Kind::kSphere
-                                                ? contact::SphereMetric(object.radius, x[2])
-                                                : contact::PlaneMetric<double>();
-  return contact::ContactRates<double>(mf, mo, x[4], V);
+  return contact::ContactRates<double>(contact::SphereMetric(r_f, x[0]),
+                                       contact::PlaneMetric<double>(), x[4], V);
 }
 
-// One RK4 step; `k1` (may be null) is the rates at x when the caller has them.
-ContactCoords Rk4Roll(const ContactCoords& x, double r_f, const ObjectSurface& object, double wx,
-                      double wy, double h, const ContactCoords* k1_at_x = nullptr) {
-  const ContactCoords k1 = k1_at_x != nullptr ? *k1_at_x : RollingRates(x, r_f, object, wx, wy);
-  const ContactCoords k2 = RollingRates(x + 0.5 * h * k1, r_f, object, wx, wy);
-  const ContactCoords k3 = RollingRates(x + 0.5 * h * k2, r_f, object, wx, wy);
-  const ContactCoords k4 = RollingRates(x + h * k3, r_f, object, wx, wy);
+// The same on either object at x, whose trigonometry is `t` (on the ball the
+// rates come from it alone).
+ContactCoords RollingRates(const ContactCoords& x, const contact::ContactTrig& t, double r_f,
+                           const ObjectSurface& object, double wx, double wy) {
+  return object.kind == ObjectSurface::Kind::kSphere
+             ? contact::SphereRollingRates(t, r_f, object.radius, wx, wy)
+             : PlaneRollingRates(x, r_f, wx, wy);
+}
+
+// One RK4 step on a plane face; `k1` (may be null) is the rates at x when
+// the caller has them.
+ContactCoords Rk4RollOnPlane(const ContactCoords& x, double r_f, double wx, double wy, double h,
+                             const ContactCoords* k1_at_x) {
+  const ContactCoords k1 = k1_at_x != nullptr ? *k1_at_x : PlaneRollingRates(x, r_f, wx, wy);
+  const ContactCoords k2 = PlaneRollingRates(x + 0.5 * h * k1, r_f, wx, wy);
+  const ContactCoords k3 = PlaneRollingRates(x + 0.5 * h * k2, r_f, wx, wy);
+  const ContactCoords k4 = PlaneRollingRates(x + h * k3, r_f, wx, wy);
   return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
@@ -337,8 +342,8 @@ bool Done(const RollCursor& c, const std::vector<Segment>& segments) {
 // closed form (one input at a time, contact::SphereRollOneInput), on a plane
 // face by RK4 in steps of at most `max_step` rad; moves to the next segment
 // when this one is used up. `rates` (may be null): the rolling rates at c.x
-// for this segment's input. On the ball, `trig` is TrigOf(c.x) and becomes
-// that of the end.
+// for this segment's input. `trig` is TrigOf(c.x) and becomes that of the
+// end (on the ball from the closed-form roll).
 void RollWithin(RollCursor& c, double amount, const std::vector<Segment>& segments, double r_f,
                 const ObjectSurface& object, double max_step, const ContactCoords* rates,
                 contact::ContactTrig* trig) {
@@ -350,7 +355,8 @@ void RollWithin(RollCursor& c, double amount, const std::vector<Segment>& segmen
   } else {
     const int steps = std::max(1, static_cast<int>(std::ceil(amount / max_step)));
     for (int j = 0; j < steps; ++j)
-      c.x = Rk4Roll(c.x, r_f, object, wx, wy, amount / steps, j == 0 ? rates : nullptr);
+      c.x = Rk4RollOnPlane(c.x, r_f, wx, wy, amount / steps, j == 0 ? rates : nullptr);
+    *trig = contact::TrigOf(c.x);
   }
   c.left -= amount;
   if (c.left <= 0.0) {
@@ -836,9 +842,7 @@ class RollingSampler {
     // The rolling rates at the sample's start: RK4's first stage and the
     // Hermite midpoint's start slope (carried over from the last sample's end
     // within a segment).
-    if (!have_rate0_)
-      rate0_ = sphere_ ? contact::SphereRollingRates(trig_at_cursor_, r_f_, object.radius, wx, wy)
-                       : RollingRates(cursor_.x, r_f_, object, wx, wy);
+    if (!have_rate0_) rate0_ = RollingRates(cursor_.x, trig_at_cursor_, r_f_, object, wx, wy);
     bool have_rate1 = false;
     std::uint8_t branch = branch_prev_;
     detail::SampleTrig trig;
@@ -860,10 +864,9 @@ class RollingSampler {
         value = next.x[0];
         break;
       }
-      // On the ball the pose and the end rates share the end's trigonometry
-      // (the closed-form roll's).
-      Pose X_OF = sphere_ ? contact::FingerFromContact(next.x, trig_end, r_f_, object)
-                          : contact::FingerFromContact(next.x, r_f_, object);
+      // The pose and the end rates share the end's trigonometry (on the
+      // ball the closed-form roll's).
+      Pose X_OF = contact::FingerFromContact(next.x, trig_end, r_f_, object);
       Squeeze(r_f_, object, grasp_.squeeze_m, &X_OF);
       branch = branch_prev_;
       ++plan_.sample_attempts;
@@ -884,8 +887,7 @@ class RollingSampler {
         // The rolled path's midpoint by cubic Hermite interpolation of the
         // contact coordinates (rates at both ends; its error, ~h⁴/384 · |x⁗|,
         // is far below the bound).
-        rate1_ = sphere_ ? contact::SphereRollingRates(trig_end, r_f_, object.radius, wx, wy)
-                         : RollingRates(next.x, r_f_, object, wx, wy);
+        rate1_ = RollingRates(next.x, trig_end, r_f_, object, wx, wy);
         have_rate1 = true;
         const ContactCoords x_mid =
             0.5 * (cursor_.x + next.x) + (amount / 8.0) * (rate0_ - rate1_);
@@ -965,7 +967,7 @@ class RollingSampler {
   int k_ = 0;     // samples taken (1-based index of the next one's failure)
   std::uint8_t branch_prev_ = 0xff;  // IK branch of the last sample (0xff: unknown)
   detail::SampleTrig trig_prev_;     // cos and sin of the last sample's joints
-  contact::ContactTrig trig_at_cursor_;  // cos and sin of cursor_.x (kept on the ball)
+  contact::ContactTrig trig_at_cursor_;  // cos and sin of cursor_.x
   ContactCoords rate0_, rate1_;      // rolling rates at the sample's start and end (unit speed)
   bool have_rate0_ = false;
   // A solved sample over a cap is shrunk to this fraction of it; one only

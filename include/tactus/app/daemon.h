@@ -145,6 +145,9 @@ class Daemon {
   // plan checked; null with *why when one is refused.
   std::unique_ptr<control::BenchTrajectory> PlanRollingReconfiguration(
       const control::PlanRequest& r, std::string* why);
+  // The poses of the hand's finger centres (r.fingers, in finger order) in
+  // the palm frame, from r.from.
+  std::vector<Pose> HandFingerCentres(const control::PlanRequest& r) const;
   // The cube as the hand holds it (decision 27): centre from the hand's
   // finger centres (planning::HandCentre; the centres returned in *F, palm
   // frame), orientation dead-reckoned. For the face switch and the rolls on
