@@ -78,6 +78,17 @@ reconfiguration:
   single_branch_ik: true          # IK of the previous sample's branch only (falls back to all 8)
   single_branch_min_sine: 0.05
   max_samples: 2000000
+  # Rolling on the cube's edges (docs/manipulation.md "Rolling on an edge";
+  # the seed's 6.3.1 rolled on the edges of a cube grasped with compliant
+  # tips and gives no radius). The planner rounds the edge to edge_radius:
+  # [choice] 0.02 in (0.5 mm): ODE's box edge is sharp and the fields tend to
+  # the sharp edge's hinge as the radius shrinks (the hinge rate is off by
+  # rho/(r_f + rho) = 1.4 %). A roll is refused if its contact comes within
+  # edge_face_margin_deg of a face (the faces are at +-45 deg from the
+  # bisector) or within edge_end_margin of a corner.
+  edge_radius_in: 0.02
+  edge_face_margin_deg: 5
+  edge_end_margin_in: 0.5
 
 checks:
   max_joint_speed_rad_s: 1.0      # per joint, |dq|/dt between samples

@@ -592,12 +592,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeFaces(
   // contact its home joints make with that face's plane now. The cube as
   // the hand holds it: centre from the finger centres (HandCentre),
   // orientation dead-reckoned (as the face switch, decision 27).
-  if (CubeHeldOnEdges()) {
-    // Seed 5.9's first case (the edge taken as part of the face the flow
-    // goes onto) is not planned here.
-    *why = "rolling reconfiguration: the cube is held on its edges (it regrasps)";
-    return nullptr;
-  }
+  if (CubeHeldOnEdges()) return PlanRollingOnCubeEdges(r, why);
   const planning::CubeGeometry cube(cube_half_width_m_);
   std::array<Vector3, 4> F{};
   const Pose X_PO = HeldCubePose(r, &F);
@@ -635,6 +630,79 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeFaces(
                  "tactusd: finger %zu rolls home on face %d: %d SUPCI passes, %.0f s on the arm, "
                  "%d samples, contact error %.1e\n",
                  f + 1, face, plan.steering_iterations, plan.duration_s(), plan.samples(),
+                 plan.final_contact_error);
+    period = plan.sample_period_s;
+    std::vector<JointVector>& q = plan.fingers.front().q;
+    const JointVector offset = r.from[f] - q.front();
+    rolls.push_back({f, std::move(q), offset});
+  }
+  return MergeRolls(r, rolls, period, why);
+}
+
+std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeEdges(
+    const control::PlanRequest& r, std::string* why) {
+  // Rolling on the cube's edges (seed 6.3.1; docs/manipulation.md "Rolling
+  // on an edge"): each rolling finger rolls on the edge under it, rounded to
+  // reconfiguration.edge_radius, to the straight roll nearest its home pose
+  // (planning::EdgeRollTarget: on a sharp edge only the hinge about the edge
+  // and the roll along it are reachable), planned by SUPCI on the edge's
+  // chart. The cube as the hand holds it (HeldCubePose).
+  const planning::CubeGeometry cube(cube_half_width_m_);
+  std::array<Vector3, 4> F{};
+  const Pose X_PO = HeldCubePose(r, &F);
+  const planning::ManipulationOptions& options = manip_;
+  const planning::ReconfigurationOptions& ro = options.reconfiguration;
+  const double phi_max = std::numbers::pi / 4 - ro.edge_face_margin_rad;
+  const double s_max = cube_half_width_m_ - ro.edge_end_margin_m;
+  std::vector<PlannedRoll> rolls;
+  double period = 0.0;
+  for (std::size_t f = 0; f < 4; ++f) {
+    if (((r.roll_mask >> f) & 1u) == 0) continue;
+    const int fi = static_cast<int>(f);
+    const std::string finger = " (finger " + std::to_string(f + 1) + ")";
+    const auto [a, b] = planning::EdgeUnderFinger(cube, X_PO, F[f]);
+    planning::Grasp grasp;
+    grasp.object = contact::ObjectSurface::Edge(ro.edge_radius_m);
+    grasp.X_PO = X_PO * cube.EdgeFrame(a, b);
+    planning::ManipulationPlan plan;
+    planning::ContactCoords target;
+    try {
+      const planning::MeasuredContact now =
+          planning::ContactFromJoints(bench_, fi, r.from[f], grasp.X_PO, grasp.object);
+      grasp.contacts.push_back({fi, now.x, contact::FingerModel::kCompliantFinger});
+      grasp.squeeze_m = std::max(0.0, now.depth_m);
+      target = planning::EdgeRollTarget(bench_, grasp, 0, r.to[f]);
+      plan = planning::PlanReconfiguration(bench_, grasp, 0, target, options);
+    } catch (const std::exception& e) {
+      *why = std::string("rolling reconfiguration on an edge: ") + e.what() + finger;
+      return nullptr;
+    }
+    planning::PlanCheck check =
+        plan.build.ok() ? planning::CheckPlan(bench_, grasp, plan, options.checks) : plan.build;
+    // The contact stays on the edge: off the faces' normals and the corners.
+    const std::vector<planning::ContactCoords>& path = plan.fingers.front().contact;
+    for (std::size_t k = 0; check.ok() && k < path.size(); ++k) {
+      if (std::abs(path[k][2]) > phi_max || std::abs(path[k][3]) > s_max) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "the contact leaves the edge between faces %d and %d at sample %zu "
+                      "(phi %.1f deg, %.1f mm along it)",
+                      a, b, k, units::RadiansToDegrees(path[k][2]), path[k][3] * 1e3);
+        check = {planning::PlanStatus::kSteeringFailed, static_cast<int>(k), fi, -1, path[k][2],
+                 text};
+      }
+    }
+    if (!check.ok()) {
+      *why = "rolling reconfiguration on an edge: " + CheckText(check) + finger;
+      return nullptr;
+    }
+    std::fprintf(stderr,
+                 "tactusd: finger %zu rolls on the edge of faces %d and %d (phi %.1f -> %.1f deg, "
+                 "%.1f -> %.1f mm): %d SUPCI passes, %.0f s on the arm, %d samples, contact "
+                 "error %.1e\n",
+                 f + 1, a, b, units::RadiansToDegrees(grasp.contacts.front().x[2]),
+                 units::RadiansToDegrees(target[2]), grasp.contacts.front().x[3] * 1e3,
+                 target[3] * 1e3, plan.steering_iterations, plan.duration_s(), plan.samples(),
                  plan.final_contact_error);
     period = plan.sample_period_s;
     std::vector<JointVector>& q = plan.fingers.front().q;

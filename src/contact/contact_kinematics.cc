@@ -133,6 +133,12 @@ ContactVector<double> ContactFromPoses(const Pose& X_OF, double r_f, const Objec
   if (object.kind == ObjectSurface::Kind::kSphere) {
     n_O = p_OF.normalized();
     SphereCoordinates(n_O, &x[2], &x[3]);
+  } else if (object.kind == ObjectSurface::Kind::kEdge) {
+    // From the edge's axis (0, s, ρ) to the centre: the outward normal
+    // (sin φ, 0, −cos φ).
+    n_O = Vector3(p_OF.x(), 0.0, p_OF.z() - object.radius).normalized();
+    x[2] = std::atan2(n_O.x(), -n_O.z());
+    x[3] = p_OF.y();
   } else {
     n_O = -Vector3::UnitZ();  // the finger is on the −z side of the face
     x[2] = p_OF.x();
@@ -159,6 +165,9 @@ ContactVector<double> ContactFromMeasurement(double u_f, double v_f, const Pose&
   x[1] = v_f;
   if (object.kind == ObjectSurface::Kind::kSphere) {
     SphereCoordinates(p_O.normalized(), &x[2], &x[3]);  // u = asin(z/r), v = atan2(y, x)
+  } else if (object.kind == ObjectSurface::Kind::kEdge) {
+    x[2] = std::atan2(p_O.x(), object.radius - p_O.z());  // about the axis (0, s, ρ)
+    x[3] = p_O.y();
   } else {
     x[2] = p_O.x();
     x[3] = p_O.y();

@@ -133,6 +133,18 @@ CubeEdge CubeGeometry::Edge(int a, int b) const {
   return e;
 }
 
+Pose CubeGeometry::EdgeFrame(int a, int b) const {
+  const CubeEdge e = Edge(a, b);
+  const Vector3& na = face(a).normal_out_O;
+  const Vector3& nb = face(b).normal_out_O;
+  Pose X = Pose::Identity();
+  X.linear().col(0) = (na - nb) / std::sqrt(2.0);
+  X.linear().col(1) = e.axis_O;
+  X.linear().col(2) = -(na + nb) / std::sqrt(2.0);
+  X.translation() = e.point_O;
+  return X;
+}
+
 Vector3 CubeGeometry::PointOnFace(int id, double x_o, double y_o) const {
   return face(id).X_OC * Vector3(x_o, y_o, 0.0);
 }

@@ -135,6 +135,16 @@ int FaceUnderFinger(const CubeGeometry& cube, const Pose& X_PO, const Vector3& p
   return best;
 }
 
+std::pair<int, int> EdgeUnderFinger(const CubeGeometry& cube, const Pose& X_PO,
+                                    const Vector3& p_PF) {
+  const Vector3 p_O = X_PO.inverse() * p_PF;
+  std::array<std::pair<double, int>, kCubeFaceCount> along{};
+  for (int f = 1; f <= kCubeFaceCount; ++f)
+    along[static_cast<std::size_t>(f - 1)] = {cube.face(f).normal_out_O.dot(p_O), f};
+  std::sort(along.begin(), along.end(), std::greater<>());
+  return std::minmax(along[0].second, along[1].second);
+}
+
 ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, const CubeHold& hold,
                                    const FaceSwitchRequest& r, const FaceSwitchOptions& o,
                                    const ManipulationOptions& options) {

@@ -138,8 +138,8 @@ void ValidateGrasp(const BenchKinematics& bench, const Grasp& g) {
   if (g.contacts.empty() || g.contacts.size() > U(kinematics::kNumFingers))
     throw InvalidArgument("grasp: expected 1.." + std::to_string(kinematics::kNumFingers) +
                           " contacts, got " + std::to_string(g.contacts.size()));
-  if (g.object.kind == ObjectSurface::Kind::kSphere && !(g.object.radius > 0.0))
-    throw InvalidArgument("grasp: object radius must be > 0, got " +
+  if (g.object.kind != ObjectSurface::Kind::kPlane && !(g.object.radius > 0.0))
+    throw InvalidArgument("grasp: object (sphere or edge) radius must be > 0, got " +
                           std::to_string(g.object.radius));
   std::array<bool, kinematics::kNumFingers> used{};
   for (const GraspContact& c : g.contacts) {
@@ -152,7 +152,7 @@ void ValidateGrasp(const BenchKinematics& bench, const Grasp& g) {
       throw InvalidArgument("grasp: contact of finger " + std::to_string(c.finger + 1) +
                             " is not finite");
     if (std::abs(c.x[0]) >= kPi / 2 ||
-        (g.object.kind == ObjectSurface::Kind::kSphere && std::abs(c.x[2]) >= kPi / 2))
+        (g.object.kind != ObjectSurface::Kind::kPlane && std::abs(c.x[2]) >= kPi / 2))
       throw InvalidArgument("grasp: contact of finger " + std::to_string(c.finger + 1) +
                             " is outside the chart (|u| < pi/2)");
     const double r_f = TipRadius(bench, c.finger);
@@ -297,32 +297,36 @@ Vector3 FingerCentreInStation(const BenchKinematics& bench, int finger, const Jo
   return p;
 }
 
-// Contact-coordinate rates for rolling on a plane face at (ω_x, ω_y)
-// (Montana, eq. 3.25).
-ContactCoords PlaneRollingRates(const ContactCoords& x, double r_f, double wx, double wy) {
+// Contact-coordinate rates for rolling on a plane face or an edge at
+// (ω_x, ω_y) (Montana, eq. 3.25).
+ContactCoords FlatRollingRates(const ContactCoords& x, double r_f, const ObjectSurface& object,
+                               double wx, double wy) {
   Eigen::Matrix<double, 6, 1> V;
   V << 0.0, 0.0, 0.0, wx, wy, 0.0;
-  return contact::ContactRates<double>(contact::SphereMetric(r_f, x[0]),
-                                       contact::PlaneMetric<double>(), x[4], V);
+  const contact::SurfaceMetric<double> o = object.kind == ObjectSurface::Kind::kEdge
+                                               ? contact::EdgeMetric(object.radius)
+                                               : contact::PlaneMetric<double>();
+  return contact::ContactRates<double>(contact::SphereMetric(r_f, x[0]), o, x[4], V);
 }
 
-// The same on either object at x, whose trigonometry is `t` (on the ball the
+// The same on any object at x, whose trigonometry is `t` (on the ball the
 // rates come from it alone).
 ContactCoords RollingRates(const ContactCoords& x, const contact::ContactTrig& t, double r_f,
                            const ObjectSurface& object, double wx, double wy) {
   return object.kind == ObjectSurface::Kind::kSphere
              ? contact::SphereRollingRates(t, r_f, object.radius, wx, wy)
-             : PlaneRollingRates(x, r_f, wx, wy);
+             : FlatRollingRates(x, r_f, object, wx, wy);
 }
 
-// One RK4 step on a plane face; `k1` (may be null) is the rates at x when
-// the caller has them.
-ContactCoords Rk4RollOnPlane(const ContactCoords& x, double r_f, double wx, double wy, double h,
-                             const ContactCoords* k1_at_x) {
-  const ContactCoords k1 = k1_at_x != nullptr ? *k1_at_x : PlaneRollingRates(x, r_f, wx, wy);
-  const ContactCoords k2 = PlaneRollingRates(x + 0.5 * h * k1, r_f, wx, wy);
-  const ContactCoords k3 = PlaneRollingRates(x + 0.5 * h * k2, r_f, wx, wy);
-  const ContactCoords k4 = PlaneRollingRates(x + h * k3, r_f, wx, wy);
+// One RK4 step on a plane face or an edge; `k1` (may be null) is the rates
+// at x when the caller has them.
+ContactCoords Rk4Roll(const ContactCoords& x, double r_f, const ObjectSurface& object, double wx,
+                      double wy, double h, const ContactCoords* k1_at_x) {
+  const ContactCoords k1 =
+      k1_at_x != nullptr ? *k1_at_x : FlatRollingRates(x, r_f, object, wx, wy);
+  const ContactCoords k2 = FlatRollingRates(x + 0.5 * h * k1, r_f, object, wx, wy);
+  const ContactCoords k3 = FlatRollingRates(x + 0.5 * h * k2, r_f, object, wx, wy);
+  const ContactCoords k4 = FlatRollingRates(x + h * k3, r_f, object, wx, wy);
   return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
@@ -355,7 +359,7 @@ void RollWithin(RollCursor& c, double amount, const std::vector<Segment>& segmen
   } else {
     const int steps = std::max(1, static_cast<int>(std::ceil(amount / max_step)));
     for (int j = 0; j < steps; ++j)
-      c.x = Rk4RollOnPlane(c.x, r_f, wx, wy, amount / steps, j == 0 ? rates : nullptr);
+      c.x = Rk4Roll(c.x, r_f, object, wx, wy, amount / steps, j == 0 ? rates : nullptr);
     *trig = contact::TrigOf(c.x);
   }
   c.left -= amount;
@@ -420,6 +424,11 @@ void Squeeze(double r_f, const ObjectSurface& object, double squeeze_m, Pose* X_
   // it (no second evaluation of ĉ).
   if (object.kind == ObjectSurface::Kind::kSphere) {
     X_OF->translation() *= 1.0 - squeeze_m / (object.radius + r_f);
+  } else if (object.kind == ObjectSurface::Kind::kEdge) {
+    // Toward the edge's axis (0, y, ρ), in the plane across the edge.
+    const Vector3 p = X_OF->translation();
+    const Vector3 out(p.x(), 0.0, p.z() - object.radius);
+    X_OF->translation() -= squeeze_m * out.normalized();
   } else {
     X_OF->translation().z() += squeeze_m;
   }
@@ -441,6 +450,11 @@ Vector3 FingerCentrePointInObject(const ContactCoords& x, double r_f, const Obje
     const double cu = std::cos(x[2]);
     return (object.radius + r_f - squeeze_m) *
            Vector3(cu * std::cos(x[3]), cu * std::sin(x[3]), std::sin(x[2]));
+  }
+  if (object.kind == ObjectSurface::Kind::kEdge) {
+    // (ρ + r_f − squeeze) out from the axis (0, s, ρ) along (sin φ, 0, −cos φ).
+    const double d = object.radius + r_f - squeeze_m;
+    return Vector3(d * std::sin(x[2]), x[3], object.radius - d * std::cos(x[2]));
   }
   return Vector3(x[2], x[3], squeeze_m - r_f);  // below the face (its +z points inside)
 }
@@ -479,9 +493,77 @@ MeasuredContact ContactFromJoints(const BenchKinematics& bench, int finger, cons
   MeasuredContact m;
   m.p_OF = X_OF.translation();
   m.x = contact::ContactFromPoses(X_OF, r_f, object);
-  m.depth_m = object.kind == ObjectSurface::Kind::kSphere ? object.radius + r_f - m.p_OF.norm()
-                                                          : r_f + m.p_OF.z();
+  switch (object.kind) {
+    case ObjectSurface::Kind::kSphere:
+      m.depth_m = object.radius + r_f - m.p_OF.norm();
+      break;
+    case ObjectSurface::Kind::kEdge:
+      m.depth_m = object.radius + r_f -
+                  Vector3(m.p_OF.x(), 0.0, m.p_OF.z() - object.radius).norm();
+      break;
+    case ObjectSurface::Kind::kPlane:
+      m.depth_m = r_f + m.p_OF.z();
+      break;
+  }
   return m;
+}
+
+ContactCoords EdgeRollTarget(const BenchKinematics& bench, const Grasp& grasp, int contact_index,
+                             const JointVector& q_home) {
+  if (grasp.object.kind != ObjectSurface::Kind::kEdge)
+    throw InvalidArgument("EdgeRollTarget: the object is not an edge");
+  if (contact_index < 0 || contact_index >= static_cast<int>(grasp.contacts.size()))
+    throw InvalidArgument("EdgeRollTarget: contact index " + std::to_string(contact_index) +
+                          " outside the grasp");
+  const GraspContact& c = grasp.contacts[U(contact_index)];
+  const double r_f = TipRadius(bench, c.finger);
+  const std::unique_ptr<DriftlessSystem> system = MakeSystem(
+      "sphere-edge", {{"edge_radius_m", grasp.object.radius}, {"finger_radius_m", r_f}});
+  const Pose X_OF_home = grasp.X_PO.inverse(Eigen::Isometry) * bench.X_PS[U(c.finger)] *
+                         kinematics::ForwardKinematics(bench.model, q_home, bench.X_fF(c.finger));
+  // The straight roll at ω over unit time (RK4; rolls here are ≲ 0.3 rad).
+  const auto roll = [&](const Eigen::Vector2d& w) {
+    constexpr int kSteps = 32;
+    const double h = 1.0 / kSteps;
+    const auto rate = [&](const StateVector& x) {
+      return StateVector(w[0] * system->Field(0, x) + w[1] * system->Field(1, x));
+    };
+    StateVector x = c.x;
+    for (int i = 0; i < kSteps; ++i) {
+      const StateVector k1 = rate(x);
+      const StateVector k2 = rate(StateVector(x + 0.5 * h * k1));
+      const StateVector k3 = rate(StateVector(x + 0.5 * h * k2));
+      const StateVector k4 = rate(StateVector(x + h * k3));
+      x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    return ContactCoords(x);
+  };
+  // The orientation first: that is what fixed-point steps use up (the wrist),
+  // and the position a roll cannot restore is the edge's own displacement.
+  // The position's small weight only settles what the orientation leaves.
+  constexpr double kPositionWeight = 1e-3;
+  const auto residual = [&](const Eigen::Vector2d& w) {
+    const Pose X_OF = FingerCentreInObject(roll(w), r_f, grasp.object, grasp.squeeze_m);
+    Eigen::Matrix<double, 6, 1> e;
+    e.head<3>() = kPositionWeight * (X_OF.translation() - X_OF_home.translation()) / r_f;
+    e.tail<3>() = LogSO3(X_OF_home.linear().transpose() * X_OF.linear());
+    return e;
+  };
+  Eigen::Vector2d w = Eigen::Vector2d::Zero();
+  constexpr double kDelta = 1e-6;
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    const Eigen::Matrix<double, 6, 1> e = residual(w);
+    Eigen::Matrix<double, 6, 2> J;
+    for (int j = 0; j < 2; ++j) {
+      Eigen::Vector2d d = Eigen::Vector2d::Zero();
+      d[j] = kDelta;
+      J.col(j) = (residual(w + d) - residual(w - d)) / (2.0 * kDelta);
+    }
+    const Eigen::Vector2d step = -(J.transpose() * J).ldlt().solve(J.transpose() * e);
+    w += step;
+    if (step.norm() < 1e-10) break;
+  }
+  return roll(w);
 }
 
 Matrix3 BallChartAwayFromPoles(const Matrix3& R_PO, const std::vector<Vector3>& contact_dirs_P) {
@@ -730,6 +812,7 @@ class RollingSampler {
         finger_(moving.finger),
         r_f_(r_f),
         sphere_(grasp.object.kind == ObjectSurface::Kind::kSphere),
+        edge_(grasp.object.kind == ObjectSurface::Kind::kEdge),
         dt_(plan->sample_period_s),
         nominal_(dt_ * options.rolling_speed_rad_s),
         speed_cap_(ro_.speed_fraction * options.checks.max_joint_speed_rad_s),
@@ -857,7 +940,7 @@ class RollingSampler {
       // chart's pole: the closed-form roll reads u_o back inside (−π/2, π/2),
       // so crossing the pole shows as v_o turning by more than π/2 in one
       // sample (≤ 0.13 rad of rolling).
-      if (std::abs(next.x[0]) >= kPi / 2 ||
+      if (std::abs(next.x[0]) >= kPi / 2 || (edge_ && std::abs(next.x[2]) >= kPi / 2) ||
           (sphere_ && (std::abs(next.x[2]) >= kPi / 2 ||
                        std::abs(next.x[3] - cursor_.x[3]) > kPi / 2))) {
         st = PlanStatus::kSteeringFailed;
@@ -950,6 +1033,7 @@ class RollingSampler {
   const int finger_;
   const double r_f_;
   const bool sphere_;
+  const bool edge_;
   const double dt_;
   const double nominal_;     // rad of rolling per sample
   const double speed_cap_;
@@ -999,7 +1083,7 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
                           " outside [0, " + std::to_string(grasp.contacts.size()) + ")");
   const bool sphere = grasp.object.kind == ObjectSurface::Kind::kSphere;
   if (!target.allFinite() || std::abs(target[0]) >= kPi / 2 ||
-      (sphere && std::abs(target[2]) >= kPi / 2))
+      (grasp.object.kind != ObjectSurface::Kind::kPlane && std::abs(target[2]) >= kPi / 2))
     throw InvalidArgument(
         "PlanReconfiguration: target is not finite or outside the chart (|u| < pi/2)");
   const GraspContact& moving = grasp.contacts[U(contact_index)];
@@ -1021,7 +1105,10 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
   const std::unique_ptr<DriftlessSystem> system =
       sphere ? MakeSystem("sphere-sphere",
                           {{"object_radius_m", grasp.object.radius}, {"finger_radius_m", r_f}})
-             : MakeSystem("sphere-plane", {{"finger_radius_m", r_f}});
+      : grasp.object.kind == ObjectSurface::Kind::kEdge
+          ? MakeSystem("sphere-edge",
+                       {{"edge_radius_m", grasp.object.radius}, {"finger_radius_m", r_f}})
+          : MakeSystem("sphere-plane", {{"finger_radius_m", r_f}});
   const ContactCoords goal = PartialReturnTarget(*system, moving.x, target, ro.finger_return);
   plan.target = goal;
   RollingSampler sampler(bench, grasp, moving, contact_index, r_f, options, &plan);

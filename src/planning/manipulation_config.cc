@@ -108,6 +108,16 @@ ManipulationOptions LoadManipulationConfig(const std::string& path) {
       f->Fail("expected a whole number in [1, 1e8], got " + std::to_string(v));
     ro.max_samples = static_cast<int>(v);
   }
+  ro.edge_radius_m = config::ReadLength(r, "edge_radius", ro.edge_radius_m);
+  if (!(ro.edge_radius_m > 0.0 && ro.edge_radius_m <= 0.01))
+    r.Fail("edge_radius: expected a length in (0, 0.01] m, got " +
+           std::to_string(ro.edge_radius_m) + " m");
+  if (const auto f = r.Find("edge_face_margin_deg"))
+    ro.edge_face_margin_rad = f->NumberIn(0.0, 44.0) * std::numbers::pi / 180.0;
+  ro.edge_end_margin_m = config::ReadLength(r, "edge_end_margin", ro.edge_end_margin_m);
+  if (!(ro.edge_end_margin_m >= 0.0 && ro.edge_end_margin_m <= 0.1))
+    r.Fail("edge_end_margin: expected a length in [0, 0.1] m, got " +
+           std::to_string(ro.edge_end_margin_m) + " m");
 
   const config::Field c = root["checks"];
   PlanCheckOptions& k = o.checks;

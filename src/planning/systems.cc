@@ -30,13 +30,15 @@ double Positive(const std::string& system, const std::map<std::string, double>& 
 
 }  // namespace
 
-std::vector<std::string> SystemNames() { return {"car", "sphere-plane", "sphere-sphere", "cube"}; }
+std::vector<std::string> SystemNames() { return {"car", "sphere-plane", "sphere-sphere", "cube", "sphere-edge"};
+}
 
 std::vector<std::string> SystemParamNames(const std::string& system) {
   if (system == "car") return {"wheelbase_m"};
   if (system == "sphere-plane") return {"finger_radius_m"};
   if (system == "sphere-sphere") return {"object_radius_m", "finger_radius_m"};
   if (system == "cube") return {"half_width_m", "finger_radius_m"};
+  if (system == "sphere-edge") return {"edge_radius_m", "finger_radius_m"};
   throw InvalidArgument("unknown system \"" + system + "\"; known: " + Join(SystemNames()));
 }
 
@@ -57,6 +59,9 @@ std::unique_ptr<DriftlessSystem> MakeSystem(const std::string& system,
   if (system == "cube")
     return std::make_unique<AdDriftlessSystem<CubeFaceModel>>(CubeFaceModel{
         Positive(system, params, "half_width_m"), Positive(system, params, "finger_radius_m")});
+  if (system == "sphere-edge")
+    return std::make_unique<AdDriftlessSystem<SphereOnEdgeModel>>(SphereOnEdgeModel{
+        Positive(system, params, "edge_radius_m"), Positive(system, params, "finger_radius_m")});
   return std::make_unique<AdDriftlessSystem<SphereOnSphereModel>>(SphereOnSphereModel{
       Positive(system, params, "object_radius_m"), Positive(system, params, "finger_radius_m")});
 }

@@ -42,6 +42,27 @@ TEST(ChartTest, PlaneClosedFormMatchesTheDefinitionsByAutodiff) {
   ExpectSameGeometry(PlaneChart(0.3, -0.2), GeometryOf(plane, 0.3, -0.2));
 }
 
+// The rounded edge: its closed form against the parameterization, for
+// radii from a sharp-ish 0.1 mm to 1 cm, across the whole wedge.
+TEST(ChartTest, EdgeClosedFormMatchesTheDefinitionsByAutodiff) {
+  std::mt19937 rng(kSeed + 1);
+  std::uniform_real_distribution<double> phi(-1.2, 1.2), s(-0.07, 0.07), r(1e-4, 0.01);
+  for (int k = 0; k < 100; ++k) {
+    const double rho = r(rng), p = phi(rng), ss = s(rng);
+    const auto edge = [rho](const auto& a, const auto& b) {
+      using std::cos;
+      using std::sin;
+      using S = std::decay_t<decltype(a)>;
+      return Vec3<S>(rho * sin(a), b, rho * (S(1.0) - cos(a)));
+    };
+    const ChartGeometry<double> g = EdgeChart(rho, p, ss);
+    ExpectSameGeometry(g, GeometryOf(edge, p, ss));
+    // The normal points into the cube, toward the rounding's axis (0, s, ρ).
+    EXPECT_NEAR(g.gauss.col(2).dot((Vec3<double>(0.0, ss, rho) - g.point).normalized()), 1.0, 1e-12);
+    EXPECT_NEAR(g.gauss.determinant(), 1.0, 1e-14);
+  }
+}
+
 TEST(ChartTest, UnitSphereHasTheSeedsParameters) {
   // Seed 4.2: M = diag(1, cos u), K = −I, T = [0, −tan u]; G_f(0,0) printed.
   const ChartGeometry<double> g = SphereChart(1.0, 0.4, 0.0);

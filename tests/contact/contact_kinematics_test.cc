@@ -216,6 +216,92 @@ TEST(ContactGeometryTest, ContactRatesMatchTheGeometryOfRollingAndSliding) {
   }
 }
 
+// A cube's edge rounded to ρ (EdgeChart): state (u_f, v_f, φ, s, ψ).
+Vec5 RandomEdgeContact(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-0.8, 0.8), v(-2.5, 2.5), phi(-0.7, 0.7),
+      s(-0.05, 0.05), psi(-3.0, 3.0);
+  Vec5 x;
+  x << u(rng), v(rng), phi(rng), s(rng), psi(rng);
+  return x;
+}
+
+TEST(ContactGeometryTest, OnAnEdgeFingerFromContactInvertsContactFromPosesAndMeasurement) {
+  std::mt19937 rng(kSeed + 20);
+  const double rf = 0.035;
+  for (double rho : {0.0005, 0.005}) {
+    const ObjectSurface edge = ObjectSurface::Edge(rho);
+    for (int k = 0; k < 100; ++k) {
+      const Vec5 x = RandomEdgeContact(rng);
+      const Pose X_OF = FingerFromContact(x, rf, edge);
+      EXPECT_EQ(X_OF.matrix(), FingerFromContact(x, TrigOf(x), rf, edge).matrix());
+      EXPECT_LT(Difference(ContactFromPoses(X_OF, rf, edge), x).norm(), 1e-10) << x.transpose();
+      // Touching: the centre is ρ + r_f from the rounding's axis (0, s, ρ).
+      const Vector3 p = X_OF.translation();
+      EXPECT_NEAR(Vector3(p.x(), 0.0, p.z() - rho).norm(), rho + rf, 1e-12);
+      EXPECT_NEAR(p.y(), x[3], 1e-12);
+      // The pads' centroid at the true contact gives the true coordinates.
+      const Pose X_Sf = FingerFromContact(x, rf, edge) * testing::TipToCentre(rf).inverse(Eigen::Isometry);
+      EXPECT_LT(Difference(ContactFromMeasurement(x[0], x[1], X_Sf, rf, Pose::Identity(), edge), x)
+                    .norm(),
+                1e-10);
+    }
+  }
+}
+
+// Montana's equations on the edge against geometry, as for the sphere and
+// the plane above (ContactRatesMatchTheGeometryOfRollingAndSliding).
+TEST(ContactGeometryTest, OnAnEdgeContactRatesMatchTheGeometryOfRolling) {
+  std::mt19937 rng(kSeed + 21);
+  std::uniform_real_distribution<double> w(-1.0, 1.0);
+  const double rf = 0.035, h = 1e-7;
+  for (double rho : {0.0005, 0.005}) {
+    const ObjectSurface edge = ObjectSurface::Edge(rho);
+    for (int k = 0; k < 50; ++k) {
+      const Vec5 x = RandomEdgeContact(rng);
+      const Pose X_OF = FingerFromContact(x, rf, edge);
+      const Pose X_Flf = LocalFrame(SphereChart(rf, x[0], x[1]));
+      Twist V;
+      V << 0.0, 0.0, 0.0, w(rng), w(rng), w(rng);
+      auto at = [&](double t) {
+        const Pose X_Olf = X_OF * X_Flf * ExpSE3(V, t);
+        return ContactFromPoses(X_Olf * X_Flf.inverse(Eigen::Isometry), rf, edge);
+      };
+      const Vec5 numeric = Difference(at(h), at(-h)) / (2 * h);
+      const Vec5 montana =
+          ContactRates(SphereChart(rf, x[0], x[1]), edge.Geometry(x[2], x[3]), x[4], V);
+      EXPECT_LT((numeric - montana).norm(), 1e-4 * (1 + montana.norm()))
+          << "rho " << rho << " x " << x.transpose() << "\nnumeric " << numeric.transpose()
+          << "\nmontana " << montana.transpose();
+    }
+  }
+}
+
+// As the edge sharpens, rolling about the edge's direction becomes the pure
+// hinge: φ turns at the input's rate and the finger's contact point stays
+// (it is on the axis of rotation); the error is ρ/(r_f + ρ).
+TEST(ContactRatesTest, OnASharpEdgeRollingAboutItIsTheHinge) {
+  std::mt19937 rng(kSeed + 22);
+  const double rf = 0.035;
+  for (double rho : {1e-3, 1e-4, 1e-6}) {
+    for (int k = 0; k < 20; ++k) {
+      const Vec5 x = RandomEdgeContact(rng);
+      const auto gf = SphereChart(rf, x[0], x[1]);
+      const auto go = EdgeChart(rho, x[2], x[3]);
+      // The unit rotation about the edge's direction (the object's y), in l_f.
+      const double c = std::cos(x[4]), sn = std::sin(x[4]);
+      const Eigen::Vector2d y_in_lf(-sn, -c);  // y_o = −s x_F − c y_F (R_ψ)
+      Twist V;
+      V << 0, 0, 0, y_in_lf.x(), y_in_lf.y(), 0;
+      const Vec5 rates = ContactRates(gf, go, x[4], V);
+      const double tol = 1.01 * rho / (rf + rho);
+      EXPECT_NEAR(std::abs(rates[2]), 1.0, tol) << "rho " << rho;
+      EXPECT_LT(std::abs(rates[0]) + std::abs(rates[1] * std::cos(x[0])), 2.0 * tol)
+          << "rho " << rho;
+      EXPECT_LT(std::abs(rates[3]), rf * tol) << "rho " << rho;
+    }
+  }
+}
+
 TEST(ContactGeometryTest, MeasuredCentroidAtTheTrueContactGivesTheTrueCoordinates) {
   std::mt19937 rng(kSeed + 4);
   const double rf = 0.035;

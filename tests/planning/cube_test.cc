@@ -120,6 +120,31 @@ TEST(CubeGeometryTest, EachSideOfAFaceLeadsToTheNeighbourSharingThatEdge) {
     EXPECT_NEAR(cube.Edge(a, b).beta, 0.0, 1e-15) << a << "-" << b;
 }
 
+TEST(CubeGeometryTest, EdgeFramesPutTheFacesAtPlusAndMinusFortyFiveDegrees) {
+  const CubeGeometry cube(kA);
+  const contact::ObjectSurface sharp = contact::ObjectSurface::Edge(1e-9);
+  int edges = 0;
+  for (int a = 1; a <= kCubeFaceCount; ++a)
+    for (int b = a + 1; b <= kCubeFaceCount; ++b) {
+      if (!cube.Adjacent(a, b)) continue;
+      ++edges;
+      const Pose X_OE = cube.EdgeFrame(a, b);
+      EXPECT_TRUE((X_OE.linear().transpose() * X_OE.linear()).isIdentity(1e-12));
+      EXPECT_NEAR(X_OE.linear().determinant(), 1.0, 1e-12);
+      // The edge's midpoint, its direction n_a × n_b; the outward normal at
+      // φ = ±π/4 is face a's, face b's (the chart's z points inside).
+      EXPECT_NEAR(X_OE.translation().norm(), kA * std::sqrt(2.0), 1e-12);
+      const auto normal_out = [&](double phi) {
+        return Vector3(-(X_OE.linear() * sharp.Geometry(phi, 0.0).gauss.col(2)));
+      };
+      EXPECT_TRUE(normal_out(kHalfPi / 2).isApprox(cube.face(a).normal_out_O, 1e-12)) << a << b;
+      EXPECT_TRUE(normal_out(-kHalfPi / 2).isApprox(cube.face(b).normal_out_O, 1e-12)) << a << b;
+      EXPECT_TRUE(X_OE.linear().col(1).isApprox(cube.Edge(a, b).axis_O, 1e-12));
+    }
+  EXPECT_EQ(edges, 12);
+  EXPECT_THROW(cube.EdgeFrame(2, 4), InvalidArgument);
+}
+
 TEST(CubeEdgeMapTest, CrossingThereAndBackIsTheIdentity) {
   const CubeGeometry cube(kA);
   std::mt19937 rng(20261214);

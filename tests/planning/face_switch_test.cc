@@ -203,5 +203,21 @@ TEST(FaceSwitchTest, FaceUnderFingerNamesTheFaceAFingerCentreIsOver) {
   EXPECT_EQ(FaceUnderFinger(cube, X_PO, X_PO * Vector3(0.01, 0.01, -0.1)), 6);
 }
 
+TEST(FaceSwitchTest, EdgeUnderFingerNamesTheTwoFacesOfTheEdgeAFingerCentreIsOver) {
+  const CubeGeometry cube(0.073);
+  Pose X_PO = Pose::Identity();
+  X_PO.linear() = Eigen::AngleAxisd(std::numbers::pi / 4, Vector3::UnitZ()).toRotationMatrix();
+  X_PO.translation() = Vector3(1, 1, 0.3);
+  // The cube turned 45° about z: the palm's +x looks at the edge of +x and −y.
+  EXPECT_EQ(EdgeUnderFinger(cube, X_PO, X_PO.translation() + Vector3(0.15, 0.0, 0.01)),
+            std::make_pair(1, 2));
+  EXPECT_EQ(EdgeUnderFinger(cube, X_PO, X_PO.translation() + Vector3(0.0, 0.15, 0.01)),
+            std::make_pair(2, 3));
+  EXPECT_EQ(EdgeUnderFinger(cube, X_PO, X_PO.translation() + Vector3(-0.15, 0.0, 0.01)),
+            std::make_pair(3, 4));
+  EXPECT_EQ(EdgeUnderFinger(cube, X_PO, X_PO.translation() + Vector3(0.0, -0.15, 0.01)),
+            std::make_pair(1, 4));
+}
+
 }  // namespace
 }  // namespace tactus::planning

@@ -19,6 +19,7 @@
 #include "tactus/core/se3.h"
 #include "tactus/core/units.h"
 #include "tactus/kinematics/forward_kinematics.h"
+#include "tactus/kinematics/inverse_kinematics.h"
 #include "tactus/planning/manipulation.h"
 #include "tactus/planning/systems.h"
 
@@ -344,6 +345,86 @@ TEST(ReconfigurationPlanTest, TwistsFiveDegreesOnACubeFaceAsTheSphereOnPlaneSyst
   EXPECT_NEAR(end.x[4], pure[4], 1e-6);
   EXPECT_NEAR(std::abs(end.x[4] - 5 * kDeg) / (5 * kDeg), 0.03, 0.002);
   EXPECT_LT(std::abs(end.depth_m), 1e-9);
+}
+
+// Joints that put finger `finger`'s centre at X_PF, nearest the zero pose.
+JointVector JointsFor(int finger, const Pose& X_PF) {
+  const Pose X_Sf = Bench().X_PS[static_cast<std::size_t>(finger)].inverse(Eigen::Isometry) *
+                    X_PF * Bench().X_fF(finger).inverse(Eigen::Isometry);
+  const kinematics::IkSolutions all = kinematics::SolveIk(Bench().model, X_Sf);
+  JointVector q;
+  const auto found = kinematics::NearestSolution(Bench().model, all, JointVector::Zero(),
+                                                 kinematics::NearestOptions{}, &q);
+  EXPECT_TRUE(found.has_value());
+  return q;
+}
+
+TEST(ReconfigurationPlanTest, OnACubeEdgeTheFingerHingesBackToItsHomeOrientation) {
+  // Finger 4 on the vertical edge of the cube turned 45° (centre 4.066 in
+  // from the edge, C.1), its tip on the bisector; then a 5° fixed-point turn
+  // of the cube about the vertical through its centre carries the finger
+  // with it. The nearest straight roll to the finger's home pose is the
+  // hinge about the edge by −5°: home orientation, the finger displaced by
+  // the edge's own move.
+  const ManipulationOptions o = Options();
+  const int finger = 3;
+  const double rho = o.reconfiguration.edge_radius_m, r_f = Bench().tip_radius_m[3];
+  const Vector3 centre = units::InchesToMetres(1.0) * Vector3(47, 47, 12.6);
+  Pose X_PE0 = Pose::Identity();  // edge frame: x across, y up the edge, z into the cube
+  X_PE0.linear().col(0) = Vector3::UnitY();
+  X_PE0.linear().col(1) = Vector3::UnitZ();
+  X_PE0.linear().col(2) = Vector3::UnitX();
+  X_PE0.translation() = centre - units::InchesToMetres(4.066) * Vector3::UnitX();
+  const contact::ObjectSurface edge = contact::ObjectSurface::Edge(rho);
+  ContactCoords x0 = ContactCoords::Zero();
+  x0[4] = -std::numbers::pi / 2;
+  const double squeeze = 0.002;
+  const Pose X_PF_home = X_PE0 * FingerCentreInObject(x0, r_f, edge, squeeze);
+  const JointVector q_home = JointsFor(finger, X_PF_home);
+  // The cube (and the finger with it) turned 5° about z through its centre.
+  Pose turn = Pose::Identity();
+  turn.linear() = Eigen::AngleAxisd(5 * kDeg, Vector3::UnitZ()).toRotationMatrix();
+  turn.translation() = centre - turn.linear() * centre;
+  Grasp g;
+  g.object = edge;
+  g.X_PO = turn * X_PE0;
+  g.squeeze_m = squeeze;
+  const JointVector q_now = JointsFor(finger, turn * X_PF_home);
+  const MeasuredContact now = ContactFromJoints(Bench(), finger, q_now, g.X_PO, edge);
+  EXPECT_LT((now.x - x0).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NEAR(now.depth_m, squeeze, 1e-9);
+  g.contacts.push_back({finger, now.x, FingerModel::kCompliantFinger});
+
+  const ContactCoords target = EdgeRollTarget(Bench(), g, 0, q_home);
+  const Pose X_PF_target = g.X_PO * FingerCentreInObject(target, r_f, edge, squeeze);
+  const double angle =
+      Eigen::AngleAxisd(X_PF_home.linear().transpose() * X_PF_target.linear()).angle();
+  const Vector3 edge_move = turn * X_PE0.translation() - X_PE0.translation();
+  std::printf(
+      "edge hinge: phi %.3f deg, s %.2e m, finger (%.2e, %.2e) rad, psi %.2e; home orientation "
+      "within %.3f deg; displaced %.2f mm (the edge moved %.2f mm)\n",
+      target[2] / kDeg, target[3], target[0], target[1] - x0[1], target[4] - x0[4], angle / kDeg,
+      (X_PF_target.translation() - X_PF_home.translation()).norm() * 1e3, edge_move.norm() * 1e3);
+  EXPECT_NEAR(std::abs(target[2]), 5 * kDeg, 0.1 * kDeg);  // the hinge
+  EXPECT_LT(std::abs(target[3]), 0.5e-3);                   // not along the edge
+  EXPECT_LT(angle, 0.1 * kDeg);
+  EXPECT_NEAR((X_PF_target.translation() - X_PF_home.translation()).norm(), edge_move.norm(),
+              0.5e-3);
+
+  // SUPCI on the edge's chart reaches it through the arm.
+  const ManipulationPlan p = PlanReconfiguration(Bench(), g, 0, target, o);
+  const PlanCheck check = CheckPlan(Bench(), g, p, o.checks);
+  EXPECT_TRUE(check.ok()) << check.detail;
+  const MeasuredContact end = ContactFromJoints(Bench(), finger, p.fingers[0].q.back(), g.X_PO, edge);
+  std::printf("edge hinge plan: %d passes, %d samples, %.1f s, contact error %.1e\n",
+              p.steering_iterations, p.samples(), p.duration_s(), p.final_contact_error);
+  EXPECT_LT(p.final_contact_error, 1e-3);
+  EXPECT_LT((end.x - target).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_NEAR(end.depth_m, squeeze, 1e-6);
+  // The plan's contacts stay on the edge, between the faces' normals.
+  for (const ContactCoords& c : p.fingers[0].contact) EXPECT_LT(std::abs(c[2]), 20 * kDeg);
+  EXPECT_THROW(EdgeRollTarget(Bench(), Ball({3}, FingerModel::kCompliantFinger, o), 0, q_home),
+               InvalidArgument);
 }
 
 TEST(ReconfigurationPlanTest, AgreesWithIntegratingTheModifiedConstraintEquation) {

@@ -3,9 +3,12 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
+#include <Eigen/SVD>
 #include <gtest/gtest.h>
 
+#include "tactus/planning/lie_word.h"
 #include "tactus/planning/steering.h"
 #include "tactus/planning/systems.h"
 
@@ -66,6 +69,33 @@ TEST(SphereOnSphereTest, TwistsTheFingerOnTheBall) {
               r.passes.front().error, r.iterations(), r.error);
   EXPECT_TRUE(r.converged);
   EXPECT_LT(r.passes.front().error, 0.05);
+}
+
+// Rolling on a cube's edge rounded to ρ: the fields and their brackets up
+// to length 3 span the contact space, but less and less as ρ shrinks (the
+// hinge about a sharp edge commutes with the roll along it), so a sharp
+// edge leaves two reachable directions and the planner takes its targets
+// from straight rolls (EdgeRollTarget).
+TEST(SphereOnEdgeTest, TheBracketsVanishAsTheEdgeSharpens) {
+  const double rf = 0.034925;  // 1.375 in
+  StateVector x(5);
+  x << 0.1, -0.2, 0.15, 0.01, 0.3;
+  const std::vector<LieWord> words = {LieWord::Parse("1"), LieWord::Parse("2"),
+                                      LieWord::Parse("[1,2]"), LieWord::Parse("[1,[1,2]]"),
+                                      LieWord::Parse("[2,[1,2]]")};
+  std::vector<double> smallest;
+  for (double rho : {1e-2, 1e-3, 1e-4}) {
+    const auto sys = MakeSystem("sphere-edge", {{"edge_radius_m", rho}, {"finger_radius_m", rf}});
+    Eigen::Matrix<double, 5, 5> span;
+    for (int j = 0; j < 5; ++j) span.col(j) = sys->Evaluate(words[static_cast<std::size_t>(j)], x);
+    // Scale-free: the state's metres in units of r_f.
+    span.row(3) /= rf;
+    smallest.push_back(Eigen::JacobiSVD<Eigen::Matrix<double, 5, 5>>(span).singularValues()[4]);
+    std::printf("rho %.0e m: smallest singular value of the span %.2e\n", rho, smallest.back());
+  }
+  EXPECT_GT(smallest[0], 1e-2);  // controllable on a rounded edge
+  for (std::size_t k = 1; k < smallest.size(); ++k)
+    EXPECT_LT(smallest[k], 0.1 * smallest[k - 1]);  // faster than ∝ ρ
 }
 
 }  // namespace

@@ -158,6 +158,8 @@ class Daemon {
   // Rolling on the cube's faces (sphere on plane, one face per finger).
   std::unique_ptr<control::BenchTrajectory> PlanRollingOnCubeFaces(const control::PlanRequest& r,
                                                                    std::string* why);
+  std::unique_ptr<control::BenchTrajectory> PlanRollingOnCubeEdges(const control::PlanRequest& r,
+                                                                   std::string* why);
   // One finger's rolling plan: its joints, and the offset from the measured
   // joints that its first sample is carried by.
   struct PlannedRoll {

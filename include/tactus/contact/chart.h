@@ -74,6 +74,18 @@ SurfaceMetric<S> PlaneMetric() {
   return m;
 }
 
+/// M, K, T of a rounded edge of radius ρ (EdgeChart): M = diag(ρ, 1),
+/// K = diag(−1/ρ, 0) (curved across the edge, straight along it), T = 0.
+template <typename S>
+SurfaceMetric<S> EdgeMetric(const S& rho) {
+  const S zero = Constant<S>(0.0), one = Constant<S>(1.0);
+  SurfaceMetric<S> m;
+  m.M << rho, zero, zero, one;
+  m.K << -one / rho, zero, zero, zero;
+  m.T << zero, zero;
+  return m;
+}
+
 /// The point and Gauss frame of a chart at one point: what a pose needs,
 /// without the metric, curvature and torsion.
 template <typename S>
@@ -121,6 +133,35 @@ ChartGeometry<S> PlaneChart(const S& u, const S& v) {
   static_cast<SurfaceMetric<S>&>(g) = PlaneMetric<S>();
   g.point << u, v, zero;
   g.gauss << one, zero, zero, zero, one, zero, zero, zero, one;
+  return g;
+}
+
+/// A cube's edge, rounded to radius ρ, in the edge's frame E (cube.h
+/// `CubeGeometry::edge`): y along the edge, z along the bisector of the two
+/// faces into the cube, x = y × z across the edge; the cylinder's axis is
+/// the line (0, s, ρ). c(φ, s) = (ρ sin φ, s, ρ (1 − cos φ)): φ is the
+/// normal's angle from the bisector (the faces are at φ = ±π/4), s the
+/// distance along the edge. Gauss frame x = (cos φ, 0, sin φ), y = (0, 1, 0),
+/// z = (−sin φ, 0, cos φ), into the cube as every object chart here.
+template <typename S>
+ChartFrame<S> EdgeFrame(const S& rho, const S& phi, const S& s) {
+  using std::cos;
+  using std::sin;
+  const S zero = Constant<S>(0.0), one = Constant<S>(1.0);
+  const S c = cos(phi), sn = sin(phi);
+  ChartFrame<S> f;
+  f.point << rho * sn, s, rho * (one - c);
+  f.gauss << c, zero, -sn, zero, one, zero, sn, zero, c;
+  return f;
+}
+
+template <typename S>
+ChartGeometry<S> EdgeChart(const S& rho, const S& phi, const S& s) {
+  ChartGeometry<S> g;
+  static_cast<SurfaceMetric<S>&>(g) = EdgeMetric<S>(rho);
+  const ChartFrame<S> f = EdgeFrame(rho, phi, s);
+  g.point = f.point;
+  g.gauss = f.gauss;
   return g;
 }
 

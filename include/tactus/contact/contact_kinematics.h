@@ -141,20 +141,32 @@ inline ContactVector<double> SphereRollingRates(const ContactTrig& t, double r_f
                                         t.sin[4], r_f, r_o, wx, wy);
 }
 
-/// The object's surface: a sphere of radius r (the seed's chart) or a plane
-/// face (chart c = (u, v, 0) in the face frame, +z into the object).
+/// The object's surface: a sphere of radius r (the seed's chart), a plane
+/// face (chart c = (u, v, 0) in the face frame, +z into the object) or a
+/// cube's edge rounded to radius ρ (EdgeChart: u = φ, the normal's angle
+/// from the bisector, v = s along the edge, in the edge's frame).
 struct ObjectSurface {
-  enum class Kind { kSphere, kPlane } kind = Kind::kSphere;
-  double radius = 0.0;  ///< sphere radius r_o [m]; unused for a plane
+  enum class Kind { kSphere, kPlane, kEdge } kind = Kind::kSphere;
+  double radius = 0.0;  ///< sphere radius r_o, or edge radius ρ [m]; unused for a plane
 
   static ObjectSurface Sphere(double r) { return {Kind::kSphere, r}; }
   static ObjectSurface Plane() { return {Kind::kPlane, 0.0}; }
+  static ObjectSurface Edge(double rho) { return {Kind::kEdge, rho}; }
   ChartGeometry<double> Geometry(double u, double v) const {
-    return kind == Kind::kSphere ? SphereChart(radius, u, v) : PlaneChart(u, v);
+    switch (kind) {
+      case Kind::kSphere:
+        return SphereChart(radius, u, v);
+      case Kind::kEdge:
+        return EdgeChart(radius, u, v);
+      case Kind::kPlane:
+        break;
+    }
+    return PlaneChart(u, v);
   }
   /// Geometry(u, v)'s point and Gauss frame alone.
   ChartFrame<double> Frame(double u, double v) const {
     if (kind == Kind::kSphere) return SphereFrame(radius, u, v);
+    if (kind == Kind::kEdge) return EdgeFrame(radius, u, v);
     const ChartGeometry<double> g = PlaneChart(u, v);
     return {g.point, g.gauss};
   }

@@ -94,6 +94,13 @@ class CubeGeometry {
   /// @throws InvalidArgument unless a and b are adjacent.
   CubeEdge Edge(int a, int b) const;
 
+  /// The frame X_OE of the edge (a, b) for rolling on it
+  /// (contact::EdgeChart): origin at the edge's midpoint, y along
+  /// n_a × n_b, z along the bisector into the cube, x = (n_a − n_b)/√2; so
+  /// the contact normal is face a's at φ = +π/4 and face b's at φ = −π/4.
+  /// @throws InvalidArgument unless a and b are adjacent.
+  Pose EdgeFrame(int a, int b) const;
+
   /// The point (x_o, y_o) of face `id`'s chart (extended beyond the face if
   /// outside it), in O.
   Vector3 PointOnFace(int id, double x_o, double y_o) const;

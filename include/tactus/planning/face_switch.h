@@ -37,6 +37,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "tactus/core/types.h"
 #include "tactus/kinematics/bench.h"
@@ -110,5 +111,11 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
 /// face with the largest outward component of the centre in the cube frame
 /// (1..6).
 int FaceUnderFinger(const CubeGeometry& cube, const Pose& X_PO, const Vector3& p_PF);
+
+/// The edge a finger centre at X_PF is over, as the pair of faces (a, b),
+/// a < b, with the two largest outward components of the centre in the
+/// cube frame.
+std::pair<int, int> EdgeUnderFinger(const CubeGeometry& cube, const Pose& X_PO,
+                                    const Vector3& p_PF);
 
 }  // namespace tactus::planning

@@ -94,6 +94,21 @@ MeasuredContact ContactFromJoints(const kinematics::BenchKinematics& bench, int 
                                   const JointVector& q, const Pose& X_PO,
                                   const contact::ObjectSurface& object);
 
+/// Where a finger on a cube's edge can roll back toward its home joints
+/// `q_home` (docs/manipulation.md "Rolling on an edge"). On a sharp edge
+/// pure rolling reaches two coordinates only — the hinge about the edge and
+/// the roll along it (the brackets that would move the finger's contact
+/// point across the edge vanish with the edge's radius) — so the target is
+/// the end of the straight roll (constant ω_x, ω_y from the contact
+/// `grasp.contacts[contact_index]`) that turns the fingertip back nearest
+/// its home orientation (what fixed-point steps use up is the wrist; the
+/// position left over is the edge's own displacement, which no roll
+/// removes), the position breaking ties (Gauss–Newton over ω). `grasp.object` must be an edge (ObjectSurface::Edge), its
+/// X_PO the edge frame. Planner-thread code.
+/// @throws InvalidArgument for another object or a bad contact index.
+ContactCoords EdgeRollTarget(const kinematics::BenchKinematics& bench, const Grasp& grasp,
+                             int contact_index, const JointVector& q_home);
+
 /// A chart for a ball grasp, away from its poles (issue 7; the seed's single
 /// sphere chart put two fingers at its pole near 120° about (−1, 1, 1)). The
 /// sphere chart (u = asin(z/r), v = atan2(y, x)) is singular at ±z of the
@@ -273,6 +288,15 @@ struct ReconfigurationOptions {
   /// checked (the seed).
   double max_interpolation_error_m = 0.0;
   int max_samples = 2000000;  ///< a plan longer than this is not built (kJointSpeed)
+  /// Rolling on a cube's edge (the daemon, EdgeRollTarget): the planner
+  /// rounds the edge to this radius [m] (ODE's box edge is sharp; the
+  /// sphere-on-cylinder fields are regular for any ρ > 0 and become the
+  /// sharp edge's hinge as ρ → 0), and refuses a roll whose contact comes
+  /// within `edge_face_margin_rad` of a face (|φ| ≤ π/4 − margin) or within
+  /// `edge_end_margin_m` of a corner.
+  double edge_radius_m = 0.0005;
+  double edge_face_margin_rad = 0.0873;  // 5°
+  double edge_end_margin_m = 0.0127;     // 0.5 in
 };
 
 struct ManipulationOptions {

@@ -179,7 +179,45 @@ struct CubeFaceModel {
   }
 };
 
-/// Names accepted by MakeSystem: "car", "sphere-plane", "sphere-sphere", "cube".
+/// A sphere (fingertip, radius r_f) rolling on a cube's edge rounded to
+/// radius ρ (contact::EdgeChart): Montana's fields with the sphere chart on
+/// the edge's cylinder. State (u_f, v_f, φ, s, ψ): φ the contact normal's
+/// angle from the edge's bisector (the faces are at ±π/4), s along the edge.
+/// As ρ → 0 the field about the edge becomes the pure hinge (φ̇ = ω, the
+/// finger's point and ψ still) and commutes with the roll along the edge:
+/// the brackets that would move the finger's point across the edge shrink
+/// as ρ/(r_f + ρ) (docs/manipulation.md "Rolling on an edge").
+/// Chart: |u_f| < π/2, |φ| < π/2.
+struct SphereOnEdgeModel {
+  static constexpr int kStateDim = 5;
+  static constexpr int kNumInputs = 2;
+  double edge_radius_m;    ///< ρ > 0
+  double finger_radius_m;  ///< r_f > 0
+
+  std::string name() const { return "sphere-edge"; }
+  std::vector<std::string> state_names() const {
+    return {"u_f_rad", "v_f_rad", "phi_o_rad", "s_o_m", "psi_rad"};
+  }
+  std::vector<std::string> input_names() const {
+    return {"omega_x_rad_per_s", "omega_y_rad_per_s"};
+  }
+  std::vector<SystemParam> params() const {
+    return {{"edge_radius_m", edge_radius_m, "m"}, {"finger_radius_m", finger_radius_m, "m"}};
+  }
+  bool InDomain(const StateVector& x) const {
+    return std::abs(x[0]) < (std::numbers::pi / 2) && std::abs(x[2]) < (std::numbers::pi / 2);
+  }
+
+  template <typename T>
+  void Field(int i, const StateVectorT<T>& x, StateVectorT<T>& g) const {
+    const T rf = Constant<T>(finger_radius_m);
+    const T rho = Constant<T>(edge_radius_m);
+    RollingField<T>(i, contact::SphereMetric<T>(rf, x[0]), contact::EdgeMetric<T>(rho), x[4], g);
+  }
+};
+
+/// Names accepted by MakeSystem: "car", "sphere-plane", "sphere-sphere", "cube",
+/// "sphere-edge".
 std::vector<std::string> SystemNames();
 
 /// Parameter names a system needs (e.g. {"wheelbase_m"} for "car").
