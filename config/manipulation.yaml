@@ -87,6 +87,10 @@ reconfiguration:
   # edge_face_margin_deg of a face (the faces are at +-45 deg from the
   # bisector) or within edge_end_margin of a corner.
   edge_radius_in: 0.02
+  # straight: the straight roll back toward home, as a staircase of the two
+  # rolling inputs (on a sharp edge Lie brackets reach nothing more);
+  # supci: SUPCI to the same end, through bracket excursions.
+  edge_planner: straight
   edge_face_margin_deg: 5
   edge_end_margin_in: 0.5
 

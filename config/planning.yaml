@@ -14,6 +14,9 @@ systems:
   cube:
     half_width_in: 2.875      # seed C.1: the cube, 2.875 in from centre to face
     finger_radius_in: 1.375   # seed 5.1: the 2.75 in compliant tips (decision 9)
+  sphere-edge:                # a fingertip on the cube's edge, rounded (decision 56)
+    edge_radius_in: 0.02      # [choice] as manipulation.yaml reconfiguration.edge_radius_in
+    finger_radius_in: 1.375   # seed 5.1: the compliant tips
 
 steering:
   max_length: 0               # longest bracket; 0 = shortest reaching full rank

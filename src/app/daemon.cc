@@ -581,6 +581,11 @@ Pose Daemon::HeldCubePose(const control::PlanRequest& r, std::array<Vector3, 4>*
     if (((r.fingers >> f) & 1u) != 0) (*F)[f] = X_PF[i++].translation();
   Pose X_PO = Pose::Identity();
   X_PO.linear() = R_PO_estimate_;
+  // Held on its edges, the cube was acquired turned 45° about the palm's z
+  // (the cube_edge acquisition: its vertical edges face the four fingers);
+  // the dead-reckoned rotations since then act in the palm frame.
+  if (CubeHeldOnEdges())
+    X_PO.linear() = R_PO_estimate_ * Eigen::AngleAxisd(std::numbers::pi / 4, Vector3::UnitZ()).matrix();
   X_PO.translation() = planning::HandCentre(X_PF);
   return X_PO;
 }
@@ -671,8 +676,10 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeEdges(
           planning::ContactFromJoints(bench_, fi, r.from[f], grasp.X_PO, grasp.object);
       grasp.contacts.push_back({fi, now.x, contact::FingerModel::kCompliantFinger});
       grasp.squeeze_m = std::max(0.0, now.depth_m);
-      target = planning::EdgeRollTarget(bench_, grasp, 0, r.to[f]);
-      plan = planning::PlanReconfiguration(bench_, grasp, 0, target, options);
+      const planning::EdgeRoll roll = planning::EdgeRollTarget(bench_, grasp, 0, r.to[f]);
+      target = roll.end;
+      plan = ro.edge_supci ? planning::PlanReconfiguration(bench_, grasp, 0, target, options)
+                           : planning::PlanStraightRoll(bench_, grasp, 0, roll.omega, options);
     } catch (const std::exception& e) {
       *why = std::string("rolling reconfiguration on an edge: ") + e.what() + finger;
       return nullptr;
@@ -698,12 +705,14 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeEdges(
     }
     std::fprintf(stderr,
                  "tactusd: finger %zu rolls on the edge of faces %d and %d (phi %.1f -> %.1f deg, "
-                 "%.1f -> %.1f mm): %d SUPCI passes, %.0f s on the arm, %d samples, contact "
-                 "error %.1e\n",
+                 "%.1f -> %.1f mm along it): %s, %.0f s on the arm, %d samples, contact error "
+                 "%.1e\n",
                  f + 1, a, b, units::RadiansToDegrees(grasp.contacts.front().x[2]),
                  units::RadiansToDegrees(target[2]), grasp.contacts.front().x[3] * 1e3,
-                 target[3] * 1e3, plan.steering_iterations, plan.duration_s(), plan.samples(),
-                 plan.final_contact_error);
+                 target[3] * 1e3,
+                 ro.edge_supci ? (std::to_string(plan.steering_iterations) + " SUPCI passes").c_str()
+                               : "straight roll",
+                 plan.duration_s(), plan.samples(), plan.final_contact_error);
     period = plan.sample_period_s;
     std::vector<JointVector>& q = plan.fingers.front().q;
     const JointVector offset = r.from[f] - q.front();

@@ -508,8 +508,45 @@ MeasuredContact ContactFromJoints(const BenchKinematics& bench, int finger, cons
   return m;
 }
 
-ContactCoords EdgeRollTarget(const BenchKinematics& bench, const Grasp& grasp, int contact_index,
-                             const JointVector& q_home) {
+namespace {
+
+// The straight roll at ω = (ω_x, ω_y) over unit time from x (RK4; the rolls
+// here are ≲ 0.3 rad).
+ContactCoords RollStraight(const DriftlessSystem& system, const ContactCoords& x0,
+                           const Eigen::Vector2d& w) {
+  constexpr int kSteps = 32;
+  const double h = 1.0 / kSteps;
+  const auto rate = [&](const StateVector& x) {
+    return StateVector(w[0] * system.Field(0, x) + w[1] * system.Field(1, x));
+  };
+  StateVector x = x0;
+  for (int i = 0; i < kSteps; ++i) {
+    const StateVector k1 = rate(x);
+    const StateVector k2 = rate(StateVector(x + 0.5 * h * k1));
+    const StateVector k3 = rate(StateVector(x + 0.5 * h * k2));
+    const StateVector k4 = rate(StateVector(x + h * k3));
+    x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  return ContactCoords(x);
+}
+
+std::unique_ptr<DriftlessSystem> RollingSystem(const ObjectSurface& object, double r_f) {
+  switch (object.kind) {
+    case ObjectSurface::Kind::kSphere:
+      return MakeSystem("sphere-sphere",
+                        {{"object_radius_m", object.radius}, {"finger_radius_m", r_f}});
+    case ObjectSurface::Kind::kEdge:
+      return MakeSystem("sphere-edge", {{"edge_radius_m", object.radius}, {"finger_radius_m", r_f}});
+    case ObjectSurface::Kind::kPlane:
+      break;
+  }
+  return MakeSystem("sphere-plane", {{"finger_radius_m", r_f}});
+}
+
+}  // namespace
+
+EdgeRoll EdgeRollTarget(const BenchKinematics& bench, const Grasp& grasp, int contact_index,
+                        const JointVector& q_home) {
   if (grasp.object.kind != ObjectSurface::Kind::kEdge)
     throw InvalidArgument("EdgeRollTarget: the object is not an edge");
   if (contact_index < 0 || contact_index >= static_cast<int>(grasp.contacts.size()))
@@ -517,27 +554,10 @@ ContactCoords EdgeRollTarget(const BenchKinematics& bench, const Grasp& grasp, i
                           " outside the grasp");
   const GraspContact& c = grasp.contacts[U(contact_index)];
   const double r_f = TipRadius(bench, c.finger);
-  const std::unique_ptr<DriftlessSystem> system = MakeSystem(
-      "sphere-edge", {{"edge_radius_m", grasp.object.radius}, {"finger_radius_m", r_f}});
+  const std::unique_ptr<DriftlessSystem> system = RollingSystem(grasp.object, r_f);
   const Pose X_OF_home = grasp.X_PO.inverse(Eigen::Isometry) * bench.X_PS[U(c.finger)] *
                          kinematics::ForwardKinematics(bench.model, q_home, bench.X_fF(c.finger));
-  // The straight roll at ω over unit time (RK4; rolls here are ≲ 0.3 rad).
-  const auto roll = [&](const Eigen::Vector2d& w) {
-    constexpr int kSteps = 32;
-    const double h = 1.0 / kSteps;
-    const auto rate = [&](const StateVector& x) {
-      return StateVector(w[0] * system->Field(0, x) + w[1] * system->Field(1, x));
-    };
-    StateVector x = c.x;
-    for (int i = 0; i < kSteps; ++i) {
-      const StateVector k1 = rate(x);
-      const StateVector k2 = rate(StateVector(x + 0.5 * h * k1));
-      const StateVector k3 = rate(StateVector(x + 0.5 * h * k2));
-      const StateVector k4 = rate(StateVector(x + h * k3));
-      x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    }
-    return ContactCoords(x);
-  };
+  const auto roll = [&](const Eigen::Vector2d& w) { return RollStraight(*system, c.x, w); };
   // The orientation first: that is what fixed-point steps use up (the wrist),
   // and the position a roll cannot restore is the edge's own displacement.
   // The position's small weight only settles what the orientation leaves.
@@ -563,7 +583,7 @@ ContactCoords EdgeRollTarget(const BenchKinematics& bench, const Grasp& grasp, i
     w += step;
     if (step.norm() < 1e-10) break;
   }
-  return roll(w);
+  return {w, roll(w)};
 }
 
 Matrix3 BallChartAwayFromPoles(const Matrix3& R_PO, const std::vector<Vector3>& contact_dirs_P) {
@@ -1073,6 +1093,48 @@ class RollingSampler {
 
 }  // namespace
 
+ManipulationPlan PlanStraightRoll(const BenchKinematics& bench, const Grasp& grasp,
+                                  int contact_index, const Eigen::Vector2d& omega,
+                                  const ManipulationOptions& options) {
+  ValidateGrasp(bench, grasp);
+  ValidateOptions(options);
+  if (contact_index < 0 || contact_index >= static_cast<int>(grasp.contacts.size()))
+    throw InvalidArgument("PlanStraightRoll: contact index " + std::to_string(contact_index) +
+                          " outside [0, " + std::to_string(grasp.contacts.size()) + ")");
+  if (!omega.allFinite()) throw InvalidArgument("PlanStraightRoll: the roll is not finite");
+  const GraspContact& moving = grasp.contacts[U(contact_index)];
+  const double r_f = TipRadius(bench, moving.finger);
+  const ReconfigurationOptions& ro = options.reconfiguration;
+  ManipulationPlan plan;
+  plan.kind = PlanKind::kReconfiguration;
+  plan.sample_period_s = ro.sample_period_s > 0.0 ? ro.sample_period_s : options.sample_period_s;
+  plan.moving_contact = contact_index;
+  plan.target = RollStraight(*RollingSystem(grasp.object, r_f), moving.x, omega);
+  for (const GraspContact& c : grasp.contacts) {
+    if (!StartFinger(bench, grasp, c, /*moving=*/&c == &moving, &plan)) return plan;
+  }
+  plan.X_PO.push_back(grasp.X_PO);
+  std::vector<Segment> staircase;
+  for (int i = 0; i < ro.sub_moves; ++i)
+    for (int input = 0; input < 2; ++input)
+      if (omega[input] != 0.0)
+        staircase.push_back({input, omega[input] > 0.0 ? 1.0 : -1.0,
+                             std::abs(omega[input]) / ro.sub_moves});
+  RollingSampler sampler(bench, grasp, moving, contact_index, r_f, options, &plan);
+  try {
+    if (!staircase.empty() && !sampler.Execute(staircase)) return plan;  // plan.build says why
+  } catch (const Error& e) {  // the contact left the chart
+    plan.build = {PlanStatus::kSteeringFailed, 0, moving.finger, -1, 0.0, e.what()};
+    return plan;
+  }
+  plan.steering_iterations = 1;
+  const MeasuredContact end = ContactFromJoints(
+      bench, moving.finger, plan.fingers[U(contact_index)].q.back(), grasp.X_PO, grasp.object);
+  plan.final_contact_error =
+      ContactDifference(end.x, plan.target, grasp.object).cwiseAbs().maxCoeff();
+  return plan;
+}
+
 ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& grasp,
                                      int contact_index, const ContactCoords& target,
                                      const ManipulationOptions& options) {
@@ -1102,13 +1164,7 @@ ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& 
 
   // SUPCI on the rolling system of this finger and object, in sub-moves;
   // each pass is executed by the sampler.
-  const std::unique_ptr<DriftlessSystem> system =
-      sphere ? MakeSystem("sphere-sphere",
-                          {{"object_radius_m", grasp.object.radius}, {"finger_radius_m", r_f}})
-      : grasp.object.kind == ObjectSurface::Kind::kEdge
-          ? MakeSystem("sphere-edge",
-                       {{"edge_radius_m", grasp.object.radius}, {"finger_radius_m", r_f}})
-          : MakeSystem("sphere-plane", {{"finger_radius_m", r_f}});
+  const std::unique_ptr<DriftlessSystem> system = RollingSystem(grasp.object, r_f);
   const ContactCoords goal = PartialReturnTarget(*system, moving.x, target, ro.finger_return);
   plan.target = goal;
   RollingSampler sampler(bench, grasp, moving, contact_index, r_f, options, &plan);

@@ -112,6 +112,8 @@ ManipulationOptions LoadManipulationConfig(const std::string& path) {
   if (!(ro.edge_radius_m > 0.0 && ro.edge_radius_m <= 0.01))
     r.Fail("edge_radius: expected a length in (0, 0.01] m, got " +
            std::to_string(ro.edge_radius_m) + " m");
+  if (const auto f = r.Find("edge_planner"))
+    ro.edge_supci = f->OneOf({"straight", "supci"}) == "supci";
   if (const auto f = r.Find("edge_face_margin_deg"))
     ro.edge_face_margin_rad = f->NumberIn(0.0, 44.0) * std::numbers::pi / 180.0;
   ro.edge_end_margin_m = config::ReadLength(r, "edge_end_margin", ro.edge_end_margin_m);

@@ -361,6 +361,29 @@ TEST(ScenarioTest, CubeFingersRollHomeOnTheirFacesWithThreeFingers) {
   EXPECT_NEAR(r.translation_m.z(), units::InchesToMetres(5.0), units::InchesToMetres(0.3));
 }
 
+// Rolling on the cube's edges (config/scenarios/ci/cube_edge_rolling.yaml,
+// seed 6.3.1): between two 10° steps each finger hinges about its edge back
+// to its home orientation while the other three hold. Every roll is planned
+// and none refused, the cube is held and turns as commanded (20.1° on sim
+// seed 1; regrasping instead drops it, docs/results.md).
+TEST(ScenarioTest, CubeFingersRollOnTheirEdges) {
+  const ScenarioResult r =
+      RunScenario(LoadScenario(Source("config/scenarios/ci/cube_edge_rolling.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.reconfigurations.rolled, 4);
+  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  EXPECT_EQ(r.reconfigurations.rolls_refused, 0);
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+  std::printf("cube rolled on its edges: %.2f deg of 20 deg about z\n", got);
+  EXPECT_NEAR(got, 20.0, 1.0);
+  EXPECT_NEAR(r.translation_m.z(), units::InchesToMetres(5.0), units::InchesToMetres(0.3));
+  const json j = json::parse(r.json);
+  EXPECT_EQ(j["object"]["grasp"], "cube_edge");
+}
+
 // A translation moves the home grasp with the object: the regrasps of a
 // later rotation return the fingers to where the translation left them
 // (config/scenarios/ci/translate_then_rotate_ball.yaml). Before, they went

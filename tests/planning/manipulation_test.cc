@@ -377,7 +377,7 @@ TEST(ReconfigurationPlanTest, OnACubeEdgeTheFingerHingesBackToItsHomeOrientation
   X_PE0.translation() = centre - units::InchesToMetres(4.066) * Vector3::UnitX();
   const contact::ObjectSurface edge = contact::ObjectSurface::Edge(rho);
   ContactCoords x0 = ContactCoords::Zero();
-  x0[4] = -std::numbers::pi / 2;
+  x0[4] = -1.0;  // ψ: the hinge takes both inputs
   const double squeeze = 0.002;
   const Pose X_PF_home = X_PE0 * FingerCentreInObject(x0, r_f, edge, squeeze);
   const JointVector q_home = JointsFor(finger, X_PF_home);
@@ -395,7 +395,8 @@ TEST(ReconfigurationPlanTest, OnACubeEdgeTheFingerHingesBackToItsHomeOrientation
   EXPECT_NEAR(now.depth_m, squeeze, 1e-9);
   g.contacts.push_back({finger, now.x, FingerModel::kCompliantFinger});
 
-  const ContactCoords target = EdgeRollTarget(Bench(), g, 0, q_home);
+  const EdgeRoll roll = EdgeRollTarget(Bench(), g, 0, q_home);
+  const ContactCoords& target = roll.end;
   const Pose X_PF_target = g.X_PO * FingerCentreInObject(target, r_f, edge, squeeze);
   const double angle =
       Eigen::AngleAxisd(X_PF_home.linear().transpose() * X_PF_target.linear()).angle();
@@ -411,18 +412,27 @@ TEST(ReconfigurationPlanTest, OnACubeEdgeTheFingerHingesBackToItsHomeOrientation
   EXPECT_NEAR((X_PF_target.translation() - X_PF_home.translation()).norm(), edge_move.norm(),
               0.5e-3);
 
-  // SUPCI on the edge's chart reaches it through the arm.
-  const ManipulationPlan p = PlanReconfiguration(Bench(), g, 0, target, o);
-  const PlanCheck check = CheckPlan(Bench(), g, p, o.checks);
-  EXPECT_TRUE(check.ok()) << check.detail;
-  const MeasuredContact end = ContactFromJoints(Bench(), finger, p.fingers[0].q.back(), g.X_PO, edge);
-  std::printf("edge hinge plan: %d passes, %d samples, %.1f s, contact error %.1e\n",
-              p.steering_iterations, p.samples(), p.duration_s(), p.final_contact_error);
-  EXPECT_LT(p.final_contact_error, 1e-3);
-  EXPECT_LT((end.x - target).cwiseAbs().maxCoeff(), 1e-3);
-  EXPECT_NEAR(end.depth_m, squeeze, 1e-6);
-  // The plan's contacts stay on the edge, between the faces' normals.
-  for (const ContactCoords& c : p.fingers[0].contact) EXPECT_LT(std::abs(c[2]), 20 * kDeg);
+  // The straight roll through the arm (a staircase of the two inputs), and
+  // SUPCI on the edge's chart to the same end: it gets there, but through
+  // bracket excursions many times longer (the span is nearly degenerate).
+  const ManipulationPlan p = PlanStraightRoll(Bench(), g, 0, roll.omega, o);
+  const ManipulationPlan supci = PlanReconfiguration(Bench(), g, 0, target, o);
+  for (const ManipulationPlan* plan : {&p, &supci}) {
+    const PlanCheck check = CheckPlan(Bench(), g, *plan, o.checks);
+    EXPECT_TRUE(check.ok()) << check.detail;
+    const MeasuredContact end =
+        ContactFromJoints(Bench(), finger, plan->fingers[0].q.back(), g.X_PO, edge);
+    std::printf("edge hinge, %s: %d passes, %d samples, %.1f s, contact error %.1e\n",
+                plan == &p ? "straight roll" : "SUPCI", plan->steering_iterations,
+                plan->samples(), plan->duration_s(), plan->final_contact_error);
+    EXPECT_LT(plan->final_contact_error, 1e-4);
+    EXPECT_LT((end.x - target).cwiseAbs().maxCoeff(), 1e-4);
+    EXPECT_NEAR(end.depth_m, squeeze, 1e-6);
+    // The contacts stay on the edge, between the faces' normals.
+    for (const ContactCoords& c : plan->fingers[0].contact) EXPECT_LT(std::abs(c[2]), 20 * kDeg);
+  }
+  EXPECT_LT(3.0 * p.duration_s(), supci.duration_s());
+  EXPECT_LT((p.target - target).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_THROW(EdgeRollTarget(Bench(), Ball({3}, FingerModel::kCompliantFinger, o), 0, q_home),
                InvalidArgument);
 }

@@ -106,8 +106,12 @@ MeasuredContact ContactFromJoints(const kinematics::BenchKinematics& bench, int 
 /// removes), the position breaking ties (Gauss–Newton over ω). `grasp.object` must be an edge (ObjectSurface::Edge), its
 /// X_PO the edge frame. Planner-thread code.
 /// @throws InvalidArgument for another object or a bad contact index.
-ContactCoords EdgeRollTarget(const kinematics::BenchKinematics& bench, const Grasp& grasp,
-                             int contact_index, const JointVector& q_home);
+struct EdgeRoll {
+  Eigen::Vector2d omega = Eigen::Vector2d::Zero();  ///< (ω_x, ω_y) over unit time [rad]
+  ContactCoords end = ContactCoords::Zero();        ///< where the straight roll ends
+};
+EdgeRoll EdgeRollTarget(const kinematics::BenchKinematics& bench, const Grasp& grasp,
+                        int contact_index, const JointVector& q_home);
 
 /// A chart for a ball grasp, away from its poles (issue 7; the seed's single
 /// sphere chart put two fingers at its pole near 120° about (−1, 1, 1)). The
@@ -295,6 +299,9 @@ struct ReconfigurationOptions {
   /// within `edge_face_margin_rad` of a face (|φ| ≤ π/4 − margin) or within
   /// `edge_end_margin_m` of a corner.
   double edge_radius_m = 0.0005;
+  /// How a roll on an edge is planned: false, the straight roll
+  /// (PlanStraightRoll); true, SUPCI to its end (PlanReconfiguration).
+  bool edge_supci = false;
   double edge_face_margin_rad = 0.0873;  // 5°
   double edge_end_margin_m = 0.0127;     // 0.5 in
 };
@@ -356,6 +363,18 @@ ManipulationPlan PlanFixedPoint(const kinematics::BenchKinematics& bench, const 
 /// hold. With `finger_return` < 1 the plan's `target` is the adjusted one.
 /// @throws InvalidArgument for a bad grasp, index, options, or a target
 /// outside the chart.
+/// A straight roll of contact `contact_index`: the rolling inputs
+/// (ω_x, ω_y) = `omega` over unit time, executed as `reconfiguration.sub_moves`
+/// pairs of one-input flows (ω_x/n, then ω_y/n; the staircase's miss is
+/// second order, |ω|²/n · |[g₁, g₂]|), sampled as PlanReconfiguration's
+/// segments are. The plan's `target` is the exact end of the straight roll
+/// (RK4), and `final_contact_error` is measured against it. For a cube's
+/// edge (EdgeRollTarget), where Lie brackets reach nothing a straight roll
+/// does not. @throws InvalidArgument as PlanReconfiguration.
+ManipulationPlan PlanStraightRoll(const kinematics::BenchKinematics& bench, const Grasp& grasp,
+                                  int contact_index, const Eigen::Vector2d& omega,
+                                  const ManipulationOptions& options);
+
 ManipulationPlan PlanReconfiguration(const kinematics::BenchKinematics& bench, const Grasp& grasp,
                                      int contact_index, const ContactCoords& target,
                                      const ManipulationOptions& options);
