@@ -493,7 +493,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
     *why = "rolling reconfiguration: a rolling finger is not in the hand";
     return nullptr;
   }
-  if (config_.acquire_object == "cube") return PlanRollingOnCubeFaces(r, why);
+  if (config_.acquire_object == "cube") return PlanRollingOnCube(r, why);
   // The measured grasp (the model of the holders does not enter the plan).
   // Each rolling finger is planned on its own against the still object —
   // pressed in as far as it is now, to the contact its home joints make with
@@ -590,52 +590,88 @@ Pose Daemon::HeldCubePose(const control::PlanRequest& r, std::array<Vector3, 4>*
   return X_PO;
 }
 
-std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeFaces(
-    const control::PlanRequest& r, std::string* why) {
-  // Lie brackets on the cube's faces (seed 5.9): each rolling finger rolls
-  // on the face under it as a sphere on a plane (that face's chart), to the
-  // contact its home joints make with that face's plane now. The cube as
-  // the hand holds it: centre from the finger centres (HandCentre),
-  // orientation dead-reckoned (as the face switch, decision 27).
-  if (CubeHeldOnEdges()) return PlanRollingOnCubeEdges(r, why);
+std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCube(const control::PlanRequest& r,
+                                                                     std::string* why) {
+  // The cube as the hand holds it: centre from the finger centres
+  // (HandCentre), orientation dead-reckoned (as the face switch, decision 27).
+  //  - On its faces (seed 5.9, decision 54): each rolling finger rolls on the
+  //    face under it as a sphere on that face's plane, to the contact its
+  //    home joints make with that plane now (SUPCI).
+  //  - On its edges (seed 6.3.1, decision 56): each rolling finger rolls on
+  //    the edge under it, rounded to reconfiguration.edge_radius, by the
+  //    straight roll that turns it back to its home orientation
+  //    (planning::EdgeRollTarget: on a sharp edge only the hinge about the
+  //    edge and the roll along it are reachable), and its contact must stay
+  //    on the edge.
+  const bool edges = CubeHeldOnEdges();
   const planning::CubeGeometry cube(cube_half_width_m_);
   std::array<Vector3, 4> F{};
   const Pose X_PO = HeldCubePose(r, &F);
   const planning::ManipulationOptions& options = manip_;
+  const planning::ReconfigurationOptions& ro = options.reconfiguration;
+  const std::string what =
+      edges ? "rolling reconfiguration on an edge: " : "rolling reconfiguration: ";
   std::vector<PlannedRoll> rolls;
   double period = 0.0;
   for (std::size_t f = 0; f < 4; ++f) {
     if (((r.roll_mask >> f) & 1u) == 0) continue;
     const int fi = static_cast<int>(f);
     const std::string finger = " (finger " + std::to_string(f + 1) + ")";
-    const int face = planning::FaceUnderFinger(cube, X_PO, F[f]);
     planning::Grasp grasp;
-    grasp.object = contact::ObjectSurface::Plane();
-    grasp.X_PO = X_PO * cube.face(face).X_OC;
+    int face = 0;
+    std::pair<int, int> edge;
+    if (edges) {
+      edge = planning::EdgeUnderFinger(cube, X_PO, F[f]);
+      grasp.object = contact::ObjectSurface::Edge(ro.edge_radius_m);
+      grasp.X_PO = X_PO * cube.EdgeFrame(edge.first, edge.second);
+    } else {
+      face = planning::FaceUnderFinger(cube, X_PO, F[f]);
+      grasp.object = contact::ObjectSurface::Plane();
+      grasp.X_PO = X_PO * cube.face(face).X_OC;
+    }
     planning::ManipulationPlan plan;
     try {
       const planning::MeasuredContact now =
           planning::ContactFromJoints(bench_, fi, r.from[f], grasp.X_PO, grasp.object);
       grasp.contacts.push_back({fi, now.x, contact::FingerModel::kCompliantFinger});
       grasp.squeeze_m = std::max(0.0, now.depth_m);
-      const planning::ContactCoords target =
-          planning::ContactFromJoints(bench_, fi, r.to[f], grasp.X_PO, grasp.object).x;
-      plan = planning::PlanReconfiguration(bench_, grasp, 0, target, options);
+      if (!edges) {
+        const planning::ContactCoords target =
+            planning::ContactFromJoints(bench_, fi, r.to[f], grasp.X_PO, grasp.object).x;
+        plan = planning::PlanReconfiguration(bench_, grasp, 0, target, options);
+      } else {
+        const planning::EdgeRoll roll = planning::EdgeRollTarget(bench_, grasp, 0, r.to[f]);
+        plan = ro.edge_supci ? planning::PlanReconfiguration(bench_, grasp, 0, roll.end, options)
+                             : planning::PlanStraightRoll(bench_, grasp, 0, roll.omega, options);
+      }
     } catch (const std::exception& e) {
-      *why = std::string("rolling reconfiguration: ") + e.what() + finger;
+      *why = what + e.what() + finger;
       return nullptr;
     }
-    const planning::PlanCheck check =
+    planning::PlanCheck check =
         plan.build.ok() ? planning::CheckPlan(bench_, grasp, plan, options.checks) : plan.build;
+    if (edges && check.ok()) check = EdgeContactCheck(plan, edge, fi);
     if (!check.ok()) {
-      *why = "rolling reconfiguration: " + CheckText(check) + finger;
+      *why = what + CheckText(check) + finger;
       return nullptr;
     }
-    std::fprintf(stderr,
-                 "tactusd: finger %zu rolls home on face %d: %d SUPCI passes, %.0f s on the arm, "
-                 "%d samples, contact error %.1e\n",
-                 f + 1, face, plan.steering_iterations, plan.duration_s(), plan.samples(),
-                 plan.final_contact_error);
+    const planning::ContactCoords& x0 = grasp.contacts.front().x;
+    const std::string passes = std::to_string(plan.steering_iterations) + " SUPCI passes";
+    if (edges)
+      std::fprintf(stderr,
+                   "tactusd: finger %zu rolls on the edge of faces %d and %d (phi %.1f -> %.1f "
+                   "deg, %.1f -> %.1f mm along it): %s, %.0f s on the arm, %d samples, contact "
+                   "error %.1e\n",
+                   f + 1, edge.first, edge.second, units::RadiansToDegrees(x0[2]),
+                   units::RadiansToDegrees(plan.target[2]), x0[3] * 1e3, plan.target[3] * 1e3,
+                   ro.edge_supci ? passes.c_str() : "straight roll", plan.duration_s(),
+                   plan.samples(), plan.final_contact_error);
+    else
+      std::fprintf(stderr,
+                   "tactusd: finger %zu rolls home on face %d: %s, %.0f s on the arm, %d "
+                   "samples, contact error %.1e\n",
+                   f + 1, face, passes.c_str(), plan.duration_s(), plan.samples(),
+                   plan.final_contact_error);
     period = plan.sample_period_s;
     std::vector<JointVector>& q = plan.fingers.front().q;
     const JointVector offset = r.from[f] - q.front();
@@ -644,81 +680,26 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeFaces(
   return MergeRolls(r, rolls, period, why);
 }
 
-std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCubeEdges(
-    const control::PlanRequest& r, std::string* why) {
-  // Rolling on the cube's edges (seed 6.3.1; docs/manipulation.md "Rolling
-  // on an edge"): each rolling finger rolls on the edge under it, rounded to
-  // reconfiguration.edge_radius, to the straight roll nearest its home pose
-  // (planning::EdgeRollTarget: on a sharp edge only the hinge about the edge
-  // and the roll along it are reachable), planned by SUPCI on the edge's
-  // chart. The cube as the hand holds it (HeldCubePose).
-  const planning::CubeGeometry cube(cube_half_width_m_);
-  std::array<Vector3, 4> F{};
-  const Pose X_PO = HeldCubePose(r, &F);
-  const planning::ManipulationOptions& options = manip_;
-  const planning::ReconfigurationOptions& ro = options.reconfiguration;
+planning::PlanCheck Daemon::EdgeContactCheck(const planning::ManipulationPlan& plan,
+                                             std::pair<int, int> edge, int finger) const {
+  // The contact stays on the edge: off the faces' normals and the corners.
+  const planning::ReconfigurationOptions& ro = manip_.reconfiguration;
   const double phi_max = std::numbers::pi / 4 - ro.edge_face_margin_rad;
   const double s_max = cube_half_width_m_ - ro.edge_end_margin_m;
-  std::vector<PlannedRoll> rolls;
-  double period = 0.0;
-  for (std::size_t f = 0; f < 4; ++f) {
-    if (((r.roll_mask >> f) & 1u) == 0) continue;
-    const int fi = static_cast<int>(f);
-    const std::string finger = " (finger " + std::to_string(f + 1) + ")";
-    const auto [a, b] = planning::EdgeUnderFinger(cube, X_PO, F[f]);
-    planning::Grasp grasp;
-    grasp.object = contact::ObjectSurface::Edge(ro.edge_radius_m);
-    grasp.X_PO = X_PO * cube.EdgeFrame(a, b);
-    planning::ManipulationPlan plan;
-    planning::ContactCoords target;
-    try {
-      const planning::MeasuredContact now =
-          planning::ContactFromJoints(bench_, fi, r.from[f], grasp.X_PO, grasp.object);
-      grasp.contacts.push_back({fi, now.x, contact::FingerModel::kCompliantFinger});
-      grasp.squeeze_m = std::max(0.0, now.depth_m);
-      const planning::EdgeRoll roll = planning::EdgeRollTarget(bench_, grasp, 0, r.to[f]);
-      target = roll.end;
-      plan = ro.edge_supci ? planning::PlanReconfiguration(bench_, grasp, 0, target, options)
-                           : planning::PlanStraightRoll(bench_, grasp, 0, roll.omega, options);
-    } catch (const std::exception& e) {
-      *why = std::string("rolling reconfiguration on an edge: ") + e.what() + finger;
-      return nullptr;
+  const std::vector<planning::ContactCoords>& path = plan.fingers.front().contact;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (std::abs(path[k][2]) > phi_max || std::abs(path[k][3]) > s_max) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "the contact leaves the edge between faces %d and %d at sample %zu "
+                    "(phi %.1f deg, %.1f mm along it)",
+                    edge.first, edge.second, k, units::RadiansToDegrees(path[k][2]),
+                    path[k][3] * 1e3);
+      return {planning::PlanStatus::kSteeringFailed, static_cast<int>(k), finger, -1, path[k][2],
+              text};
     }
-    planning::PlanCheck check =
-        plan.build.ok() ? planning::CheckPlan(bench_, grasp, plan, options.checks) : plan.build;
-    // The contact stays on the edge: off the faces' normals and the corners.
-    const std::vector<planning::ContactCoords>& path = plan.fingers.front().contact;
-    for (std::size_t k = 0; check.ok() && k < path.size(); ++k) {
-      if (std::abs(path[k][2]) > phi_max || std::abs(path[k][3]) > s_max) {
-        char text[160];
-        std::snprintf(text, sizeof text,
-                      "the contact leaves the edge between faces %d and %d at sample %zu "
-                      "(phi %.1f deg, %.1f mm along it)",
-                      a, b, k, units::RadiansToDegrees(path[k][2]), path[k][3] * 1e3);
-        check = {planning::PlanStatus::kSteeringFailed, static_cast<int>(k), fi, -1, path[k][2],
-                 text};
-      }
-    }
-    if (!check.ok()) {
-      *why = "rolling reconfiguration on an edge: " + CheckText(check) + finger;
-      return nullptr;
-    }
-    std::fprintf(stderr,
-                 "tactusd: finger %zu rolls on the edge of faces %d and %d (phi %.1f -> %.1f deg, "
-                 "%.1f -> %.1f mm along it): %s, %.0f s on the arm, %d samples, contact error "
-                 "%.1e\n",
-                 f + 1, a, b, units::RadiansToDegrees(grasp.contacts.front().x[2]),
-                 units::RadiansToDegrees(target[2]), grasp.contacts.front().x[3] * 1e3,
-                 target[3] * 1e3,
-                 ro.edge_supci ? (std::to_string(plan.steering_iterations) + " SUPCI passes").c_str()
-                               : "straight roll",
-                 plan.duration_s(), plan.samples(), plan.final_contact_error);
-    period = plan.sample_period_s;
-    std::vector<JointVector>& q = plan.fingers.front().q;
-    const JointVector offset = r.from[f] - q.front();
-    rolls.push_back({f, std::move(q), offset});
   }
-  return MergeRolls(r, rolls, period, why);
+  return plan.build;
 }
 
 std::unique_ptr<control::BenchTrajectory> Daemon::MergeRolls(const control::PlanRequest& r,

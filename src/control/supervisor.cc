@@ -206,6 +206,7 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
       if (c.kind == CommandKind::kAcquire) {
         hand_mask_ = c.finger_mask;
         object_moved_P_.setZero();  // the object rests where the bench says
+        depth_offset_m_.fill(0.0);
       }
       close_iterations_ = 0;
       lease_client_ = c.client_id;
@@ -583,11 +584,8 @@ bool Supervisor::ClosingStep(std::uint32_t mask, BenchJoints* target, bool* sett
     if (((mask >> f) & 1u) == 0) continue;
     const Pose X_Sf = kinematics::ForwardKinematics(model, joints_[f]);
     double position = X_Sf.translation().x();
-    if (acquire_.position_input == AcquireConfig::PositionInput::kDepth) {
-      const Vector3 F_S = X_Sf.translation() - acquire_.tip_radius_m[f] * X_Sf.linear().col(0);
-      const Vector3 c_S = acquire_.centre_S[f] + acquire_.R_SP[f] * object_moved_P_;
-      position = acquire_.touch_distance_m[f] - (F_S - c_S).norm();
-    }
+    if (acquire_.position_input == AcquireConfig::PositionInput::kDepth)
+      position = acquire_.touch_distance_m[f] - CentreDistance(f, X_Sf) + depth_offset_m_[f];
     const double inputs[2] = {max_volts_[f], position};
     const fuzzy::EvalStatus status = fuzzy::Evaluate(
         *acquire_.controller, inputs, fuzzy::Defuzzifier::kExactCentroid, *acquire_.workspace);
@@ -701,6 +699,16 @@ void Supervisor::ObserveContacts(const std::array<bool, kFingers>& in_contact, d
   std::snprintf(why, sizeof why, "drop suspected: %d of %d holding fingers feel the object", felt,
                 expected);
   Latch(kFaultDrop, now_s, why);
+}
+
+double Supervisor::CentreDistance(std::size_t f) const {
+  return CentreDistance(f, kinematics::ForwardKinematics(*acquire_.model, joints_[f]));
+}
+
+double Supervisor::CentreDistance(std::size_t f, const Pose& X_Sf) const {
+  const Vector3 F_S = X_Sf.translation() - acquire_.tip_radius_m[f] * X_Sf.linear().col(0);
+  const Vector3 c_S = acquire_.centre_S[f] + acquire_.R_SP[f] * object_moved_P_;
+  return (F_S - c_S).norm();
 }
 
 void Supervisor::StartClosing(std::uint32_t mask) {
@@ -870,6 +878,8 @@ void Supervisor::NextManipulationStep(double now_s) {
     }
     manip_phase_ = ManipPhase::kRoll;
     rolled_ = true;
+    for (std::size_t g = 0; g < kFingers; ++g)
+      if ((roll_mask_ >> g) & 1u) roll_start_distance_m_[g] = CentreDistance(g);
     char names[16] = {};
     for (std::size_t g = 0, n = 0; g < kFingers; ++g)
       if ((roll_mask_ >> g) & 1u)
@@ -955,6 +965,7 @@ void Supervisor::NextManipulationStep(double now_s) {
       // Back to the home contact, still backed off (the object's centre is
       // where it was: fixed-point steps do not move it). Open loop: straight
       // to the home joints, no closing (the seed's 6.2.1 uses nominal geometry).
+      depth_offset_m_[regrasp_finger_] = 0.0;  // at its home pose the touch distance holds
       BenchJoints target = joints_;
       target[regrasp_finger_] = home_grasp_[regrasp_finger_];
       if (rotate_.closed_loop &&
@@ -980,6 +991,10 @@ void Supervisor::NextManipulationStep(double now_s) {
         back_off();
         return;
       }
+      // The roll is done: what it changed |F − c| by is not depth (above).
+      for (std::size_t g = 0; g < kFingers; ++g)
+        if ((roll_mask_ >> g) & 1u)
+          depth_offset_m_[g] += CentreDistance(g) - roll_start_distance_m_[g];
       [[fallthrough]];
     case ManipPhase::kReturn:
       if (!rotate_.closed_loop) {

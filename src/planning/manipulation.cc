@@ -1093,27 +1093,43 @@ class RollingSampler {
 
 }  // namespace
 
-ManipulationPlan PlanStraightRoll(const BenchKinematics& bench, const Grasp& grasp,
-                                  int contact_index, const Eigen::Vector2d& omega,
-                                  const ManipulationOptions& options) {
+namespace {
+
+// What PlanReconfiguration and PlanStraightRoll share: the checks of their
+// inputs, the plan's header and every finger's first sample (false when a
+// finger's start is out of reach: plan.build says why).
+bool StartReconfiguration(const BenchKinematics& bench, const Grasp& grasp, int contact_index,
+                          const ManipulationOptions& options, const char* who,
+                          ManipulationPlan* plan) {
   ValidateGrasp(bench, grasp);
   ValidateOptions(options);
   if (contact_index < 0 || contact_index >= static_cast<int>(grasp.contacts.size()))
-    throw InvalidArgument("PlanStraightRoll: contact index " + std::to_string(contact_index) +
+    throw InvalidArgument(std::string(who) + ": contact index " + std::to_string(contact_index) +
                           " outside [0, " + std::to_string(grasp.contacts.size()) + ")");
+  const ReconfigurationOptions& ro = options.reconfiguration;
+  plan->kind = PlanKind::kReconfiguration;
+  plan->sample_period_s = ro.sample_period_s > 0.0 ? ro.sample_period_s : options.sample_period_s;
+  plan->moving_contact = contact_index;
+  const GraspContact& moving = grasp.contacts[U(contact_index)];
+  for (const GraspContact& c : grasp.contacts)
+    if (!StartFinger(bench, grasp, c, /*moving=*/&c == &moving, plan)) return false;
+  plan->X_PO.push_back(grasp.X_PO);
+  return true;
+}
+
+}  // namespace
+
+ManipulationPlan PlanStraightRoll(const BenchKinematics& bench, const Grasp& grasp,
+                                  int contact_index, const Eigen::Vector2d& omega,
+                                  const ManipulationOptions& options) {
   if (!omega.allFinite()) throw InvalidArgument("PlanStraightRoll: the roll is not finite");
+  ManipulationPlan plan;
+  if (!StartReconfiguration(bench, grasp, contact_index, options, "PlanStraightRoll", &plan))
+    return plan;
   const GraspContact& moving = grasp.contacts[U(contact_index)];
   const double r_f = TipRadius(bench, moving.finger);
   const ReconfigurationOptions& ro = options.reconfiguration;
-  ManipulationPlan plan;
-  plan.kind = PlanKind::kReconfiguration;
-  plan.sample_period_s = ro.sample_period_s > 0.0 ? ro.sample_period_s : options.sample_period_s;
-  plan.moving_contact = contact_index;
   plan.target = RollStraight(*RollingSystem(grasp.object, r_f), moving.x, omega);
-  for (const GraspContact& c : grasp.contacts) {
-    if (!StartFinger(bench, grasp, c, /*moving=*/&c == &moving, &plan)) return plan;
-  }
-  plan.X_PO.push_back(grasp.X_PO);
   std::vector<Segment> staircase;
   for (int i = 0; i < ro.sub_moves; ++i)
     for (int input = 0; input < 2; ++input)
@@ -1138,29 +1154,17 @@ ManipulationPlan PlanStraightRoll(const BenchKinematics& bench, const Grasp& gra
 ManipulationPlan PlanReconfiguration(const BenchKinematics& bench, const Grasp& grasp,
                                      int contact_index, const ContactCoords& target,
                                      const ManipulationOptions& options) {
-  ValidateGrasp(bench, grasp);
-  ValidateOptions(options);
-  if (contact_index < 0 || contact_index >= static_cast<int>(grasp.contacts.size()))
-    throw InvalidArgument("PlanReconfiguration: contact index " + std::to_string(contact_index) +
-                          " outside [0, " + std::to_string(grasp.contacts.size()) + ")");
-  const bool sphere = grasp.object.kind == ObjectSurface::Kind::kSphere;
   if (!target.allFinite() || std::abs(target[0]) >= kPi / 2 ||
       (grasp.object.kind != ObjectSurface::Kind::kPlane && std::abs(target[2]) >= kPi / 2))
     throw InvalidArgument(
         "PlanReconfiguration: target is not finite or outside the chart (|u| < pi/2)");
+  ManipulationPlan plan;
+  plan.target = target;
+  if (!StartReconfiguration(bench, grasp, contact_index, options, "PlanReconfiguration", &plan))
+    return plan;
   const GraspContact& moving = grasp.contacts[U(contact_index)];
   const double r_f = TipRadius(bench, moving.finger);
-
   const ReconfigurationOptions& ro = options.reconfiguration;
-  ManipulationPlan plan;
-  plan.kind = PlanKind::kReconfiguration;
-  plan.sample_period_s = ro.sample_period_s > 0.0 ? ro.sample_period_s : options.sample_period_s;
-  plan.moving_contact = contact_index;
-  plan.target = target;
-  for (const GraspContact& c : grasp.contacts) {
-    if (!StartFinger(bench, grasp, c, /*moving=*/&c == &moving, &plan)) return plan;
-  }
-  plan.X_PO.push_back(grasp.X_PO);
 
   // SUPCI on the rolling system of this finger and object, in sub-moves;
   // each pass is executed by the sampler.

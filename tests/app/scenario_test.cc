@@ -384,6 +384,26 @@ TEST(ScenarioTest, CubeFingersRollOnTheirEdges) {
   EXPECT_EQ(j["object"]["grasp"], "cube_edge");
 }
 
+// Two rounds of hinges (config/scenarios/ci/cube_edge_rolling_30.yaml, sim
+// seed 5): hinged by ~20° the fingers' centres are ~1.5 mm nearer the cube's
+// centre at the same squeeze, and unless the depth input counts that back
+// the closing after each roll backs them off; this seed then lost the cube
+// at 22°.
+TEST(ScenarioTest, CubeFingersRollOnTheirEdgesTwice) {
+  const ScenarioResult r =
+      RunScenario(LoadScenario(Source("config/scenarios/ci/cube_edge_rolling_30.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.reconfigurations.rolled, 8);
+  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+  std::printf("cube rolled on its edges twice: %.2f deg of 30 deg about z\n", got);
+  EXPECT_NEAR(got, 30.0, 2.5);
+  EXPECT_NEAR(r.translation_m.z(), units::InchesToMetres(5.0), units::InchesToMetres(0.3));
+}
+
 // A translation moves the home grasp with the object: the regrasps of a
 // later rotation return the fingers to where the translation left them
 // (config/scenarios/ci/translate_then_rotate_ball.yaml). Before, they went

@@ -156,10 +156,12 @@ class Daemon {
   // The acquisition closes on the cube's edges (centre to surface a√2, not a).
   bool CubeHeldOnEdges() const { return cube_grasp_distance_m_ > 1.1 * cube_half_width_m_; }
   // Rolling on the cube's faces (sphere on plane, one face per finger).
-  std::unique_ptr<control::BenchTrajectory> PlanRollingOnCubeFaces(const control::PlanRequest& r,
-                                                                   std::string* why);
-  std::unique_ptr<control::BenchTrajectory> PlanRollingOnCubeEdges(const control::PlanRequest& r,
-                                                                   std::string* why);
+  std::unique_ptr<control::BenchTrajectory> PlanRollingOnCube(const control::PlanRequest& r,
+                                                              std::string* why);
+  // A roll on an edge whose contact leaves it (near a face or a corner):
+  // the refusal; otherwise plan.build.
+  planning::PlanCheck EdgeContactCheck(const planning::ManipulationPlan& plan,
+                                       std::pair<int, int> edge, int finger) const;
   // One finger's rolling plan: its joints, and the offset from the measured
   // joints that its first sample is carried by.
   struct PlannedRoll {

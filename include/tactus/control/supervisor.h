@@ -373,6 +373,11 @@ class Supervisor {
   // Closing under the slip controller starts now for the fingers in `mask`:
   // the iteration count restarts and their travel limit counts from here.
   void StartClosing(std::uint32_t mask);
+  // kDepth: finger f's centre distance |F − c| from the expected object centre
+  // at the commanded joints (the depth input's measure), from its fingertip
+  // pose X_Sf = FK(joints_[f]) when the caller has it.
+  double CentreDistance(std::size_t f) const;
+  double CentreDistance(std::size_t f, const Pose& X_Sf) const;
   // After a manipulation motion (rotation step, regrasp phase, release phase).
   void NextManipulationStep(double now_s);
   bool RequestRotationStep(double now_s);
@@ -414,6 +419,15 @@ class Supervisor {
   // kDepth: how far the object has been moved from its resting centre (palm
   // frame): the lift, then each completed translation; zero again on release.
   Vector3 object_moved_P_ = Vector3::Zero();
+  // kDepth: per finger, what the rolls since it was last at its home grasp
+  // changed its centre distance |F − c| by. A planned roll keeps the
+  // contact's squeeze (on the ball |F − c| stays; hinged by φ about a
+  // cube's edge d out, with the centre ρ from the edge, it shortens by about
+  // ρ (1 − cos φ) d / (d + ρ), 1.5 mm at 20°), so the depth input counts it
+  // back: depth = touch − |F − c| + offset. Zero at the acquire and whenever
+  // the finger regrasps to its home pose (decision 56).
+  std::array<double, kFingers> depth_offset_m_{};
+  std::array<double, kFingers> roll_start_distance_m_{};  // |F − c| when the roll began
   Vector3 translation_P_ = Vector3::Zero();  // the translation under way
   bool holding_object_ = false;  // acquired and not released since
   // The manipulation sequence.
