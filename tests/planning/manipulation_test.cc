@@ -703,6 +703,10 @@ TEST(ManipulationConfigTest, ThrowsNamingFileFieldAndValueForBadReconfigurationS
        "retry_chart_turns_deg", "270"},
       {"retry_chart_turns_deg: [45, -45, 90]", "retry_chart_turns_deg: 45",
        "retry_chart_turns_deg", "list"},
+      {"edge_radius_in: 0.02", "edge_radius_in: 0", "edge_radius", "0"},
+      {"edge_planner: straight", "edge_planner: bent", "edge_planner", "bent"},
+      {"edge_face_margin_deg: 5", "edge_face_margin_deg: 50", "edge_face_margin_deg", "50"},
+      {"edge_end_margin_in: 0.5", "edge_end_margin_in: 10", "edge_end_margin", "0.254"},
   };
   for (const auto& c : cases) {
     std::string text = shipped;
@@ -725,6 +729,14 @@ TEST(ManipulationConfigTest, ThrowsNamingFileFieldAndValueForBadReconfigurationS
     }
     std::remove(path.c_str());
   }
+}
+
+TEST(ManipulationConfigTest, EdgeRollingIsReadInSiUnits) {
+  const ReconfigurationOptions& ro = Options().reconfiguration;
+  EXPECT_NEAR(ro.edge_radius_m, units::InchesToMetres(0.02), 1e-15);
+  EXPECT_NEAR(ro.edge_face_margin_rad, 5 * kDeg, 1e-12);
+  EXPECT_NEAR(ro.edge_end_margin_m, units::InchesToMetres(0.5), 1e-15);
+  EXPECT_FALSE(ro.edge_supci);
 }
 
 TEST(ManipulationConfigTest, RetryChartTurnsAreReadInRadians) {
