@@ -7,6 +7,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "tactus/kinematics/inverse_kinematics.h"
 #include "tactus/planning/manipulation.h"
 #include "tactus/planning/systems.h"
 
@@ -178,6 +179,60 @@ BENCHMARK(BM_FixedPointRotation30)
     ->Arg(static_cast<int>(contact::FingerModel::kPointWithFriction))
     ->Arg(static_cast<int>(contact::FingerModel::kCompliantFinger))
     ->Unit(benchmark::kMillisecond);
+
+// Rolling on a cube's edge (decision 56): finger 4 on the vertical edge of
+// the cube turned 45°, the cube then turned 5° about z; the target
+// (EdgeRollTarget, the hinge back to the home orientation) and the plan to
+// it. Arg 0: the straight roll (PlanStraightRoll, the default); 1: SUPCI to
+// the same end (edge_planner: supci).
+void BM_EdgeRoll(benchmark::State& state) {
+  const ManipulationOptions shipped =
+      LoadManipulationConfig(std::string(TACTUS_SOURCE_DIR) + "/config/manipulation.yaml");
+  const int finger = 3;
+  const double r_f = Bench().tip_radius_m[3], in = 0.0254;
+  const Vector3 centre = in * Vector3(47, 47, 12.6);
+  Pose X_PE0 = Pose::Identity();
+  X_PE0.linear().col(0) = Vector3::UnitY();
+  X_PE0.linear().col(1) = Vector3::UnitZ();
+  X_PE0.linear().col(2) = Vector3::UnitX();
+  X_PE0.translation() = centre - 4.066 * in * Vector3::UnitX();
+  const contact::ObjectSurface edge =
+      contact::ObjectSurface::Edge(shipped.reconfiguration.edge_radius_m);
+  ContactCoords x0 = ContactCoords::Zero();
+  x0[4] = -1.0;
+  const double squeeze = 0.002;
+  const auto joints = [&](const Pose& X_PF) {
+    const Pose X_Sf = Bench().X_PS[finger].inverse(Eigen::Isometry) * X_PF *
+                      Bench().X_fF(finger).inverse(Eigen::Isometry);
+    JointVector q = JointVector::Zero();
+    kinematics::NearestSolution(Bench().model, kinematics::SolveIk(Bench().model, X_Sf),
+                                JointVector::Zero(), kinematics::NearestOptions{}, &q);
+    return q;
+  };
+  const Pose X_PF_home = X_PE0 * FingerCentreInObject(x0, r_f, edge, squeeze);
+  const JointVector q_home = joints(X_PF_home);
+  Pose turn = Pose::Identity();
+  turn.linear() = Eigen::AngleAxisd(5 * kDeg, Vector3::UnitZ()).toRotationMatrix();
+  turn.translation() = centre - turn.linear() * centre;
+  Grasp g;
+  g.object = edge;
+  g.X_PO = turn * X_PE0;
+  g.squeeze_m = squeeze;
+  g.contacts.push_back(
+      {finger,
+       ContactFromJoints(Bench(), finger, joints(turn * X_PF_home), g.X_PO, edge).x,
+       contact::FingerModel::kCompliantFinger});
+  const ManipulationOptions& plan_options = shipped;
+  ManipulationPlan p;
+  for (auto _ : state) {
+    const EdgeRoll roll = EdgeRollTarget(Bench(), g, 0, q_home);
+    p = state.range(0) == 0 ? PlanStraightRoll(Bench(), g, 0, roll.omega, plan_options)
+                            : PlanReconfiguration(Bench(), g, 0, roll.end, plan_options);
+    benchmark::DoNotOptimize(p);
+  }
+  Report(state, p);
+}
+BENCHMARK(BM_EdgeRoll)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void BM_CheckPlan(benchmark::State& state) {
   const ManipulationOptions o = Options(1e-3);
