@@ -187,6 +187,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   sim::SelectObject(model, sc.object);
   if (sc.finger_type) sim::SelectFingerType(model, *sc.finger_type);
   if (sc.object_yaw_rad) model.object.yaw_rad = *sc.object_yaw_rad;
+  if (sc.object_mass_kg) model.object.mass_kg = *sc.object_mass_kg;
   if (sc.pad_noise_sigma_v) model.pads.noise_sigma_v = *sc.pad_noise_sigma_v;
   // Perturbation: true joint = believed + δ, so the true motors are C⁻¹δ further
   // along than the encoders say; the fixed `zero_offset_error` reads the other way.
@@ -727,6 +728,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
        {{"name", sc.object},
         {"grasp", cfg.AcquireGrasp()},
         {"yaw_rad", model.object.yaw_rad},
+        {"mass_kg", model.object.mass_kg},
         {"radius_m", model.object.shape == sim::ObjectShape::kSphere ? json(model.object.radius_m)
                                                                      : json(nullptr)},
         {"half_extents_m", model.object.shape == sim::ObjectShape::kSphere

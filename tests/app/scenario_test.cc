@@ -285,6 +285,25 @@ TEST(ScenarioTest, CubeFaceSwitchFromFaceTwoToFiveCompletesWithTheCubeHeld) {
   EXPECT_EQ(j["object"]["contact_faces"], json::array({1, 3, 5, 4}));
 }
 
+// `sim.object_mass_kg` reaches the simulated ball: a ten times heavier ball
+// sags further in the same grasp (the slip controller's grip does not
+// depend on the weight; docs/results.md "How heavy an object").
+TEST(ScenarioTest, TheObjectMassOverrideReachesThePhysics) {
+  const auto lifted = [](double mass_kg) {
+    Scenario sc = LoadScenario(Source("config/scenarios/acquire_ball.yaml"));
+    sc.object_mass_kg = mass_kg;
+    const ScenarioResult r = RunScenario(sc, {});
+    EXPECT_EQ(r.outcome, "completed") << r.reason;
+    EXPECT_FALSE(r.dropped) << r.drop_reason;
+    EXPECT_NEAR(json::parse(r.json)["object"]["mass_kg"].get<double>(), mass_kg, 1e-12);
+    return r.lifted_height_m.value_or(0.0);
+  };
+  const double light = lifted(0.3), heavy = lifted(3.0);
+  std::printf("lifted centre: 0.3 kg at %.2f mm, 3 kg at %.2f mm\n", light * 1e3, heavy * 1e3);
+  EXPECT_GT(light - heavy, 0.2e-3);
+  EXPECT_LT(light - heavy, 5e-3);
+}
+
 // Table 6.2's edge grasps in CI (config/scenarios/ci/cube_edge_translate_x.yaml):
 // the cube turned 45°, the compliant fingers close on its vertical edges
 // under the depth-input slip controller (seed 6.4.2), lift it and carry it
@@ -750,6 +769,7 @@ TEST(ScenarioTest, MalformedFilesAreRefusedWithLineAndField) {
       {"empty_grasp", "grasp: ''\nsteps: [enable]\n", "must name an acquisition"},
       {"yaw_past_half_turn", "sim: {object_yaw_deg: 200}\nsteps: [enable]\n",
        "sim.object_yaw_deg: must be within"},
+      {"massless_object", "sim: {object_mass_kg: 0}\nsteps: [enable]\n", "object_mass_kg"},
   };
   testing_files::ExpectRefused(cases);
   // `move` takes the finger list as `acquire` does, or the command's mask.

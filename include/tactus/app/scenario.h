@@ -66,6 +66,10 @@ struct Scenario {
   /// Overrides the object's resting yaw about palm z (`sim.object_yaw_deg`):
   /// 45° turns the cube's edges to the fingers.
   std::optional<double> object_yaw_rad;
+  /// Overrides the object's mass (`sim.object_mass_kg`), e.g. to find how
+  /// heavy an object the slip controller holds (seed 6.4.2 proposed the
+  /// object's weight as an input) [kg].
+  std::optional<double> object_mass_kg;
   std::optional<std::uint64_t> seed;  ///< overrides the daemon config's `seed`
   std::optional<double> pad_noise_sigma_v;  ///< overrides `sim.pads.noise_sigma_v` [V]
   /// Overrides `sim.finger_type` (testbed.yaml `sim.finger_types`: compliant | rigid).
