@@ -143,13 +143,19 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
     const auto x = slip_->InputIndex("x");
     const auto depth = slip_->InputIndex("depth");
     const auto position = x ? x : depth;
-    if (!force || !position || *force != 0 || *position != 1)
+    const auto weight = slip_->InputIndex("weight");
+    const std::size_t n_inputs = slip_->inputs.size();
+    if (!force || !position || *force != 0 || *position != 1 ||
+        (n_inputs == 3 && (!weight || *weight != 2)) || n_inputs > 3)
       throw ConfigError(controller_file +
                         ": inputs: the slip controller needs inputs 'force' then 'x' (the "
-                        "seed's station x) or 'depth' (past the expected contact)");
+                        "seed's station x) or 'depth' (past the expected contact), and "
+                        "optionally 'weight' (the object's, seed 6.4.2)");
     slip_ws_ = std::make_unique<fuzzy::Workspace>(*slip_);
     control::AcquireConfig acq;
     acq.centre_P = target.p_PoOo_P;
+    acq.weight_input = weight.has_value();
+    acq.object_weight_n = config_.acquire_object_mass_kg * units::kStandardGravity;
     if (depth) {
       acq.position_input = control::AcquireConfig::PositionInput::kDepth;
       for (std::size_t f = 0; f < 4; ++f) {

@@ -269,6 +269,7 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
   if (const auto per = acq.Find("object_gains"))
     for (const std::string& key : GraspKeys(*per, "gain", c.bench_file, &bench_names))
       c.acquire_object_gains[key] = (*per)[key].NumberIn(0.01, 1.0);
+  if (const auto f = acq.Find("object_mass_kg")) c.acquire_object_mass_kg = f->NumberIn(0.0, 50.0);
   c.acquire_max_iterations = static_cast<int>(acq["max_iterations"].NumberIn(1, 1000));
   c.acquire_travel_limit_m = config::ReadLength(acq, "travel_limit");
   c.acquire_lift_m = config::ReadLength(acq, "lift");

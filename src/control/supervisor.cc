@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <span>
 
+#include "tactus/core/units.h"
 #include "tactus/kinematics/forward_kinematics.h"
 
 namespace tactus::control {
@@ -237,6 +239,12 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
       if (std::strcmp(c.name.data(), "lease_timeout_s") == 0) {
         if (!(c.value >= 0.05 && c.value <= 10.0)) return RejectCode::kOutOfRange;
         config_.lease_timeout_s = c.value;
+        return RejectCode::kNone;
+      }
+      if (std::strcmp(c.name.data(), "object_mass_kg") == 0) {  // the weight input's object
+        if (!(c.value >= 0.0 && c.value <= 50.0)) return RejectCode::kOutOfRange;
+        if (s == SupervisorState::kMoving) return RejectCode::kIllegalInState;
+        acquire_.object_weight_n = c.value * units::kStandardGravity;
         return RejectCode::kNone;
       }
       // Modes by code, the index of their name (ManipulateConfig::k*Names).
@@ -586,9 +594,10 @@ bool Supervisor::ClosingStep(std::uint32_t mask, BenchJoints* target, bool* sett
     double position = X_Sf.translation().x();
     if (acquire_.position_input == AcquireConfig::PositionInput::kDepth)
       position = acquire_.touch_distance_m[f] - CentreDistance(f, X_Sf) + depth_offset_m_[f];
-    const double inputs[2] = {max_volts_[f], position};
+    const double inputs[3] = {max_volts_[f], position, acquire_.object_weight_n};
     const fuzzy::EvalStatus status = fuzzy::Evaluate(
-        *acquire_.controller, inputs, fuzzy::Defuzzifier::kExactCentroid, *acquire_.workspace);
+        *acquire_.controller, std::span<const double>(inputs, acquire_.weight_input ? 3 : 2),
+        fuzzy::Defuzzifier::kExactCentroid, *acquire_.workspace);
     const double delta = acquire_.workspace->outputs[0];
     if (status != fuzzy::EvalStatus::kOk || !std::isfinite(delta)) {
       HaltAllBoards();

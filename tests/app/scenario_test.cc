@@ -304,6 +304,32 @@ TEST(ScenarioTest, TheObjectMassOverrideReachesThePhysics) {
   EXPECT_LT(light - heavy, 5e-3);
 }
 
+// The object's weight as a slip-controller input (seed 6.4.2;
+// config/scenarios/ci/rotate_heavy_ball_weight.yaml): a 3 kg ball goes
+// round 90° when the controller is told its mass, and drops when it is
+// told the bench's 0.3 kg (the seed's controller then).
+TEST(ScenarioTest, AHeavyBallIsHeldWhenTheSlipControllerKnowsItsWeight) {
+  const Scenario told = LoadScenario(Source("config/scenarios/ci/rotate_heavy_ball_weight.yaml"));
+  const ScenarioResult r = RunScenario(told, {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+  Scenario blind = told;
+  bool changed = false;
+  for (ScenarioStep& step : blind.steps)
+    if (step.command.kind == control::CommandKind::kSetParameter) {
+      step.command.value = 0.3;
+      changed = true;
+    }
+  ASSERT_TRUE(changed);
+  const ScenarioResult b = RunScenario(blind, {});
+  std::printf("3 kg ball: %.2f deg of 90 told its weight; told 0.3 kg: %s, dropped %d\n", got,
+              b.outcome.c_str(), b.dropped ? 1 : 0);
+  EXPECT_NEAR(got, 90.0, 1.0);
+  EXPECT_TRUE(b.dropped);
+}
+
 // Table 6.2's edge grasps in CI (config/scenarios/ci/cube_edge_translate_x.yaml):
 // the cube turned 45°, the compliant fingers close on its vertical edges
 // under the depth-input slip controller (seed 6.4.2), lift it and carry it

@@ -148,6 +148,17 @@ TEST(SupervisorTest, IllegalCommandsAreRejectedAndMoveNothing) {
   EXPECT_TRUE(rig.plans_.empty());
 }
 
+// set-parameter object_mass_kg tells the slip controller's weight input the
+// object's mass (seed 6.4.2), 0..50 kg; outside, nothing changes.
+TEST(SupervisorTest, ObjectMassParameterSetsTheWeightInput) {
+  Rig rig;
+  EXPECT_EQ(rig.SetParameter("object_mass_kg", 3.0), RejectCode::kNone);
+  EXPECT_NEAR(rig.sup_->object_weight_n(), 3.0 * 9.80665, 1e-12);
+  EXPECT_EQ(rig.SetParameter("object_mass_kg", -1.0), RejectCode::kOutOfRange);
+  EXPECT_EQ(rig.SetParameter("object_mass_kg", 60.0), RejectCode::kOutOfRange);
+  EXPECT_NEAR(rig.sup_->object_weight_n(), 3.0 * 9.80665, 1e-12);
+}
+
 // set-parameter reconfigure: 0 none, 1 regrasp, 2 rolling; anything else is
 // out of range and changes nothing.
 TEST(SupervisorTest, ReconfigureParameterTakesTheThreeModes) {

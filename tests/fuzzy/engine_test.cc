@@ -377,6 +377,38 @@ TEST(EngineTest, GivesAnOutputEverywhereInRangeAndAReusedWorkspaceAgrees) {
   }
 }
 
+// The weight input (seed 6.4.2, slip_ball_weight.yaml): for a light object
+// (the 0.3 kg ball, 2.94 N) the controller is the seed's exactly, both
+// defuzzifiers, over the whole range; for a heavy one (3 kg) it never asks
+// for less pressing and somewhere asks for more.
+TEST(EngineTest, TheWeightControllerIsTheSeedsForALightObjectAndPressesHarderForAHeavyOne) {
+  const Controller seed = LoadController(ConfigPath("slip_ball.yaml"));
+  const Controller weighed = LoadController(ConfigPath("slip_ball_weight.yaml"));
+  ASSERT_EQ(weighed.inputs.size(), 3u);
+  ASSERT_EQ(weighed.inputs[2].name, "weight");
+  Workspace ws_seed(seed), ws_weighed(weighed);
+  const Variable& f = seed.inputs[0];
+  const Variable& x = seed.inputs[1];
+  int firmer = 0;
+  for (const Defuzzifier d : {Defuzzifier::kExactCentroid, Defuzzifier::kSeed})
+    for (int i = 0; i <= 40; ++i)
+      for (int j = 0; j <= 40; ++j) {
+        const double force = f.min + (f.max - f.min) * i / 40.0;
+        const double pos = x.min + (x.max - x.min) * j / 40.0;
+        const double in2[2] = {force, pos};
+        ASSERT_EQ(Evaluate(seed, in2, d, ws_seed), EvalStatus::kOk);
+        const double light[3] = {force, pos, 0.3 * 9.80665};
+        ASSERT_EQ(Evaluate(weighed, light, d, ws_weighed), EvalStatus::kOk);
+        EXPECT_EQ(ws_weighed.outputs[0], ws_seed.outputs[0]) << force << " V, " << pos << " m";
+        const double heavy[3] = {force, pos, 3.0 * 9.80665};
+        ASSERT_EQ(Evaluate(weighed, heavy, d, ws_weighed), EvalStatus::kOk);
+        // (Where both ask for the most, LP, the centroids differ by rounding.)
+        EXPECT_GE(ws_weighed.outputs[0], ws_seed.outputs[0] - 1e-9) << force << " V, " << pos;
+        firmer += ws_weighed.outputs[0] > ws_seed.outputs[0] + InchesToMetres(0.05);
+      }
+  EXPECT_GT(firmer, 100);
+}
+
 // The depth-input controllers (seed 6.4.2) are the seed's with the input
 // shifted to the contact: ball touched at station x 28.75 in (stations 33
 // in out, r_o 4.25 in), cube's face at 30.125 in (a = 2.875 in). At the

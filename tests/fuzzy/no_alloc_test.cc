@@ -50,5 +50,27 @@ TEST(FuzzyNoAllocTest, EvaluateDoesNotAllocateWhenWorkspaceBuilt) {
   }
 }
 
+TEST(FuzzyNoAllocTest, TheWeightControllerDoesNotAllocateEither) {
+  const Controller c =
+      LoadController(std::string(TACTUS_SOURCE_DIR) + "/config/fuzzy/slip_ball_weight.yaml");
+  Workspace ws(c);
+  double sum = 0.0;
+  std::size_t allocations = 0;
+  {
+    testing::AllocationCounter counter;
+    for (int i = 0; i <= 20; ++i)
+      for (int j = 0; j <= 20; ++j)
+        for (int k = 0; k <= 4; ++k) {
+          const double in[3] = {-1.0 + 7.0 * i / 20.0,
+                                units::InchesToMetres(27.0 + 5.0 * j / 20.0), 12.0 * k};
+          for (const Defuzzifier d : {Defuzzifier::kExactCentroid, Defuzzifier::kSeed})
+            if (Evaluate(c, in, d, ws) == EvalStatus::kOk) sum += ws.outputs[0];
+        }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
 }  // namespace
 }  // namespace tactus::fuzzy

@@ -92,6 +92,10 @@ struct DaemonConfig {
   }
   double acquire_tolerance_m = 0.00127;
   double acquire_gain = 1.0;
+  /// The object's mass the slip controller's weight input is told, when its
+  /// controller has one (`acquire.object_mass_kg`; set-parameter
+  /// object_mass_kg changes it) [kg].
+  double acquire_object_mass_kg = 0.3;
   /// Per object or grasp (`acquire.object_gains`, e.g. cube_edge: 0.15),
   /// instead of `acquire_gain`: an edge loads the pads more steeply than a
   /// face, and the face's gain limit-cycles there.

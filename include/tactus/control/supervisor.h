@@ -107,6 +107,10 @@ struct AcquireConfig {
   fuzzy::Workspace* workspace = nullptr;  ///< preallocated for `controller`
   enum class PositionInput : std::uint8_t { kStationX, kDepth };
   PositionInput position_input = PositionInput::kStationX;
+  /// The controller's third input, when it has one: the object's weight [N]
+  /// (seed 6.4.2), what the daemon is told (set-parameter object_mass_kg).
+  bool weight_input = false;
+  double object_weight_n = 0.0;
   /// kDepth: the object's nominal resting centre in each station frame, and
   /// each finger's centre-to-centre distance at touch (surface distance
   /// along the approach + r_f). depth = distance − |F − c|, F the finger
@@ -335,6 +339,9 @@ class Supervisor {
   const ReconfigurationCounts& reconfigurations() const { return reconfigurations_; }
   /// How fingers are reconfigured between rotation steps (config, or set-parameter `reconfigure`).
   ManipulateConfig::Reconfigure reconfigure_mode() const { return manipulate_.reconfigure; }
+  /// What the slip controller's weight input is told (set-parameter
+  /// object_mass_kg, times standard gravity) [N].
+  double object_weight_n() const { return acquire_.object_weight_n; }
   ManipulateConfig::RollGroup roll_group() const { return manipulate_.roll_group; }
   /// Face switches completed since start-up, and whether the last face
   /// switch's roll was stopped by the pads feeling the edge.

@@ -11,6 +11,7 @@ namespace tactus::units {
 
 inline constexpr double kMetresPerInch = 0.0254;  // exact, by definition
 inline constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+inline constexpr double kStandardGravity = 9.80665;  // m/s², standard gravity (exact, by definition)
 
 constexpr double InchesToMetres(double in) { return in * kMetresPerInch; }
 constexpr double MetresToInches(double m) { return m / kMetresPerInch; }
