@@ -154,7 +154,6 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
     slip_ws_ = std::make_unique<fuzzy::Workspace>(*slip_);
     control::AcquireConfig acq;
     acq.centre_P = target.p_PoOo_P;
-    acq.weight_input = weight.has_value();
     acq.object_weight_n = config_.acquire_object_mass_kg * units::kStandardGravity;
     if (depth) {
       acq.position_input = control::AcquireConfig::PositionInput::kDepth;

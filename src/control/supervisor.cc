@@ -596,7 +596,7 @@ bool Supervisor::ClosingStep(std::uint32_t mask, BenchJoints* target, bool* sett
       position = acquire_.touch_distance_m[f] - CentreDistance(f, X_Sf) + depth_offset_m_[f];
     const double inputs[3] = {max_volts_[f], position, acquire_.object_weight_n};
     const fuzzy::EvalStatus status = fuzzy::Evaluate(
-        *acquire_.controller, std::span<const double>(inputs, acquire_.weight_input ? 3 : 2),
+        *acquire_.controller, std::span<const double>(inputs, acquire_.controller->inputs.size()),
         fuzzy::Defuzzifier::kExactCentroid, *acquire_.workspace);
     const double delta = acquire_.workspace->outputs[0];
     if (status != fuzzy::EvalStatus::kOk || !std::isfinite(delta)) {

@@ -107,9 +107,9 @@ struct AcquireConfig {
   fuzzy::Workspace* workspace = nullptr;  ///< preallocated for `controller`
   enum class PositionInput : std::uint8_t { kStationX, kDepth };
   PositionInput position_input = PositionInput::kStationX;
-  /// The controller's third input, when it has one: the object's weight [N]
-  /// (seed 6.4.2), what the daemon is told (set-parameter object_mass_kg).
-  bool weight_input = false;
+  /// The controller's third input, when it has one (the daemon checks it is
+  /// named `weight`): the object's weight [N] (seed 6.4.2), what the daemon
+  /// is told (set-parameter object_mass_kg).
   double object_weight_n = 0.0;
   /// kDepth: the object's nominal resting centre in each station frame, and
   /// each finger's centre-to-centre distance at touch (surface distance
