@@ -144,17 +144,29 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
     const auto depth = slip_->InputIndex("depth");
     const auto position = x ? x : depth;
     const auto weight = slip_->InputIndex("weight");
+    const auto compliance = slip_->InputIndex("compliance");
     const std::size_t n_inputs = slip_->inputs.size();
-    if (!force || !position || *force != 0 || *position != 1 ||
-        (n_inputs == 3 && (!weight || *weight != 2)) || n_inputs > 3)
+    const std::size_t n_optional = (weight ? 1u : 0u) + (compliance ? 1u : 0u);
+    if (!force || !position || *force != 0 || *position != 1 || n_inputs != 2 + n_optional)
       throw ConfigError(controller_file +
                         ": inputs: the slip controller needs inputs 'force' then 'x' (the "
                         "seed's station x) or 'depth' (past the expected contact), and "
-                        "optionally 'weight' (the object's, seed 6.4.2)");
+                        "optionally 'weight' and 'compliance' (the object's, seed 6.4.2); got " +
+                        std::to_string(n_inputs) + " inputs");
     slip_ws_ = std::make_unique<fuzzy::Workspace>(*slip_);
     control::AcquireConfig acq;
     acq.centre_P = target.p_PoOo_P;
+    acq.weight_input = weight ? static_cast<int>(*weight) : -1;
+    acq.compliance_input = compliance ? static_cast<int>(*compliance) : -1;
     acq.object_weight_n = config_.acquire_object_mass_kg * units::kStandardGravity;
+    acq.object_compliance_m_per_v = config_.acquire_object_compliance_m_per_v;
+    acq.measure_compliance = config_.acquire_measure_compliance;
+    acq.object_radius_m = target.surface_distance_m;
+    acq.object_is_sphere = config_.acquire_object == "ball";
+    for (std::size_t f = 0; f < 4; ++f) {
+      acq.X_PS[f] = bench_.X_PS[f];
+      acq.tip_radius_m[f] = bench_.tip_radius_m[f];
+    }
     if (depth) {
       acq.position_input = control::AcquireConfig::PositionInput::kDepth;
       for (std::size_t f = 0; f < 4; ++f) {

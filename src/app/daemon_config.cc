@@ -270,6 +270,9 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
     for (const std::string& key : GraspKeys(*per, "gain", c.bench_file, &bench_names))
       c.acquire_object_gains[key] = (*per)[key].NumberIn(0.01, 1.0);
   if (const auto f = acq.Find("object_mass_kg")) c.acquire_object_mass_kg = f->NumberIn(0.0, 50.0);
+  if (const auto f = acq.Find("object_compliance_mm_per_v"))
+    c.acquire_object_compliance_m_per_v = f->NumberIn(0.0, 1000.0) * 1e-3;
+  if (const auto f = acq.Find("measure_compliance")) c.acquire_measure_compliance = f->Bool();
   c.acquire_max_iterations = static_cast<int>(acq["max_iterations"].NumberIn(1, 1000));
   c.acquire_travel_limit_m = config::ReadLength(acq, "travel_limit");
   c.acquire_lift_m = config::ReadLength(acq, "lift");

@@ -188,6 +188,11 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   if (sc.finger_type) sim::SelectFingerType(model, *sc.finger_type);
   if (sc.object_yaw_rad) model.object.yaw_rad = *sc.object_yaw_rad;
   if (sc.object_mass_kg) model.object.mass_kg = *sc.object_mass_kg;
+  if (sc.object_stiffness_n_m) {
+    auto& m = model.object.material;
+    m.damping_n_s_m *= std::sqrt(*sc.object_stiffness_n_m / m.stiffness_n_m);
+    m.stiffness_n_m = *sc.object_stiffness_n_m;
+  }
   if (sc.pad_noise_sigma_v) model.pads.noise_sigma_v = *sc.pad_noise_sigma_v;
   // Perturbation: true joint = believed + δ, so the true motors are C⁻¹δ further
   // along than the encoders say; the fixed `zero_offset_error` reads the other way.
@@ -593,6 +598,12 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   r.controller_zero_offsets_rad = calibration.applied_rad;
   r.calibrations = calibration.runs;
   r.reconfigurations = daemon.supervisor().reconfigurations();
+  const contact::GraspComplianceFit& fit = daemon.supervisor().compliance_fit();
+  r.compliance_used_m_per_v = daemon.supervisor().object_compliance_m_per_v();
+  r.compliance_measured = fit.valid();
+  r.compliance_measured_m_per_v = fit.compliance_m_per_v();
+  r.compliance_samples = fit.samples();
+  r.compliance_seed_index_per_v = fit.seed_index_per_v();
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
@@ -729,6 +740,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
         {"grasp", cfg.AcquireGrasp()},
         {"yaw_rad", model.object.yaw_rad},
         {"mass_kg", model.object.mass_kg},
+        {"stiffness_n_m", model.object.material.stiffness_n_m},
         {"radius_m", model.object.shape == sim::ObjectShape::kSphere ? json(model.object.radius_m)
                                                                      : json(nullptr)},
         {"half_extents_m", model.object.shape == sim::ObjectShape::kSphere
@@ -781,6 +793,14 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
        {{"rolled", r.reconfigurations.rolled},
         {"regrasped", r.reconfigurations.regrasped},
         {"rolls_refused", r.reconfigurations.rolls_refused}}},
+      {"compliance",
+       {{"used_m_per_v", r.compliance_used_m_per_v},
+        {"measured", r.compliance_measured},
+        {"measured_m_per_v",
+         r.compliance_measured ? json(r.compliance_measured_m_per_v) : json(nullptr)},
+        {"samples", r.compliance_samples},
+        {"seed_index_per_v",
+         r.compliance_measured ? json(r.compliance_seed_index_per_v) : json(nullptr)}}},
       {"max_pad_force_n", r.max_pad_force_n},
       {"max_finger_normal_force_n", r.max_finger_normal_force_n},
       {"sim_time_s", r.sim_time_s},

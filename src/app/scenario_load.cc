@@ -259,8 +259,10 @@ Scenario LoadScenario(const std::string& path) {
   if (const auto sim = root.Find("sim")) {
     CheckKeys(*sim, {"pad_noise_sigma_v", "pad_noise_sigma_mv", "zero_offset_error_deg",
                      "zero_offset_error_rad", "finger_type", "oracle_zero_offset_fraction",
-                     "object_yaw_deg", "object_yaw_rad", "object_mass_kg"});
+                     "object_yaw_deg", "object_yaw_rad", "object_mass_kg", "object_stiffness_n_m"});
     if (const auto f = sim->Find("object_mass_kg")) sc.object_mass_kg = f->NumberIn(0.01, 20.0);
+    if (const auto f = sim->Find("object_stiffness_n_m"))
+      sc.object_stiffness_n_m = f->NumberIn(100.0, 1.0e7);
     if (const auto q = config::FindQuantity(*sim, "object_yaw", {config::kAngleUnits})) {
       const double yaw = q->to_si * q->field.Number();
       if (!(std::abs(yaw) <= std::numbers::pi))

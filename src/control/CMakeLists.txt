@@ -3,4 +3,4 @@
 tactus_add_layer(control
   SOURCES trajectory.cc contour_streamer.cc timing.cc command.cc supervisor.cc move_planner.cc
           async_board.cc
-  PUBLIC_DEPS tactus::core tactus::kinematics tactus::board tactus::fuzzy)
+  PUBLIC_DEPS tactus::core tactus::kinematics tactus::board tactus::fuzzy tactus::contact)

@@ -241,6 +241,19 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
         config_.lease_timeout_s = c.value;
         return RejectCode::kNone;
       }
+      if (std::strcmp(c.name.data(), "object_compliance_mm_per_v") == 0) {  // the compliance input
+        if (!(c.value >= 0.0 && c.value <= 1000.0)) return RejectCode::kOutOfRange;
+        if (s == SupervisorState::kMoving) return RejectCode::kIllegalInState;
+        acquire_.object_compliance_m_per_v = c.value * 1e-3;
+        compliance_m_per_v_ = acquire_.object_compliance_m_per_v;  // told, until measured
+        return RejectCode::kNone;
+      }
+      if (std::strcmp(c.name.data(), "measure_compliance") == 0) {  // 0 told, 1 measured at acquire
+        if (!IsModeCode(c.value, 2)) return RejectCode::kOutOfRange;
+        if (s == SupervisorState::kMoving) return RejectCode::kIllegalInState;
+        acquire_.measure_compliance = c.value != 0.0;
+        return RejectCode::kNone;
+      }
       if (std::strcmp(c.name.data(), "object_mass_kg") == 0) {  // the weight input's object
         if (!(c.value >= 0.0 && c.value <= 50.0)) return RejectCode::kOutOfRange;
         if (s == SupervisorState::kMoving) return RejectCode::kIllegalInState;
@@ -594,9 +607,14 @@ bool Supervisor::ClosingStep(std::uint32_t mask, BenchJoints* target, bool* sett
     double position = X_Sf.translation().x();
     if (acquire_.position_input == AcquireConfig::PositionInput::kDepth)
       position = acquire_.touch_distance_m[f] - CentreDistance(f, X_Sf) + depth_offset_m_[f];
-    const double inputs[3] = {max_volts_[f], position, acquire_.object_weight_n};
+    std::array<double, 4> inputs{max_volts_[f], position, 0.0, 0.0};
+    if (acquire_.weight_input >= 0)
+      inputs[static_cast<std::size_t>(acquire_.weight_input)] = acquire_.object_weight_n;
+    if (acquire_.compliance_input >= 0)
+      inputs[static_cast<std::size_t>(acquire_.compliance_input)] = compliance_m_per_v_;
     const fuzzy::EvalStatus status = fuzzy::Evaluate(
-        *acquire_.controller, std::span<const double>(inputs, acquire_.controller->inputs.size()),
+        *acquire_.controller,
+        std::span<const double>(inputs.data(), acquire_.controller->inputs.size()),
         fuzzy::Defuzzifier::kExactCentroid, *acquire_.workspace);
     const double delta = acquire_.workspace->outputs[0];
     if (status != fuzzy::EvalStatus::kOk || !std::isfinite(delta)) {
@@ -728,6 +746,39 @@ void Supervisor::StartClosing(std::uint32_t mask) {
           kinematics::ForwardKinematics(*acquire_.model, joints_[f]).translation().x();
 }
 
+void Supervisor::MeasureCompliance(double now_s) {
+  constexpr double kInContactV = 0.1;  // both fingers of a pair felt the object
+  constexpr std::array<std::array<std::size_t, 2>, contact::GraspComplianceFit::kPairs> kPairs{
+      {{0, 2}, {1, 3}}};
+  for (std::size_t p = 0; p < kPairs.size(); ++p) {
+    const auto [a, b] = kPairs[p];
+    if (((hand_mask_ >> a) & 1u) == 0 || ((hand_mask_ >> b) & 1u) == 0) continue;
+    if (max_volts_[a] <= kInContactV || max_volts_[b] <= kInContactV) continue;
+    Vector3 F_P[2];
+    for (std::size_t i = 0; i < 2; ++i) {
+      const std::size_t f = i == 0 ? a : b;
+      const Pose X_Sf = kinematics::ForwardKinematics(*acquire_.model, joints_[f]);
+      F_P[i] = acquire_.X_PS[f] *
+               (X_Sf.translation() - acquire_.tip_radius_m[f] * X_Sf.linear().col(0));
+    }
+    const double width = (F_P[0] - F_P[1]).norm();
+    const double r_f = 0.5 * (acquire_.tip_radius_m[a] + acquire_.tip_radius_m[b]);
+    const double r_o = acquire_.object_radius_m;
+    const double ss =
+        acquire_.object_is_sphere
+            ? contact::SharedSpaceSphere(0.5 * width, r_f, r_o)
+            : contact::SharedSpaceFlat(contact::CapHeight(r_o, r_f, 0.5 * width), r_f);
+    compliance_fit_.Add(p, width, max_volts_[a], max_volts_[b], ss);
+  }
+  if (!acquire_.measure_compliance || !compliance_fit_.valid()) return;
+  compliance_m_per_v_ = std::max(0.0, compliance_fit_.compliance_m_per_v());
+  if (!compliance_reported_) {
+    compliance_reported_ = true;
+    Event(now_s, "compliance measured: %.2f mm/V from %d samples (seed index %.3f per V)",
+          compliance_m_per_v_ * 1e3, compliance_fit_.samples(), compliance_fit_.seed_index_per_v());
+  }
+}
+
 void Supervisor::NextAcquireStep(double now_s) {
   if (acquire_phase_ == AcquirePhase::kLift) {
     acquire_phase_ = AcquirePhase::kNone;
@@ -739,7 +790,13 @@ void Supervisor::NextAcquireStep(double now_s) {
     Enter(SupervisorState::kIdle, now_s, "acquired: closed and lifted");
     return;
   }
-  if (acquire_phase_ == AcquirePhase::kApproach) StartClosing(hand_mask_);
+  if (acquire_phase_ == AcquirePhase::kApproach) {
+    StartClosing(hand_mask_);
+    compliance_fit_.Reset();  // a new object, or the same one again: measured afresh
+    compliance_reported_ = false;
+    compliance_m_per_v_ = acquire_.object_compliance_m_per_v;
+  }
+  MeasureCompliance(now_s);
   BenchJoints target = joints_;
   bool settled = true;
   double largest = 0.0;

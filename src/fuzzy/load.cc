@@ -28,7 +28,8 @@ void CheckKeys(const Field& f, const std::vector<std::string>& allowed) {
 }
 
 // A variable's range key fixes its unit: `range` (dimensionless), `range_m` /
-// `range_in`, `range_rad` / `range_deg`, `range_v`, `range_n` / `range_lbf`.
+// `range_in`, `range_rad` / `range_deg`, `range_v`, `range_n` / `range_lbf`,
+// `range_m_per_v` / `range_mm_per_v`.
 // Every other number of the variable is written in that same unit.
 struct Scale {
   double to_si = 1.0;
@@ -38,12 +39,14 @@ struct Scale {
 
 const std::vector<std::string> kRangeKeys = {"range",     "range_m",   "range_in",
                                              "range_rad", "range_deg", "range_v",
-                                             "range_mv",  "range_n",   "range_lbf"};
+                                             "range_mv",  "range_n",   "range_lbf",
+                                             "range_m_per_v", "range_mm_per_v"};
 
 Scale ReadRange(const Field& v, double* min, double* max) {
   auto q = config::FindQuantity(v, "range",
                                 {config::kNoUnit, config::kLengthUnits, config::kAngleUnits,
-                                 config::kVoltageUnits, config::kForceUnits});
+                                 config::kVoltageUnits, config::kForceUnits,
+                                 config::kCompliancePerVoltUnits});
   if (!q)
     v.Fail(
         "missing range: give 'range' (dimensionless) or a unit form (range_m, range_in, range_v, "

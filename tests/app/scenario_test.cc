@@ -330,6 +330,48 @@ TEST(ScenarioTest, AHeavyBallIsHeldWhenTheSlipControllerKnowsItsWeight) {
   EXPECT_TRUE(b.dropped);
 }
 
+// The object's compliance as a slip-controller input (decision 58;
+// config/scenarios/ci/rotate_soft_ball_compliance.yaml): the acquire measures
+// a 2000 N/m ball as soft and the controller closes on a shallower grip, so
+// it goes round 90°; not measuring (told the bench ball's 2.5 mm/V, the
+// seed's controller then) it is squeezed so deep that the planner refuses.
+TEST(ScenarioTest, ASoftBallIsHeldWhenTheAcquireMeasuresItsCompliance) {
+  const Scenario measured =
+      LoadScenario(Source("config/scenarios/ci/rotate_soft_ball_compliance.yaml"));
+  ASSERT_TRUE(measured.object_stiffness_n_m.has_value());
+  const ScenarioResult r = RunScenario(measured, {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+  ASSERT_TRUE(r.compliance_measured);
+  const json summary = json::parse(r.json);
+  EXPECT_NEAR(summary["object"]["stiffness_n_m"].get<double>(), 2000.0, 1e-9);
+  EXPECT_NEAR(summary["compliance"]["measured_m_per_v"].get<double>(),
+              r.compliance_measured_m_per_v, 1e-15);
+  Scenario told = measured;
+  bool changed = false;
+  for (ScenarioStep& step : told.steps)
+    if (step.command.kind == control::CommandKind::kSetParameter) {
+      step.command.value = 0.0;  // measure_compliance off
+      changed = true;
+    }
+  ASSERT_TRUE(changed);
+  const ScenarioResult b = RunScenario(told, {});
+  std::printf(
+      "2000 N/m ball: measured %.2f mm/V (seed index %.3f /V), %.2f deg of 90; told 2.5 mm/V: "
+      "%s (%s)\n",
+      r.compliance_measured_m_per_v * 1e3, r.compliance_seed_index_per_v, got, b.outcome.c_str(),
+      b.reason.c_str());
+  EXPECT_NEAR(got, 90.0, 1.0);
+  // Soft: well past the stiff end of the input (5 mm/V), where the bench's ball is.
+  EXPECT_GT(r.compliance_measured_m_per_v, 10e-3);
+  EXPECT_NEAR(r.compliance_used_m_per_v, r.compliance_measured_m_per_v, 1e-15);
+  EXPECT_NEAR(b.compliance_used_m_per_v, 2.5e-3, 1e-15);
+  EXPECT_EQ(b.outcome, "failed");
+  EXPECT_NE(b.reason.find("planning refused"), std::string::npos) << b.reason;
+}
+
 // Table 6.2's edge grasps in CI (config/scenarios/ci/cube_edge_translate_x.yaml):
 // the cube turned 45°, the compliant fingers close on its vertical edges
 // under the depth-input slip controller (seed 6.4.2), lift it and carry it

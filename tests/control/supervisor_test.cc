@@ -159,6 +159,23 @@ TEST(SupervisorTest, ObjectMassParameterSetsTheWeightInput) {
   EXPECT_NEAR(rig.sup_->object_weight_n(), 3.0 * 9.80665, 1e-12);
 }
 
+// set-parameter object_compliance_mm_per_v tells the compliance input
+// (decision 58), 0..1000 mm/V, until an acquire measures it;
+// measure_compliance is 0 or 1. Outside, nothing changes.
+TEST(SupervisorTest, ComplianceParametersSetTheToldValueAndTheMeasuring) {
+  Rig rig;
+  EXPECT_EQ(rig.SetParameter("object_compliance_mm_per_v", 20.0), RejectCode::kNone);
+  EXPECT_NEAR(rig.sup_->object_compliance_m_per_v(), 0.020, 1e-15);
+  EXPECT_EQ(rig.SetParameter("object_compliance_mm_per_v", -1.0), RejectCode::kOutOfRange);
+  EXPECT_EQ(rig.SetParameter("object_compliance_mm_per_v", 2000.0), RejectCode::kOutOfRange);
+  EXPECT_NEAR(rig.sup_->object_compliance_m_per_v(), 0.020, 1e-15);
+  EXPECT_EQ(rig.SetParameter("measure_compliance", 0.0), RejectCode::kNone);
+  EXPECT_EQ(rig.SetParameter("measure_compliance", 1.0), RejectCode::kNone);
+  EXPECT_EQ(rig.SetParameter("measure_compliance", 0.5), RejectCode::kOutOfRange);
+  EXPECT_EQ(rig.SetParameter("measure_compliance", 2.0), RejectCode::kOutOfRange);
+  EXPECT_FALSE(rig.sup_->compliance_fit().valid());  // nothing acquired
+}
+
 // set-parameter reconfigure: 0 none, 1 regrasp, 2 rolling; anything else is
 // out of range and changes nothing.
 TEST(SupervisorTest, ReconfigureParameterTakesTheThreeModes) {

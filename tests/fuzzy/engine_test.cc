@@ -409,6 +409,58 @@ TEST(EngineTest, TheWeightControllerIsTheSeedsForALightObjectAndPressesHarderFor
   EXPECT_GT(firmer, 100);
 }
 
+// The weight and compliance inputs (decision 58, slip_ball_object.yaml,
+// written by scripts/slip_object_rules.py): for a stiff object (the bench's
+// ball measures about 3 mm/V) it is slip_ball_weight.yaml to the bit, light
+// or heavy, both defuzzifiers; for a soft light one (30 mm/V) its table is
+// the seed's moved one force term along the other way, which over 0..3 V is
+// the seed's controller read 1 V higher (its terms are 1 V apart); soft and
+// heavy, the two shifts cancel: the seed's.
+TEST(EngineTest, TheObjectControllerIsTheWeightsWhenStiffAndReadsOneVoltMoreWhenSoft) {
+  const Controller seed = LoadController(ConfigPath("slip_ball.yaml"));
+  const Controller weighed = LoadController(ConfigPath("slip_ball_weight.yaml"));
+  const Controller object = LoadController(ConfigPath("slip_ball_object.yaml"));
+  ASSERT_EQ(object.inputs.size(), 4u);
+  ASSERT_EQ(object.inputs[2].name, "weight");
+  ASSERT_EQ(object.inputs[3].name, "compliance");
+  EXPECT_NEAR(object.inputs[3].max, 0.1, 1e-15);  // range_mm_per_v: [0, 100] in SI
+  Workspace ws_seed(seed), ws_weighed(weighed), ws_object(object);
+  const Variable& f = seed.inputs[0];
+  const Variable& x = seed.inputs[1];
+  constexpr double kStiff = 3e-3, kSoft = 30e-3, kLight = 0.3 * 9.80665, kHeavy = 4.0 * 9.80665;
+  int softer = 0;
+  for (const Defuzzifier d : {Defuzzifier::kExactCentroid, Defuzzifier::kSeed})
+    for (int i = 0; i <= 40; ++i)
+      for (int j = 0; j <= 40; ++j) {
+        const double force = f.min + (f.max - f.min) * i / 40.0;
+        const double pos = x.min + (x.max - x.min) * j / 40.0;
+        for (const double w : {kLight, kHeavy}) {
+          const double in3[3] = {force, pos, w};
+          const double in4[4] = {force, pos, w, kStiff};
+          ASSERT_EQ(Evaluate(weighed, in3, d, ws_weighed), EvalStatus::kOk);
+          ASSERT_EQ(Evaluate(object, in4, d, ws_object), EvalStatus::kOk);
+          EXPECT_EQ(ws_object.outputs[0], ws_weighed.outputs[0]) << force << " V, " << pos << " m";
+        }
+        const double soft_light[4] = {force, pos, kLight, kSoft};
+        ASSERT_EQ(Evaluate(object, soft_light, d, ws_object), EvalStatus::kOk);
+        const double soft_out = ws_object.outputs[0];
+        const double in_seed[2] = {force, pos};
+        ASSERT_EQ(Evaluate(seed, in_seed, d, ws_seed), EvalStatus::kOk);
+        const double seed_out = ws_seed.outputs[0];
+        EXPECT_LE(soft_out, seed_out + 1e-9) << force << " V, " << pos;  // never presses more
+        softer += soft_out < seed_out - InchesToMetres(0.05);
+        if (force <= 3.0) {
+          const double one_volt_more[2] = {force + 1.0, pos};
+          ASSERT_EQ(Evaluate(seed, one_volt_more, d, ws_seed), EvalStatus::kOk);
+          EXPECT_NEAR(soft_out, ws_seed.outputs[0], 1e-12) << force << " V, " << pos << " m";
+        }
+        const double soft_heavy[4] = {force, pos, kHeavy, kSoft};
+        ASSERT_EQ(Evaluate(object, soft_heavy, d, ws_object), EvalStatus::kOk);
+        EXPECT_EQ(ws_object.outputs[0], seed_out) << force << " V, " << pos << " m";
+      }
+  EXPECT_GT(softer, 100);
+}
+
 // The depth-input controllers (seed 6.4.2) are the seed's with the input
 // shifted to the contact: ball touched at station x 28.75 in (stations 33
 // in out, r_o 4.25 in), cube's face at 30.125 in (a = 2.875 in). At the

@@ -1,5 +1,6 @@
 // Evaluation must not allocate: checked with a counting global operator new.
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -50,26 +51,33 @@ TEST(FuzzyNoAllocTest, EvaluateDoesNotAllocateWhenWorkspaceBuilt) {
   }
 }
 
-TEST(FuzzyNoAllocTest, TheWeightControllerDoesNotAllocateEither) {
-  const Controller c =
-      LoadController(std::string(TACTUS_SOURCE_DIR) + "/config/fuzzy/slip_ball_weight.yaml");
-  Workspace ws(c);
-  double sum = 0.0;
-  std::size_t allocations = 0;
-  {
-    testing::AllocationCounter counter;
-    for (int i = 0; i <= 20; ++i)
-      for (int j = 0; j <= 20; ++j)
-        for (int k = 0; k <= 4; ++k) {
-          const double in[3] = {-1.0 + 7.0 * i / 20.0,
-                                units::InchesToMetres(27.0 + 5.0 * j / 20.0), 12.0 * k};
-          for (const Defuzzifier d : {Defuzzifier::kExactCentroid, Defuzzifier::kSeed})
-            if (Evaluate(c, in, d, ws) == EvalStatus::kOk) sum += ws.outputs[0];
-        }
-    allocations = counter.count();
+// The controllers with the object's weight (and compliance) as inputs.
+TEST(FuzzyNoAllocTest, TheObjectControllersDoNotAllocateEither) {
+  for (const char* file : {"slip_ball_weight.yaml", "slip_ball_object.yaml"}) {
+    const Controller c =
+        LoadController(std::string(TACTUS_SOURCE_DIR) + "/config/fuzzy/" + file);
+    Workspace ws(c);
+    double sum = 0.0;
+    std::size_t allocations = 0;
+    {
+      testing::AllocationCounter counter;
+      for (int i = 0; i <= 20; ++i)
+        for (int j = 0; j <= 20; ++j)
+          for (int k = 0; k <= 4; ++k)
+            for (int m = 0; m <= 4; ++m) {
+              const double in[4] = {-1.0 + 7.0 * i / 20.0,
+                                    units::InchesToMetres(27.0 + 5.0 * j / 20.0), 12.0 * k,
+                                    0.01 * m};
+              for (const Defuzzifier d : {Defuzzifier::kExactCentroid, Defuzzifier::kSeed})
+                if (Evaluate(c, std::span<const double>(in, c.inputs.size()), d, ws) ==
+                    EvalStatus::kOk)
+                  sum += ws.outputs[0];
+            }
+      allocations = counter.count();
+    }
+    EXPECT_EQ(allocations, 0u) << file;
+    EXPECT_TRUE(std::isfinite(sum)) << file;
   }
-  EXPECT_EQ(allocations, 0u);
-  EXPECT_TRUE(std::isfinite(sum));
 }
 
 }  // namespace

@@ -70,6 +70,11 @@ struct Scenario {
   /// heavy an object the slip controller holds (seed 6.4.2 proposed the
   /// object's weight as an input) [kg].
   std::optional<double> object_mass_kg;
+  /// Overrides the object's surface stiffness (`sim.object_stiffness_n_m`);
+  /// its damping is scaled by the square root of the change, keeping the
+  /// contact's damping ratio — a softer or harder ball for the compliance
+  /// input of the slip controller (seed 6.4.2) [N/m].
+  std::optional<double> object_stiffness_n_m;
   std::optional<std::uint64_t> seed;  ///< overrides the daemon config's `seed`
   std::optional<double> pad_noise_sigma_v;  ///< overrides `sim.pads.noise_sigma_v` [V]
   /// Overrides `sim.finger_type` (testbed.yaml `sim.finger_types`: compliant | rigid).
@@ -185,6 +190,15 @@ struct ScenarioResult {
   int calibrations = 0;
   /// Reconfigurations between rotation steps (control::Supervisor).
   control::Supervisor::ReconfigurationCounts reconfigurations;
+  /// The object's compliance as the slip controller had it at the end
+  /// (measured by the last acquire, or told) [m/V], and the last acquire's
+  /// measurement: whether it had enough samples, the value, the sample count
+  /// and the seed's compliance index [1/V] (decision 58).
+  double compliance_used_m_per_v = 0.0;
+  bool compliance_measured = false;
+  double compliance_measured_m_per_v = 0.0;
+  int compliance_samples = 0;
+  double compliance_seed_index_per_v = 0.0;
   double max_pad_force_n = 0.0;            ///< largest true load on one pad
   double max_finger_normal_force_n = 0.0;  ///< largest object normal force on a tip
   Vector3 final_object_position_m = Vector3::Zero();

@@ -98,6 +98,10 @@ inline constexpr std::array<UnitSuffix, 2> kVoltageUnits = {{{"v", 1.0, "V"}, {"
 /// Forces: `x_n`, `x_lbf` (1 lbf = 4.4482216152605 N, exact by definition).
 inline constexpr std::array<UnitSuffix, 2> kForceUnits = {
     {{"n", 1.0, "N"}, {"lbf", 4.4482216152605, "N"}}};
+/// Compliances per pad volt: `x_m_per_v`, `x_mm_per_v` (the slip controller's
+/// compliance input, seed 3.9.5 / 6.4.2).
+inline constexpr std::array<UnitSuffix, 2> kCompliancePerVoltUnits = {
+    {{"m_per_v", 1.0, "m/V"}, {"mm_per_v", 1e-3, "m/V"}}};
 /// A dimensionless value: the bare name `x`.
 inline constexpr std::array<UnitSuffix, 1> kNoUnit = {{{"", 1.0, ""}}};
 

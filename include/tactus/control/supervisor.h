@@ -43,6 +43,7 @@
 #include <cstdint>
 
 #include "tactus/board/axis_map.h"
+#include "tactus/contact/compliance.h"
 #include "tactus/control/command.h"
 #include "tactus/control/contour_streamer.h"
 #include "tactus/core/spsc_queue.h"
@@ -107,10 +108,29 @@ struct AcquireConfig {
   fuzzy::Workspace* workspace = nullptr;  ///< preallocated for `controller`
   enum class PositionInput : std::uint8_t { kStationX, kDepth };
   PositionInput position_input = PositionInput::kStationX;
-  /// The controller's third input, when it has one (the daemon checks it is
-  /// named `weight`): the object's weight [N] (seed 6.4.2), what the daemon
-  /// is told (set-parameter object_mass_kg).
+  /// The controller's optional inputs after force and position (seed 6.4.2:
+  /// "the object's weight and compliance as inputs"), by index; -1 when the
+  /// controller does not have it (the daemon checks the names).
+  int weight_input = -1;
+  int compliance_input = -1;
+  /// The weight input: the object's weight [N], what the daemon is told
+  /// (set-parameter object_mass_kg).
   double object_weight_n = 0.0;
+  /// The compliance input [m/V]: what the daemon is told
+  /// (set-parameter object_compliance_mm_per_v) until the acquire has
+  /// measured it (`measure_compliance`: from the widths of the opposite
+  /// finger pairs against their pad voltages while they close,
+  /// `contact::GraspComplianceFit`); the measurement then stands until the
+  /// next acquire.
+  double object_compliance_m_per_v = 0.0;
+  bool measure_compliance = true;
+  /// For the seed's compliance index (reported, not an input): the object's
+  /// centre-to-surface distance along the approach and whether it is a
+  /// sphere (else a flat face, seed eq. 3.29).
+  double object_radius_m = 0.0;
+  bool object_is_sphere = true;
+  /// Station → palm poses, for the finger pairs' widths.
+  std::array<Pose, kFingers> X_PS{};
   /// kDepth: the object's nominal resting centre in each station frame, and
   /// each finger's centre-to-centre distance at touch (surface distance
   /// along the approach + r_f). depth = distance − |F − c|, F the finger
@@ -293,7 +313,10 @@ class Supervisor {
   void ObserveEdges(const std::array<bool, kFingers>& at_edge,
                     const std::array<bool, kFingers>& on_face, double now_s);
   /// Turns on closing and lifting after the acquire approach (set-up).
-  void SetAcquisition(const AcquireConfig& acquire) { acquire_ = acquire; }
+  void SetAcquisition(const AcquireConfig& acquire) {
+    acquire_ = acquire;
+    compliance_m_per_v_ = acquire.object_compliance_m_per_v;
+  }
   /// How rotations beyond one step and release are sequenced (set-up).
   void SetManipulation(const ManipulateConfig& manipulate) { manipulate_ = manipulate; }
   /// Turns on `calibrate` (set-up; needs SetAcquisition's model).
@@ -342,6 +365,12 @@ class Supervisor {
   /// What the slip controller's weight input is told (set-parameter
   /// object_mass_kg, times standard gravity) [N].
   double object_weight_n() const { return acquire_.object_weight_n; }
+  /// What the compliance input is told or, after an acquire that measured
+  /// it, the measurement [m/V].
+  double object_compliance_m_per_v() const { return compliance_m_per_v_; }
+  /// The last acquire's measurement (valid: enough samples over enough
+  /// pad voltage), with the seed's compliance index beside it.
+  const contact::GraspComplianceFit& compliance_fit() const { return compliance_fit_; }
   ManipulateConfig::RollGroup roll_group() const { return manipulate_.roll_group; }
   /// Face switches completed since start-up, and whether the last face
   /// switch's roll was stopped by the pads feeling the edge.
@@ -371,6 +400,9 @@ class Supervisor {
   // One closing step of the slip controller for the fingers in `mask`: their
   // targets in `target`, `*settled` when every |Δ| is below the tolerance,
   // `*largest` the largest |Δ|. False after latching a fault.
+  // The acquire's closing: one sample per opposite pair for the compliance fit,
+  // and the compliance input updated from it once it is valid.
+  void MeasureCompliance(double now_s);
   bool ClosingStep(std::uint32_t mask, BenchJoints* target, bool* settled, double* largest,
                    double now_s);
   // Every fingertip in `mask` moved by `d_S` (station frame) or by `along_x`
@@ -435,6 +467,10 @@ class Supervisor {
   // the finger regrasps to its home pose (decision 56).
   std::array<double, kFingers> depth_offset_m_{};
   std::array<double, kFingers> roll_start_distance_m_{};  // |F − c| when the roll began
+  // The compliance input and its measurement during the acquire's closing.
+  double compliance_m_per_v_ = 0.0;
+  contact::GraspComplianceFit compliance_fit_;
+  bool compliance_reported_ = false;
   Vector3 translation_P_ = Vector3::Zero();  // the translation under way
   bool holding_object_ = false;  // acquired and not released since
   // The manipulation sequence.
