@@ -46,12 +46,12 @@ supervisor:
 
 acquire:                  # after the approach: close under the slip controller, then lift (seed C.8, 5.3)
   close: true             # false: acquire is the approach only
-  controller: fuzzy/slip_ball_object.yaml  # relative to this file; the seed's slip_ball.yaml with the object's weight and compliance as inputs (the seed's exactly for <= 0.5 kg, <= 5 mm/V)
+  controller: fuzzy/slip_ball_object.yaml  # relative to this file; the seed's slip_ball.yaml with the object's weight and compliance as inputs (the seed's exactly for <= 0.5 kg, <= 8 mm/V)
   object_controllers:     # per grasp or object (testbed.yaml acquisition names; a scenario's object/grasp), instead of controller
     cube: fuzzy/slip_cube.yaml
     cube_edge: fuzzy/slip_cube_depth.yaml   # on the edges: the depth input (seed 6.4.2), one controller for faces and edges
   object_mass_kg: 0.3     # what a controller with a 'weight' input is told (set-parameter object_mass_kg); the ball, testbed.yaml
-  object_compliance_mm_per_v: 2.5  # what a 'compliance' input is told until measured (set-parameter object_compliance_mm_per_v); the bench's ball
+  object_compliance_mm_per_v: 4    # what a 'compliance' input is told until measured (set-parameter object_compliance_mm_per_v); the bench's ball
   measure_compliance: true         # the acquire measures it from the finger pairs' widths against their pad volts (decision 58)
   tolerance_in: 0.05      # stop closing when every |delta| is below this (seed 5.3)
   gain: 0.3               # fraction of delta applied per step; the seed's 1.0 limit-cycles on a stiff ball

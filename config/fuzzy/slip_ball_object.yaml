@@ -4,15 +4,15 @@
 # compliance as inputs (seed 6.4.2: "by including the object's weight and
 # compliance as inputs, the controller could deal with a broader class of
 # objects"; decisions 57 and 58). For a light (at most 0.5 kg), stiff (at most
-# 5 mm per pad volt) object it is slip_ball.yaml exactly; for a heavy one
+# 8 mm per pad volt) object it is slip_ball.yaml exactly; for a heavy one
 # (3 kg and more) it is slip_ball_weight.yaml's heavy table, one term more pad
-# force for every answer; for a soft one (20 mm/V and more) one term less,
+# force for every answer; for a soft one (24 mm/V and more) one term less,
 # since on a soft object the pads read less of the same grip (the load spreads
 # past them) and a deeper squeeze buys no hold. Heavy and soft: the shifts
 # cancel. Between, they blend. The weight is what the daemon is told
 # (acquire.object_mass_kg); the compliance is measured by the acquire from
 # the finger pairs' widths against their pad volts (acquire.measure_compliance),
-# told until then (acquire.object_compliance_mm_per_v, the bench's ball 2.5).
+# told until then (acquire.object_compliance_mm_per_v, the bench's ball 4).
 name: slip_ball_object
 description: >
   Slip controller for the ball with the object's weight and compliance:
@@ -41,12 +41,13 @@ inputs:
       - {name: light, shape: left_shoulder,  peak: 4.905, span: 24.525}   # 1 to 0.5 kg, 0 at 3 kg
       - {name: heavy, shape: right_shoulder, peak: 29.43, span: 24.525}   # 0 to 0.5 kg, 1 from 3 kg
   # Measured at the acquire: how far a finger closes per volt of its pad
-  # (the bench's ball 2.5 mm/V; 7 at 5000 N/m, 27 at 2000, 59 at 1000).
+  # (the bench's ball 4.2 mm/V, 1.0-4.7 with calibration error; squeezed the
+  # seed's way, 10 at 5000 N/m, 40 at 2000, 86 at 1000).
   - name: compliance
-    range_mm_per_v: [0, 100]
+    range_mm_per_v: [0, 200]
     terms:
-      - {name: stiff, shape: left_shoulder,  peak: 5,  span: 15}   # 1 to 5 mm/V, 0 from 20
-      - {name: soft,  shape: right_shoulder, peak: 20, span: 15}   # 0 to 5 mm/V, 1 from 20
+      - {name: stiff, shape: left_shoulder,  peak: 8,  span: 16}   # 1 to 8 mm/V, 0 from 24
+      - {name: soft,  shape: right_shoulder, peak: 24, span: 16}   # 0 to 8 mm/V, 1 from 24
 
 outputs:
   # Change of fingertip position along its x-axis (peak_ball[2], span_ball[2]).

@@ -748,10 +748,12 @@ void Supervisor::StartClosing(std::uint32_t mask) {
 
 void Supervisor::MeasureCompliance(double now_s) {
   constexpr double kInContactV = 0.1;  // both fingers of a pair felt the object
-  constexpr std::array<std::array<std::size_t, 2>, contact::GraspComplianceFit::kPairs> kPairs{
-      {{0, 2}, {1, 3}}};
-  for (std::size_t p = 0; p < kPairs.size(); ++p) {
-    const auto [a, b] = kPairs[p];
+  // The opposite pairs (the seed's bench: 1-2 and 3-4), each once.
+  std::size_t p = 0;
+  for (std::size_t a = 0; a < kFingers && p < contact::GraspComplianceFit::kPairs; ++a) {
+    const std::size_t b = manipulate_.opposite[a];
+    if (b <= a || b >= kFingers) continue;
+    const std::size_t pair = p++;
     if (((hand_mask_ >> a) & 1u) == 0 || ((hand_mask_ >> b) & 1u) == 0) continue;
     if (max_volts_[a] <= kInContactV || max_volts_[b] <= kInContactV) continue;
     Vector3 F_P[2];
@@ -768,7 +770,7 @@ void Supervisor::MeasureCompliance(double now_s) {
         acquire_.object_is_sphere
             ? contact::SharedSpaceSphere(0.5 * width, r_f, r_o)
             : contact::SharedSpaceFlat(contact::CapHeight(r_o, r_f, 0.5 * width), r_f);
-    compliance_fit_.Add(p, width, max_volts_[a], max_volts_[b], ss);
+    compliance_fit_.Add(pair, width, max_volts_[a], max_volts_[b], ss);
   }
   if (!acquire_.measure_compliance || !compliance_fit_.valid()) return;
   compliance_m_per_v_ = std::max(0.0, compliance_fit_.compliance_m_per_v());

@@ -49,7 +49,7 @@ TEST(DaemonConfigTest, ControllerAndGainGoByGraspThenObject) {
   EXPECT_TRUE(ends_with(c.ControllerFileFor("cube_edge", "cube"), "fuzzy/slip_cube_depth.yaml"));
   EXPECT_TRUE(ends_with(c.ControllerFileFor("cube", "cube"), "fuzzy/slip_cube.yaml"));
   EXPECT_TRUE(ends_with(c.ControllerFileFor("ball", "ball"), "fuzzy/slip_ball_object.yaml"));
-  EXPECT_NEAR(c.acquire_object_compliance_m_per_v, 2.5e-3, 1e-15);
+  EXPECT_NEAR(c.acquire_object_compliance_m_per_v, 4e-3, 1e-15);
   EXPECT_TRUE(c.acquire_measure_compliance);
   EXPECT_EQ(c.GainFor("cube_edge", "cube"), 0.15);
   EXPECT_EQ(c.GainFor("cube", "cube"), 0.3);

@@ -333,7 +333,7 @@ TEST(ScenarioTest, AHeavyBallIsHeldWhenTheSlipControllerKnowsItsWeight) {
 // The object's compliance as a slip-controller input (decision 58;
 // config/scenarios/ci/rotate_soft_ball_compliance.yaml): the acquire measures
 // a 2000 N/m ball as soft and the controller closes on a shallower grip, so
-// it goes round 90°; not measuring (told the bench ball's 2.5 mm/V, the
+// it goes round 90°; not measuring (told the bench ball's 4 mm/V, the
 // seed's controller then) it is squeezed so deep that the planner refuses.
 TEST(ScenarioTest, ASoftBallIsHeldWhenTheAcquireMeasuresItsCompliance) {
   const Scenario measured =
@@ -359,15 +359,15 @@ TEST(ScenarioTest, ASoftBallIsHeldWhenTheAcquireMeasuresItsCompliance) {
   ASSERT_TRUE(changed);
   const ScenarioResult b = RunScenario(told, {});
   std::printf(
-      "2000 N/m ball: measured %.2f mm/V (seed index %.3f /V), %.2f deg of 90; told 2.5 mm/V: "
+      "2000 N/m ball: measured %.2f mm/V (seed index %.3f /V), %.2f deg of 90; told 4 mm/V: "
       "%s (%s)\n",
       r.compliance_measured_m_per_v * 1e3, r.compliance_seed_index_per_v, got, b.outcome.c_str(),
       b.reason.c_str());
   EXPECT_NEAR(got, 90.0, 1.0);
-  // Soft: well past the stiff end of the input (5 mm/V), where the bench's ball is.
-  EXPECT_GT(r.compliance_measured_m_per_v, 10e-3);
+  // Soft: well past the stiff end of the input (8 mm/V), where the bench's ball is.
+  EXPECT_GT(r.compliance_measured_m_per_v, 12e-3);
   EXPECT_NEAR(r.compliance_used_m_per_v, r.compliance_measured_m_per_v, 1e-15);
-  EXPECT_NEAR(b.compliance_used_m_per_v, 2.5e-3, 1e-15);
+  EXPECT_NEAR(b.compliance_used_m_per_v, 4e-3, 1e-15);
   EXPECT_EQ(b.outcome, "failed");
   EXPECT_NE(b.reason.find("planning refused"), std::string::npos) << b.reason;
 }

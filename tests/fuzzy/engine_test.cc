@@ -411,7 +411,7 @@ TEST(EngineTest, TheWeightControllerIsTheSeedsForALightObjectAndPressesHarderFor
 
 // The weight and compliance inputs (decision 58, slip_ball_object.yaml,
 // written by scripts/slip_object_rules.py): for a stiff object (the bench's
-// ball measures about 3 mm/V) it is slip_ball_weight.yaml to the bit, light
+// ball measures about 4 mm/V) it is slip_ball_weight.yaml to the bit, light
 // or heavy, both defuzzifiers; for a soft light one (30 mm/V) its table is
 // the seed's moved one force term along the other way, which over 0..3 V is
 // the seed's controller read 1 V higher (its terms are 1 V apart); soft and
@@ -423,7 +423,7 @@ TEST(EngineTest, TheObjectControllerIsTheWeightsWhenStiffAndReadsOneVoltMoreWhen
   ASSERT_EQ(object.inputs.size(), 4u);
   ASSERT_EQ(object.inputs[2].name, "weight");
   ASSERT_EQ(object.inputs[3].name, "compliance");
-  EXPECT_NEAR(object.inputs[3].max, 0.1, 1e-15);  // range_mm_per_v: [0, 100] in SI
+  EXPECT_NEAR(object.inputs[3].max, 0.2, 1e-15);  // range_mm_per_v: [0, 200] in SI
   Workspace ws_seed(seed), ws_weighed(weighed), ws_object(object);
   const Variable& f = seed.inputs[0];
   const Variable& x = seed.inputs[1];

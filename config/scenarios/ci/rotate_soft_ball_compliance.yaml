@@ -5,7 +5,7 @@
 # seed's controller squeezes it about 20 mm deeper and the planner refuses
 # the rotation (a link would pass through the ball). The acquire measures the
 # compliance from the finger pairs' widths against their pad volts (about
-# 16 mm/V here, 3 for the bench's ball) and the controller
+# 22 mm/V here, 4 for the bench's ball) and the controller
 # (config/fuzzy/slip_ball_object.yaml, the default) settles on a shallower
 # grip; 90 deg about z in 30-degree steps with regrasps (docs/results.md
 # "How soft an object").

@@ -100,7 +100,7 @@ struct DaemonConfig {
   /// acquire measures it (`acquire.object_compliance_mm_per_v`; set-parameter
   /// object_compliance_mm_per_v) [m/V], and whether the acquire measures it
   /// (`acquire.measure_compliance`; set-parameter measure_compliance).
-  double acquire_object_compliance_m_per_v = 0.0025;
+  double acquire_object_compliance_m_per_v = 0.004;
   bool acquire_measure_compliance = true;
   /// Per object or grasp (`acquire.object_gains`, e.g. cube_edge: 0.15),
   /// instead of `acquire_gain`: an edge loads the pads more steeply than a
