@@ -54,8 +54,9 @@ reconfiguration:
   # ball's chart turned by these angles about the rolling finger's contact
   # before falling back to a regrasp: omega_x, omega_y are taken in the chart's
   # frames, so SUPCI's path on the ball, and whether it takes the wrist near a
-  # singularity, depends on the chart (a plan costs ~5 ms).
-  retry_chart_turns_deg: [45, -45, 90]
+  # singularity, depends on the chart (a plan costs ~5 ms). The three-finger
+  # Table 6.5 row 2 needs -90 for finger 4 (0, +-45 and 90 stall at the wrist).
+  retry_chart_turns_deg: [45, -45, 90, -90, 135, -135, 180]
   # Passes for every sub-move but the last (0: each steered to the tolerance).
   # The waypoints are absolute, so the next sub-move's pass corrects what one
   # pass left; a correction pass rolls nearly as far as a full one (eps ~ h^(1/3)).
