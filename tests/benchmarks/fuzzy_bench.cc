@@ -3,7 +3,11 @@
 // fuzzylite (centroid, resolution 100 and 1000). Goal for tactus: <= 1 us.
 //
 // Inputs cycle over a 21 x 21 grid so that branch prediction and the number
-// of fired rules vary as they would in use.
+// of fired rules vary as they would in use. The ball's default controller,
+// slip_ball_object.yaml (4 inputs, 100 rules: the object's weight and
+// compliance added, decisions 57-58), over the same grid with the weight and
+// compliance cycling over 3 values each (inside a term, and between two).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -21,6 +25,24 @@ const Controller& Ball() {
   static const Controller c =
       LoadController(std::string(TACTUS_SOURCE_DIR) + "/config/fuzzy/slip_ball.yaml");
   return c;
+}
+
+const Controller& BallObject() {
+  static const Controller c =
+      LoadController(std::string(TACTUS_SOURCE_DIR) + "/config/fuzzy/slip_ball_object.yaml");
+  return c;
+}
+
+std::vector<std::array<double, 4>> ObjectGrid(const Controller& c) {
+  std::vector<std::array<double, 4>> grid;
+  const double weights_n[3] = {2.94, 14.7, 39.2};       // 0.3, 1.5, 4 kg
+  const double compliances[3] = {3e-3, 12e-3, 30e-3};  // stiff, between, soft [m/V]
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j)
+      grid.push_back({c.inputs[0].min + (c.inputs[0].max - c.inputs[0].min) * i / 20.0,
+                      c.inputs[1].min + (c.inputs[1].max - c.inputs[1].min) * j / 20.0,
+                      weights_n[(i + j) % 3], compliances[(i + 2 * j) % 3]});
+  return grid;
 }
 
 std::vector<std::array<double, 2>> Grid(const Controller& c) {
@@ -57,9 +79,37 @@ void BM_Fuzzylite(benchmark::State& state) {
   }
 }
 
+void BM_TactusObject(benchmark::State& state, Defuzzifier d) {
+  const Controller& c = BallObject();
+  Workspace ws(c);
+  const auto grid = ObjectGrid(c);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const EvalStatus s = Evaluate(c, grid[k], d, ws);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(ws.outputs[0]);
+    k = k + 1 == grid.size() ? 0 : k + 1;
+  }
+}
+
+void BM_FuzzyliteObject(benchmark::State& state) {
+  const Controller& c = BallObject();
+  auto engine = reference::BuildFuzzylite(c, static_cast<int>(state.range(0)));
+  const auto grid = ObjectGrid(c);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const double y = reference::EvaluateFuzzylite(*engine, grid[k], 0);
+    benchmark::DoNotOptimize(y);
+    k = k + 1 == grid.size() ? 0 : k + 1;
+  }
+}
+
 BENCHMARK_CAPTURE(BM_Tactus, exact_centroid, Defuzzifier::kExactCentroid);
 BENCHMARK_CAPTURE(BM_Tactus, seed_centroid, Defuzzifier::kSeed);
 BENCHMARK(BM_Fuzzylite)->Arg(100)->Arg(1000)->ArgName("resolution");
+BENCHMARK_CAPTURE(BM_TactusObject, exact_centroid, Defuzzifier::kExactCentroid);
+BENCHMARK_CAPTURE(BM_TactusObject, seed_centroid, Defuzzifier::kSeed);
+BENCHMARK(BM_FuzzyliteObject)->Arg(100)->Arg(1000)->ArgName("resolution");
 
 }  // namespace
 
