@@ -92,7 +92,13 @@ reconfiguration:
   # rolling inputs (on a sharp edge Lie brackets reach nothing more);
   # supci: SUPCI to the same end, through bracket excursions.
   edge_planner: straight
-  edge_face_margin_deg: 5
+  # 20: phi within +-25 deg. Each roll that turns a finger back to its home
+  # orientation hinges it about the edge by the step, so phi grows by the
+  # step every round (10, 20, 30 deg in 10-degree steps); past ~25 deg the
+  # contact normals are too far off the fingers' axes and the hand loses the
+  # cube (40 deg in 10-degree steps: 0/10). Refused, the rotation stops with
+  # the cube held (on edges a regrasp drops it).
+  edge_face_margin_deg: 20
   edge_end_margin_in: 0.5
 
 checks:

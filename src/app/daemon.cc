@@ -221,8 +221,13 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
     }
     supervisor_->SetCalibration(routine);
   }
-  supervisor_->SetManipulation(config_.manipulate);
   face_switch_ = planning::LoadFaceSwitchConfig(config.manipulation_file, &cube_half_width_m_);
+  // On the cube's edges a refused roll stops the rotation rather than
+  // regrasping: there a regrasping finger going home meets a face and the
+  // hand loses the cube (docs/results.md "Rolling on the cube's edges").
+  control::ManipulateConfig manipulate = config_.manipulate;
+  manipulate.regrasp_refused_rolls = !(config_.acquire_object == "cube" && CubeHeldOnEdges());
+  supervisor_->SetManipulation(manipulate);
   // Prime the supervisor with the boards' first records, so that a command
   // in the very first tick already knows where the arms are.
   control::Supervisor::Records records{};

@@ -1047,9 +1047,11 @@ void Supervisor::NextManipulationStep(double now_s) {
       if (roll_refused_) {
         // The planner refused the rolling plan (its reason is in the daemon's
         // log): a four-finger hand regrasps that finger instead; three
-        // fingers cannot let one go, so the rotation stops, the object held.
+        // fingers cannot let one go, and on some grasps a regrasp is worse
+        // than stopping (regrasp_refused_rolls), so the rotation stops, the
+        // object held.
         roll_refused_ = false;
-        if (HandSize() < 4) {
+        if (HandSize() < 4 || !manipulate_.regrasp_refused_rolls) {
           finish("planning failed: rolling reconfiguration refused");
           return;
         }

@@ -491,6 +491,27 @@ TEST(ScenarioTest, CubeFingersRollOnTheirEdgesTwice) {
   EXPECT_NEAR(r.translation_m.z(), units::InchesToMetres(5.0), units::InchesToMetres(0.3));
 }
 
+// Past the edges' range (config/scenarios/ci/cube_edge_rolling_past_range.yaml):
+// the second round of 15-degree hinges would take φ to 30°, past the 25°
+// within which the hand keeps the cube; the roll is refused and, held on its
+// edges, the rotation stops with the cube held at 30° instead of regrasping.
+TEST(ScenarioTest, CubeRollingPastTheEdgesRangeStopsWithTheCubeHeld) {
+  const ScenarioResult r = RunScenario(
+      LoadScenario(Source("config/scenarios/ci/cube_edge_rolling_past_range.yaml")), {});
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_THAT(r.reason, HasSubstr("the contact leaves the edge"));
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.final_state, control::SupervisorState::kIdle);
+  EXPECT_EQ(r.reconfigurations.rolled, 4);  // the first round only
+  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  EXPECT_EQ(r.reconfigurations.rolls_refused, 0);  // refused and not replaced
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+  std::printf("cube on its edges, 45 deg commanded in 15: stopped at %.2f deg, held\n", got);
+  EXPECT_NEAR(got, 30.0, 1.5);
+}
+
 // A translation moves the home grasp with the object: the regrasps of a
 // later rotation return the fingers to where the translation left them
 // (config/scenarios/ci/translate_then_rotate_ball.yaml). Before, they went

@@ -699,13 +699,15 @@ TEST(ManipulationConfigTest, ThrowsNamingFileFieldAndValueForBadReconfigurationS
        "max_interpolation_error", "-0.0127"},
       {"max_joint_accel_rad_s2: 3.6", "max_joint_accel_rad_s2: -3", "max_joint_accel_rad_s2",
        "-3"},
-      {"retry_chart_turns_deg: [45, -45, 90]", "retry_chart_turns_deg: [45, 270]",
+      {"retry_chart_turns_deg: [45, -45, 90, -90, 135, -135, 180]",
+       "retry_chart_turns_deg: [45, 270]",
        "retry_chart_turns_deg", "270"},
-      {"retry_chart_turns_deg: [45, -45, 90]", "retry_chart_turns_deg: 45",
+      {"retry_chart_turns_deg: [45, -45, 90, -90, 135, -135, 180]",
+       "retry_chart_turns_deg: 45",
        "retry_chart_turns_deg", "list"},
       {"edge_radius_in: 0.02", "edge_radius_in: 0", "edge_radius", "0"},
       {"edge_planner: straight", "edge_planner: bent", "edge_planner", "bent"},
-      {"edge_face_margin_deg: 5", "edge_face_margin_deg: 50", "edge_face_margin_deg", "50"},
+      {"edge_face_margin_deg: 20", "edge_face_margin_deg: 50", "edge_face_margin_deg", "50"},
       {"edge_end_margin_in: 0.5", "edge_end_margin_in: 10", "edge_end_margin", "0.254"},
   };
   for (const auto& c : cases) {
@@ -734,17 +736,17 @@ TEST(ManipulationConfigTest, ThrowsNamingFileFieldAndValueForBadReconfigurationS
 TEST(ManipulationConfigTest, EdgeRollingIsReadInSiUnits) {
   const ReconfigurationOptions& ro = Options().reconfiguration;
   EXPECT_NEAR(ro.edge_radius_m, units::InchesToMetres(0.02), 1e-15);
-  EXPECT_NEAR(ro.edge_face_margin_rad, 5 * kDeg, 1e-12);
+  EXPECT_NEAR(ro.edge_face_margin_rad, 20 * kDeg, 1e-12);
   EXPECT_NEAR(ro.edge_end_margin_m, units::InchesToMetres(0.5), 1e-15);
   EXPECT_FALSE(ro.edge_supci);
 }
 
 TEST(ManipulationConfigTest, RetryChartTurnsAreReadInRadians) {
   const ManipulationOptions o = Options();
-  ASSERT_EQ(o.reconfiguration.retry_chart_turns_rad.size(), 3u);
-  EXPECT_NEAR(o.reconfiguration.retry_chart_turns_rad[0], 45 * kDeg, 1e-12);
-  EXPECT_NEAR(o.reconfiguration.retry_chart_turns_rad[1], -45 * kDeg, 1e-12);
-  EXPECT_NEAR(o.reconfiguration.retry_chart_turns_rad[2], 90 * kDeg, 1e-12);
+  const double shipped_deg[] = {45, -45, 90, -90, 135, -135, 180};
+  ASSERT_EQ(o.reconfiguration.retry_chart_turns_rad.size(), std::size(shipped_deg));
+  for (std::size_t i = 0; i < std::size(shipped_deg); ++i)
+    EXPECT_NEAR(o.reconfiguration.retry_chart_turns_rad[i], shipped_deg[i] * kDeg, 1e-12) << i;
 }
 
 TEST(ReconfigurationPlanTest, SingleBranchIkGivesTheSameJointsAsTheFullIk) {

@@ -172,6 +172,11 @@ struct ManipulateConfig {
     kHand,          ///< every finger of the hand at once (no finger holds still)
   };
   RollGroup roll_group = RollGroup::kOne;
+  /// A roll the planner refuses is replaced by a regrasp of that finger (a
+  /// four-finger hand). False: the rotation stops there, the object held —
+  /// the daemon's choice for the cube held on its edges, where a regrasp
+  /// drops it (docs/results.md "Rolling on the cube's edges").
+  bool regrasp_refused_rolls = true;
   /// The names of Reconfigure's and RollGroup's values in their order (config
   /// and scenario files); the index is also set-parameter's code.
   static constexpr std::array<const char*, 3> kReconfigureNames{"none", "regrasp", "rolling"};
