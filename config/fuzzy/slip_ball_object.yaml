@@ -6,10 +6,10 @@
 # objects"; decisions 57 and 58). For a light (at most 0.5 kg), stiff (at most
 # 8 mm per pad volt) object it is slip_ball.yaml exactly; for a heavy one
 # (3 kg and more) it is slip_ball_weight.yaml's heavy table, one term more pad
-# force for every answer; for a soft one (24 mm/V and more) one term less,
-# since on a soft object the pads read less of the same grip (the load spreads
-# past them) and a deeper squeeze buys no hold. Heavy and soft: the shifts
-# cancel. Between, they blend. The weight is what the daemon is told
+# force for every answer; for a soft one (24 mm/V) one term less, and for a
+# very soft one (48 mm/V and more) two, since on a soft object the pads read
+# less of the same grip (the load spreads past them) and a deeper squeeze buys
+# no hold. Heavy and soft: the shifts cancel. Between, they blend. The weight is what the daemon is told
 # (acquire.object_mass_kg); the compliance is measured by the acquire from
 # the finger pairs' widths against their pad volts (acquire.measure_compliance),
 # told until then (acquire.object_compliance_mm_per_v, the bench's ball 4).
@@ -41,13 +41,14 @@ inputs:
       - {name: light, shape: left_shoulder,  peak: 4.905, span: 24.525}   # 1 to 0.5 kg, 0 at 3 kg
       - {name: heavy, shape: right_shoulder, peak: 29.43, span: 24.525}   # 0 to 0.5 kg, 1 from 3 kg
   # Measured at the acquire: how far a finger closes per volt of its pad
-  # (the bench's ball 4.2 mm/V, 1.0-4.7 with calibration error; squeezed the
-  # seed's way, 10 at 5000 N/m, 40 at 2000, 86 at 1000).
+  # (the bench's ball 4.2 mm/V, 1.0-4.7 with calibration error; 10 at
+  # 5000 N/m, 22 at 2000, 69 at 1000, measured as this controller closes).
   - name: compliance
     range_mm_per_v: [0, 200]
     terms:
       - {name: stiff, shape: left_shoulder,  peak: 8,  span: 16}   # 1 to 8 mm/V, 0 from 24
-      - {name: soft,  shape: right_shoulder, peak: 24, span: 16}   # 0 to 8 mm/V, 1 from 24
+      - {name: soft,  shape: triangle,       vertices: [8, 24, 48]}   # 1 at 24 mm/V
+      - {name: very_soft, shape: right_shoulder, peak: 48, span: 24}   # 0 to 24 mm/V, 1 from 48
 
 outputs:
   # Change of fingertip position along its x-axis (peak_ball[2], span_ball[2]).
@@ -60,7 +61,7 @@ outputs:
       - {name: P,  shape: triangle,       peak: 0.5,  span: 1}
       - {name: LP, shape: right_shoulder, peak: 1,    span: 0.5}
 
-# Four tables of 25 rules, one per (weight, compliance) pair, each one row
+# Six tables of 25 rules, one per (weight, compliance) pair, each one row
 # per x term and one column per force term in fuzzy_ctrl.c's order.
 rules:
   # weight light, compliance stiff
@@ -167,6 +168,58 @@ rules:
   - {if: {force: hi, x: xxl, weight: heavy, compliance: soft}, then: {dx: LN}}
   - {if: {force: xhi, x: xxl, weight: heavy, compliance: soft}, then: {dx: LN}}
   - {if: {force: xxhi, x: xxl, weight: heavy, compliance: soft}, then: {dx: LN}}
+  # weight light, compliance very_soft
+  - {if: {force: low, x: small, weight: light, compliance: very_soft}, then: {dx: LP}}
+  - {if: {force: med, x: small, weight: light, compliance: very_soft}, then: {dx: P}}
+  - {if: {force: hi, x: small, weight: light, compliance: very_soft}, then: {dx: Z}}
+  - {if: {force: xhi, x: small, weight: light, compliance: very_soft}, then: {dx: N}}
+  - {if: {force: xxhi, x: small, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: low, x: med, weight: light, compliance: very_soft}, then: {dx: P}}
+  - {if: {force: med, x: med, weight: light, compliance: very_soft}, then: {dx: Z}}
+  - {if: {force: hi, x: med, weight: light, compliance: very_soft}, then: {dx: N}}
+  - {if: {force: xhi, x: med, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xxhi, x: med, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: low, x: large, weight: light, compliance: very_soft}, then: {dx: Z}}
+  - {if: {force: med, x: large, weight: light, compliance: very_soft}, then: {dx: N}}
+  - {if: {force: hi, x: large, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xhi, x: large, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xxhi, x: large, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: low, x: xl, weight: light, compliance: very_soft}, then: {dx: N}}
+  - {if: {force: med, x: xl, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: hi, x: xl, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xhi, x: xl, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xxhi, x: xl, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: low, x: xxl, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: med, x: xxl, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: hi, x: xxl, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xhi, x: xxl, weight: light, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xxhi, x: xxl, weight: light, compliance: very_soft}, then: {dx: LN}}
+  # weight heavy, compliance very_soft
+  - {if: {force: low, x: small, weight: heavy, compliance: very_soft}, then: {dx: LP}}
+  - {if: {force: med, x: small, weight: heavy, compliance: very_soft}, then: {dx: LP}}
+  - {if: {force: hi, x: small, weight: heavy, compliance: very_soft}, then: {dx: P}}
+  - {if: {force: xhi, x: small, weight: heavy, compliance: very_soft}, then: {dx: Z}}
+  - {if: {force: xxhi, x: small, weight: heavy, compliance: very_soft}, then: {dx: N}}
+  - {if: {force: low, x: med, weight: heavy, compliance: very_soft}, then: {dx: LP}}
+  - {if: {force: med, x: med, weight: heavy, compliance: very_soft}, then: {dx: P}}
+  - {if: {force: hi, x: med, weight: heavy, compliance: very_soft}, then: {dx: Z}}
+  - {if: {force: xhi, x: med, weight: heavy, compliance: very_soft}, then: {dx: N}}
+  - {if: {force: xxhi, x: med, weight: heavy, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: low, x: large, weight: heavy, compliance: very_soft}, then: {dx: P}}
+  - {if: {force: med, x: large, weight: heavy, compliance: very_soft}, then: {dx: Z}}
+  - {if: {force: hi, x: large, weight: heavy, compliance: very_soft}, then: {dx: N}}
+  - {if: {force: xhi, x: large, weight: heavy, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xxhi, x: large, weight: heavy, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: low, x: xl, weight: heavy, compliance: very_soft}, then: {dx: Z}}
+  - {if: {force: med, x: xl, weight: heavy, compliance: very_soft}, then: {dx: N}}
+  - {if: {force: hi, x: xl, weight: heavy, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xhi, x: xl, weight: heavy, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xxhi, x: xl, weight: heavy, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: low, x: xxl, weight: heavy, compliance: very_soft}, then: {dx: N}}
+  - {if: {force: med, x: xxl, weight: heavy, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: hi, x: xxl, weight: heavy, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xhi, x: xxl, weight: heavy, compliance: very_soft}, then: {dx: LN}}
+  - {if: {force: xxhi, x: xxl, weight: heavy, compliance: very_soft}, then: {dx: LN}}
 
 seed_defuzzifier:
   binding_weights: {force: 1.5}

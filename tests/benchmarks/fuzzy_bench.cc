@@ -4,7 +4,7 @@
 //
 // Inputs cycle over a 21 x 21 grid so that branch prediction and the number
 // of fired rules vary as they would in use. The ball's default controller,
-// slip_ball_object.yaml (4 inputs, 100 rules: the object's weight and
+// slip_ball_object.yaml (4 inputs, 150 rules: the object's weight and
 // compliance added, decisions 57-58), over the same grid with the weight and
 // compliance cycling over 3 values each (inside a term, and between two).
 #include <array>
@@ -36,7 +36,7 @@ const Controller& BallObject() {
 std::vector<std::array<double, 4>> ObjectGrid(const Controller& c) {
   std::vector<std::array<double, 4>> grid;
   const double weights_n[3] = {2.94, 14.7, 39.2};       // 0.3, 1.5, 4 kg
-  const double compliances[3] = {3e-3, 12e-3, 30e-3};  // stiff, between, soft [m/V]
+  const double compliances[3] = {3e-3, 16e-3, 60e-3};  // stiff, between, very soft [m/V]
   for (int i = 0; i <= 20; ++i)
     for (int j = 0; j <= 20; ++j)
       grid.push_back({c.inputs[0].min + (c.inputs[0].max - c.inputs[0].min) * i / 20.0,

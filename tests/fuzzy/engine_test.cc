@@ -412,11 +412,13 @@ TEST(EngineTest, TheWeightControllerIsTheSeedsForALightObjectAndPressesHarderFor
 // The weight and compliance inputs (decision 58, slip_ball_object.yaml,
 // written by scripts/slip_object_rules.py): for a stiff object (the bench's
 // ball measures about 4 mm/V) it is slip_ball_weight.yaml to the bit, light
-// or heavy, both defuzzifiers; for a soft light one (30 mm/V) its table is
-// the seed's moved one force term along the other way, which over 0..3 V is
-// the seed's controller read 1 V higher (its terms are 1 V apart); soft and
-// heavy, the two shifts cancel: the seed's.
-TEST(EngineTest, TheObjectControllerIsTheWeightsWhenStiffAndReadsOneVoltMoreWhenSoft) {
+// or heavy, both defuzzifiers. Soft (24 mm/V) and light, its table is the
+// seed's moved one force term along the other way, which over 0..3 V is the
+// seed's controller read 1 V higher (its terms are 1 V apart); very soft
+// (60 mm/V), two terms: over 0..2 V the seed's read 2 V higher. Heavy, each
+// is one term firmer: soft and heavy is the seed's, very soft and heavy the
+// seed's read 1 V higher.
+TEST(EngineTest, TheObjectControllerIsTheWeightsWhenStiffAndReadsMoreVoltsWhenSoft) {
   const Controller seed = LoadController(ConfigPath("slip_ball.yaml"));
   const Controller weighed = LoadController(ConfigPath("slip_ball_weight.yaml"));
   const Controller object = LoadController(ConfigPath("slip_ball_object.yaml"));
@@ -427,7 +429,19 @@ TEST(EngineTest, TheObjectControllerIsTheWeightsWhenStiffAndReadsOneVoltMoreWhen
   Workspace ws_seed(seed), ws_weighed(weighed), ws_object(object);
   const Variable& f = seed.inputs[0];
   const Variable& x = seed.inputs[1];
-  constexpr double kStiff = 3e-3, kSoft = 30e-3, kLight = 0.3 * 9.80665, kHeavy = 4.0 * 9.80665;
+  constexpr double kStiff = 3e-3, kSoft = 24e-3, kVerySoft = 60e-3;
+  constexpr double kLight = 0.3 * 9.80665, kHeavy = 4.0 * 9.80665;
+  // The seed's controller at (force + shift, pos), or nothing past its range.
+  const auto seed_at = [&](double force, double pos, double shift, Defuzzifier d) {
+    const double in[2] = {force + shift, pos};
+    EXPECT_EQ(Evaluate(seed, in, d, ws_seed), EvalStatus::kOk);
+    return ws_seed.outputs[0];
+  };
+  const auto object_at = [&](double force, double pos, double w, double c, Defuzzifier d) {
+    const double in[4] = {force, pos, w, c};
+    EXPECT_EQ(Evaluate(object, in, d, ws_object), EvalStatus::kOk);
+    return ws_object.outputs[0];
+  };
   int softer = 0;
   for (const Defuzzifier d : {Defuzzifier::kExactCentroid, Defuzzifier::kSeed})
     for (int i = 0; i <= 40; ++i)
@@ -436,27 +450,25 @@ TEST(EngineTest, TheObjectControllerIsTheWeightsWhenStiffAndReadsOneVoltMoreWhen
         const double pos = x.min + (x.max - x.min) * j / 40.0;
         for (const double w : {kLight, kHeavy}) {
           const double in3[3] = {force, pos, w};
-          const double in4[4] = {force, pos, w, kStiff};
           ASSERT_EQ(Evaluate(weighed, in3, d, ws_weighed), EvalStatus::kOk);
-          ASSERT_EQ(Evaluate(object, in4, d, ws_object), EvalStatus::kOk);
-          EXPECT_EQ(ws_object.outputs[0], ws_weighed.outputs[0]) << force << " V, " << pos << " m";
+          EXPECT_EQ(object_at(force, pos, w, kStiff, d), ws_weighed.outputs[0])
+              << force << " V, " << pos << " m";
         }
-        const double soft_light[4] = {force, pos, kLight, kSoft};
-        ASSERT_EQ(Evaluate(object, soft_light, d, ws_object), EvalStatus::kOk);
-        const double soft_out = ws_object.outputs[0];
-        const double in_seed[2] = {force, pos};
-        ASSERT_EQ(Evaluate(seed, in_seed, d, ws_seed), EvalStatus::kOk);
-        const double seed_out = ws_seed.outputs[0];
-        EXPECT_LE(soft_out, seed_out + 1e-9) << force << " V, " << pos;  // never presses more
-        softer += soft_out < seed_out - InchesToMetres(0.05);
-        if (force <= 3.0) {
-          const double one_volt_more[2] = {force + 1.0, pos};
-          ASSERT_EQ(Evaluate(seed, one_volt_more, d, ws_seed), EvalStatus::kOk);
-          EXPECT_NEAR(soft_out, ws_seed.outputs[0], 1e-12) << force << " V, " << pos << " m";
-        }
-        const double soft_heavy[4] = {force, pos, kHeavy, kSoft};
-        ASSERT_EQ(Evaluate(object, soft_heavy, d, ws_object), EvalStatus::kOk);
-        EXPECT_EQ(ws_object.outputs[0], seed_out) << force << " V, " << pos << " m";
+        const double seed_out = seed_at(force, pos, 0.0, d);
+        const double soft = object_at(force, pos, kLight, kSoft, d);
+        const double very_soft = object_at(force, pos, kLight, kVerySoft, d);
+        EXPECT_LE(soft, seed_out + 1e-9) << force << " V, " << pos;  // never presses more
+        EXPECT_LE(very_soft, soft + 1e-9) << force << " V, " << pos;
+        softer += soft < seed_out - InchesToMetres(0.05);
+        if (force <= 3.0)
+          EXPECT_NEAR(soft, seed_at(force, pos, 1.0, d), 1e-12) << force << " V, " << pos;
+        if (force <= 2.0)
+          EXPECT_NEAR(very_soft, seed_at(force, pos, 2.0, d), 1e-12) << force << " V, " << pos;
+        EXPECT_EQ(object_at(force, pos, kHeavy, kSoft, d), seed_out) << force << " V, " << pos;
+        if (force <= 3.0)
+          EXPECT_NEAR(object_at(force, pos, kHeavy, kVerySoft, d), seed_at(force, pos, 1.0, d),
+                      1e-12)
+              << force << " V, " << pos;
       }
   EXPECT_GT(softer, 100);
 }
