@@ -54,54 +54,41 @@ std::vector<std::array<double, 2>> Grid(const Controller& c) {
   return grid;
 }
 
+// One evaluation per iteration, cycling over the grid.
+template <std::size_t N>
+void TactusOver(benchmark::State& state, const Controller& c,
+                const std::vector<std::array<double, N>>& grid, Defuzzifier d) {
+  Workspace ws(c);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const EvalStatus s = Evaluate(c, grid[k], d, ws);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(ws.outputs[0]);
+    k = k + 1 == grid.size() ? 0 : k + 1;
+  }
+}
+
+template <std::size_t N>
+void FuzzyliteOver(benchmark::State& state, const Controller& c,
+                   const std::vector<std::array<double, N>>& grid) {
+  auto engine = reference::BuildFuzzylite(c, static_cast<int>(state.range(0)));
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const double y = reference::EvaluateFuzzylite(*engine, grid[k], 0);
+    benchmark::DoNotOptimize(y);
+    k = k + 1 == grid.size() ? 0 : k + 1;
+  }
+}
+
 void BM_Tactus(benchmark::State& state, Defuzzifier d) {
-  const Controller& c = Ball();
-  Workspace ws(c);
-  const auto grid = Grid(c);
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const EvalStatus s = Evaluate(c, grid[k], d, ws);
-    benchmark::DoNotOptimize(s);
-    benchmark::DoNotOptimize(ws.outputs[0]);
-    k = k + 1 == grid.size() ? 0 : k + 1;
-  }
+  TactusOver(state, Ball(), Grid(Ball()), d);
 }
-
-void BM_Fuzzylite(benchmark::State& state) {
-  const Controller& c = Ball();
-  auto engine = reference::BuildFuzzylite(c, static_cast<int>(state.range(0)));
-  const auto grid = Grid(c);
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const double y = reference::EvaluateFuzzylite(*engine, grid[k], 0);
-    benchmark::DoNotOptimize(y);
-    k = k + 1 == grid.size() ? 0 : k + 1;
-  }
-}
-
+void BM_Fuzzylite(benchmark::State& state) { FuzzyliteOver(state, Ball(), Grid(Ball())); }
 void BM_TactusObject(benchmark::State& state, Defuzzifier d) {
-  const Controller& c = BallObject();
-  Workspace ws(c);
-  const auto grid = ObjectGrid(c);
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const EvalStatus s = Evaluate(c, grid[k], d, ws);
-    benchmark::DoNotOptimize(s);
-    benchmark::DoNotOptimize(ws.outputs[0]);
-    k = k + 1 == grid.size() ? 0 : k + 1;
-  }
+  TactusOver(state, BallObject(), ObjectGrid(BallObject()), d);
 }
-
 void BM_FuzzyliteObject(benchmark::State& state) {
-  const Controller& c = BallObject();
-  auto engine = reference::BuildFuzzylite(c, static_cast<int>(state.range(0)));
-  const auto grid = ObjectGrid(c);
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const double y = reference::EvaluateFuzzylite(*engine, grid[k], 0);
-    benchmark::DoNotOptimize(y);
-    k = k + 1 == grid.size() ? 0 : k + 1;
-  }
+  FuzzyliteOver(state, BallObject(), ObjectGrid(BallObject()));
 }
 
 BENCHMARK_CAPTURE(BM_Tactus, exact_centroid, Defuzzifier::kExactCentroid);
