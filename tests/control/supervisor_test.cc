@@ -1,5 +1,6 @@
 #include "tactus/control/supervisor.h"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -317,20 +318,28 @@ TEST(SupervisorTest, AFingertipForceOverTheLimitHaltsAndLatches) {
   EXPECT_NE(rig.sup_->faults() & kFaultForce, 0u);
 }
 
-// The acquire's closing under the slip controller runs in the tick: with the
-// depth input (decision 52) it neither allocates nor throws. The fake boards'
-// pads read 0 V, so the fingers squeeze step after step until the travel
-// limit latches a fault (that path is counted too). Plans are served, and
-// allocate, outside the counted ticks, as on the daemon's planner thread.
-TEST(SupervisorTest, ClosingWithTheDepthInputDoesNotAllocate) {
-  Rig rig;
+// An acquire on the fake bench: the ball's acquisition pose, the depth-input
+// controller (decision 52), every tick and heartbeat counted for allocations;
+// plans are served, and allocate, outside the counted ticks, as on the
+// daemon's planner thread. `pad_volts(k)` is what every finger's largest pad
+// reads at tick k (the fake boards have no pads).
+struct AcquireRun {
+  std::size_t allocations = 0;
+  int closings = 0;
+  bool travel_limit = false;
+  bool lifted = false;
+  double seconds = 0.0;
+};
+
+template <typename PadVolts>
+AcquireRun RunAcquire(Rig& rig, PadVolts pad_volts, int max_ticks) {
   const kinematics::BenchKinematics bench =
       kinematics::LoadBenchKinematics(Source("config/testbed.yaml"));
   const kinematics::FingertipTarget& ball = bench.Acquisition("ball");
   JointVector q;
-  ASSERT_TRUE(kinematics::NearestSolution(bench.model, kinematics::SolveIk(bench.model, ball.X_Sf,
-                                                                           bench.ik),
-                                          JointVector::Zero(), {}, &q));
+  EXPECT_TRUE(kinematics::NearestSolution(
+      bench.model, kinematics::SolveIk(bench.model, ball.X_Sf, bench.ik), JointVector::Zero(), {},
+      &q));
   for (auto& f : rig.config_.acquire) f = q;
   rig.sup_ = std::make_unique<Supervisor>(rig.config_, rig.streamer_.get(), &rig.map_,
                                           &rig.drives_, rig.boards_);
@@ -345,32 +354,34 @@ TEST(SupervisorTest, ClosingWithTheDepthInputDoesNotAllocate) {
   acq.gain = 0.3;
   acq.position_input = AcquireConfig::PositionInput::kDepth;
   acq.centre_P = ball.p_PoOo_P;
+  acq.object_radius_m = ball.surface_distance_m;
   for (std::size_t f = 0; f < 4; ++f) {
     acq.centre_S[f] = bench.X_PS[f].inverse() * ball.p_PoOo_P;
     acq.tip_radius_m[f] = bench.tip_radius_m[f];
     acq.touch_distance_m[f] = ball.surface_distance_m + bench.tip_radius_m[f];
     acq.R_SP[f] = bench.X_PS[f].linear().transpose();
+    acq.X_PS[f] = bench.X_PS[f];
   }
   rig.sup_->SetAcquisition(acq);
   Supervisor& sup = *rig.sup_;
   rig.Tick();
-  ASSERT_EQ(rig.Send(CommandKind::kEnable), RejectCode::kNone);
+  EXPECT_EQ(rig.Send(CommandKind::kEnable), RejectCode::kNone);
   rig.Tick();
-  ASSERT_EQ(rig.Send(CommandKind::kAcquire), RejectCode::kNone);
-  std::size_t allocations = 0;
-  int closings = 0;
-  bool travel_limit = false;
-  for (int k = 0; k < 60000 && sup.state() != SupervisorState::kFault; ++k) {
+  EXPECT_EQ(rig.Send(CommandKind::kAcquire), RejectCode::kNone);
+  AcquireRun run;
+  for (int k = 0; k < max_ticks && sup.state() != SupervisorState::kFault && !run.lifted; ++k) {
     ContourStreamer::Records r{};
     for (std::size_t b = 0; b < 3; ++b) rig.fake_[b].ReadRecord(r[b]);
+    const double v = pad_volts(k);
     {
       tactus::testing::AllocationCounter counter;
+      sup.ObservePadVolts({v, v, v, v});
       sup.Tick(rig.t_, r);
       Command hb;
       hb.kind = CommandKind::kHeartbeat;
       hb.client_id = 1;
       sup.OnCommand(hb, rig.t_);
-      allocations += counter.count();
+      run.allocations += counter.count();
     }
     PlanRequest req;
     while (sup.plan_requests().TryPop(&req)) {
@@ -384,18 +395,55 @@ TEST(SupervisorTest, ClosingWithTheDepthInputDoesNotAllocate) {
     SupervisorEvent e;
     while (sup.events().TryPop(&e)) {
       const std::string text = e.text.data();
-      closings += text.find("closing under the slip controller") != std::string::npos;
-      travel_limit |= text.find("travel limit reached with nothing touched") != std::string::npos;
+      run.closings += text.find("closing under the slip controller") != std::string::npos;
+      run.travel_limit |= text.find("travel limit reached with nothing touched") != std::string::npos;
+      run.lifted |= text.find("acquired: closed and lifted") != std::string::npos;
     }
     for (auto& b : rig.fake_) b.Step(1);
     rig.t_ += 1e-3;
   }
-  EXPECT_GE(closings, 3);  // nothing to touch: step after step of squeezing
+  run.seconds = rig.t_;
+  return run;
+}
+
+// The acquire's closing under the slip controller runs in the tick: with the
+// depth input (decision 52) it neither allocates nor throws. With the pads at
+// 0 V the fingers squeeze step after step until the travel limit latches a
+// fault (that path is counted too).
+TEST(SupervisorTest, ClosingWithTheDepthInputDoesNotAllocate) {
+  Rig rig;
+  const AcquireRun run = RunAcquire(rig, [](int) { return 0.0; }, 60000);
+  const Supervisor& sup = *rig.sup_;
+  EXPECT_GE(run.closings, 3);  // nothing to touch: step after step of squeezing
   EXPECT_EQ(sup.state(), SupervisorState::kFault);
-  EXPECT_TRUE(travel_limit);  // then the travel limit, not some other fault
+  EXPECT_TRUE(run.travel_limit);  // then the travel limit, not some other fault
   EXPECT_NE(sup.faults() & kFaultAcquire, 0u);
-  EXPECT_EQ(allocations, 0u);
-  std::printf("closing steps %d, %.1f s simulated\n", closings, rig.t_);
+  EXPECT_EQ(run.allocations, 0u);
+  EXPECT_FALSE(sup.compliance_fit().valid());  // no pad ever loaded
+  std::printf("closing steps %d, %.1f s simulated\n", run.closings, run.seconds);
+}
+
+// The compliance fit (decision 58) runs in the acquire's closing on the
+// control thread, so it must not allocate either: with the pads loading as
+// the fingers close (0.1 V more every 0.1 s, up to 3 V) the closing measures
+// the grasp's compliance (the widths of the pairs 1-2 and 3-4 against their
+// volts) in the counted ticks.
+TEST(SupervisorTest, ClosingOnLoadedPadsMeasuresTheComplianceWithoutAllocating) {
+  Rig rig;
+  const AcquireRun run =
+      RunAcquire(rig, [](int k) { return std::min(3.0, 0.001 * k); }, 20000);
+  const Supervisor& sup = *rig.sup_;
+  EXPECT_EQ(run.allocations, 0u);
+  EXPECT_GE(run.closings, 3);
+  ASSERT_TRUE(sup.compliance_fit().valid());
+  EXPECT_GE(sup.compliance_fit().samples(), contact::GraspComplianceFit::kMinSamples);
+  // The fingers closed as the volts rose: a positive compliance, what the
+  // compliance input now has (measure_compliance defaults on).
+  EXPECT_GT(sup.compliance_fit().compliance_m_per_v(), 0.0);
+  EXPECT_EQ(sup.object_compliance_m_per_v(), sup.compliance_fit().compliance_m_per_v());
+  std::printf("closing steps %d, compliance %.2f mm/V from %d samples, %.1f s simulated\n",
+              run.closings, sup.compliance_fit().compliance_m_per_v() * 1e3,
+              sup.compliance_fit().samples(), run.seconds);
 }
 
 TEST(SupervisorTest, TickAndCommandsDoNotAllocate) {
