@@ -36,6 +36,7 @@ tactus_add_benchmark(tactus_bench_sim sim_bench.cc DEPS tactus::sim)
 
 # --- manipulation plans (issue 3): reconfiguration with IK, fixed-point, checks
 tactus_add_benchmark(tactus_bench_manipulation manipulation_bench.cc DEPS tactus::planning)
+target_include_directories(tactus_bench_manipulation PRIVATE ${PROJECT_SOURCE_DIR}/tests/planning)
 
 # --- control (issue 6): control-tick compute time, four fingers streaming ---
 tactus_add_benchmark(tactus_bench_control control_bench.cc DEPS tactus::control)

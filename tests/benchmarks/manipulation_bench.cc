@@ -10,6 +10,7 @@
 #include "tactus/kinematics/inverse_kinematics.h"
 #include "tactus/planning/manipulation.h"
 #include "tactus/planning/systems.h"
+#include "turned_edge.h"
 
 namespace {
 
@@ -189,18 +190,8 @@ void BM_EdgeRoll(benchmark::State& state) {
   const ManipulationOptions shipped =
       LoadManipulationConfig(std::string(TACTUS_SOURCE_DIR) + "/config/manipulation.yaml");
   const int finger = 3;
-  const double r_f = Bench().tip_radius_m[3], in = 0.0254;
-  const Vector3 centre = in * Vector3(47, 47, 12.6);
-  Pose X_PE0 = Pose::Identity();
-  X_PE0.linear().col(0) = Vector3::UnitY();
-  X_PE0.linear().col(1) = Vector3::UnitZ();
-  X_PE0.linear().col(2) = Vector3::UnitX();
-  X_PE0.translation() = centre - 4.066 * in * Vector3::UnitX();
-  const contact::ObjectSurface edge =
-      contact::ObjectSurface::Edge(shipped.reconfiguration.edge_radius_m);
-  ContactCoords x0 = ContactCoords::Zero();
-  x0[4] = -1.0;
-  const double squeeze = 0.002;
+  const testing::TurnedEdge e = testing::FingerFourOnTurnedEdge(
+      shipped.reconfiguration.edge_radius_m, Bench().tip_radius_m[3], 5 * kDeg);
   const auto joints = [&](const Pose& X_PF) {
     const Pose X_Sf = Bench().X_PS[finger].inverse(Eigen::Isometry) * X_PF *
                       Bench().X_fF(finger).inverse(Eigen::Isometry);
@@ -209,18 +200,11 @@ void BM_EdgeRoll(benchmark::State& state) {
                                 JointVector::Zero(), kinematics::NearestOptions{}, &q);
     return q;
   };
-  const Pose X_PF_home = X_PE0 * FingerCentreInObject(x0, r_f, edge, squeeze);
-  const JointVector q_home = joints(X_PF_home);
-  Pose turn = Pose::Identity();
-  turn.linear() = Eigen::AngleAxisd(5 * kDeg, Vector3::UnitZ()).toRotationMatrix();
-  turn.translation() = centre - turn.linear() * centre;
-  Grasp g;
-  g.object = edge;
-  g.X_PO = turn * X_PE0;
-  g.squeeze_m = squeeze;
+  const JointVector q_home = joints(e.X_PF_home);
+  Grasp g = e.grasp;
   g.contacts.push_back(
       {finger,
-       ContactFromJoints(Bench(), finger, joints(turn * X_PF_home), g.X_PO, edge).x,
+       ContactFromJoints(Bench(), finger, joints(e.turn * e.X_PF_home), g.X_PO, e.edge).x,
        contact::FingerModel::kCompliantFinger});
   const ManipulationOptions& plan_options = shipped;
   ManipulationPlan p;

@@ -22,6 +22,7 @@
 #include "tactus/kinematics/inverse_kinematics.h"
 #include "tactus/planning/manipulation.h"
 #include "tactus/planning/systems.h"
+#include "turned_edge.h"
 
 namespace tactus::planning {
 namespace {
@@ -368,27 +369,18 @@ TEST(ReconfigurationPlanTest, OnACubeEdgeTheFingerHingesBackToItsHomeOrientation
   // the edge's own move.
   const ManipulationOptions o = Options();
   const int finger = 3;
-  const double rho = o.reconfiguration.edge_radius_m, r_f = Bench().tip_radius_m[3];
-  const Vector3 centre = units::InchesToMetres(1.0) * Vector3(47, 47, 12.6);
-  Pose X_PE0 = Pose::Identity();  // edge frame: x across, y up the edge, z into the cube
-  X_PE0.linear().col(0) = Vector3::UnitY();
-  X_PE0.linear().col(1) = Vector3::UnitZ();
-  X_PE0.linear().col(2) = Vector3::UnitX();
-  X_PE0.translation() = centre - units::InchesToMetres(4.066) * Vector3::UnitX();
-  const contact::ObjectSurface edge = contact::ObjectSurface::Edge(rho);
-  ContactCoords x0 = ContactCoords::Zero();
-  x0[4] = -1.0;  // ψ: the hinge takes both inputs
-  const double squeeze = 0.002;
-  const Pose X_PF_home = X_PE0 * FingerCentreInObject(x0, r_f, edge, squeeze);
-  const JointVector q_home = JointsFor(finger, X_PF_home);
+  const double r_f = Bench().tip_radius_m[3];
   // The cube (and the finger with it) turned 5° about z through its centre.
-  Pose turn = Pose::Identity();
-  turn.linear() = Eigen::AngleAxisd(5 * kDeg, Vector3::UnitZ()).toRotationMatrix();
-  turn.translation() = centre - turn.linear() * centre;
-  Grasp g;
-  g.object = edge;
-  g.X_PO = turn * X_PE0;
-  g.squeeze_m = squeeze;
+  const testing::TurnedEdge e =
+      testing::FingerFourOnTurnedEdge(o.reconfiguration.edge_radius_m, r_f, 5 * kDeg);
+  const contact::ObjectSurface& edge = e.edge;
+  const ContactCoords& x0 = e.x0;
+  const double squeeze = e.squeeze_m;
+  const Pose& X_PE0 = e.X_PE0;
+  const Pose& X_PF_home = e.X_PF_home;
+  const Pose& turn = e.turn;
+  const JointVector q_home = JointsFor(finger, X_PF_home);
+  Grasp g = e.grasp;
   const JointVector q_now = JointsFor(finger, turn * X_PF_home);
   const MeasuredContact now = ContactFromJoints(Bench(), finger, q_now, g.X_PO, edge);
   EXPECT_LT((now.x - x0).cwiseAbs().maxCoeff(), 1e-9);
