@@ -491,6 +491,25 @@ TEST(ScenarioTest, CubeFingersRollOnTheirEdgesTwice) {
   EXPECT_NEAR(r.translation_m.z(), units::InchesToMetres(5.0), units::InchesToMetres(0.3));
 }
 
+// The seed's three fingers rolling (config/scenarios/ci/rotate_ball_three_fingers_rolling.yaml):
+// finger 4's roll after the first 15° step about (−1, 1, 1) stalls at the
+// wrist in the measured chart and at ±45° and 90°, and a three-finger hand
+// cannot regrasp instead; with the chart turned −90° it rolls, and the
+// rotation goes on (before that retry turn: stopped at 14°, "planning failed").
+TEST(ScenarioTest, AThreeFingerHandRollsOnWhereTheWristStallsInTheFirstCharts) {
+  const ScenarioResult r = RunScenario(
+      LoadScenario(Source("config/scenarios/ci/rotate_ball_three_fingers_rolling.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.reconfigurations.rolled, 3);
+  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+  std::printf("three fingers rolling: %.2f deg of 16 about (-1, 1, 1)\n", got);
+  EXPECT_NEAR(got, 16.0, 2.0);  // each roll turns the ball back ~0.3° (docs/results.md)
+}
+
 // Past the edges' range (config/scenarios/ci/cube_edge_rolling_past_range.yaml):
 // the second round of 15-degree hinges would take φ to 30°, past the 25°
 // within which the hand keeps the cube; the roll is refused and, held on its
