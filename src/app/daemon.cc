@@ -169,13 +169,8 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
     }
     if (depth) {
       acq.position_input = control::AcquireConfig::PositionInput::kDepth;
-      for (std::size_t f = 0; f < 4; ++f) {
-        const Pose& X_PS = bench_.X_PS[f];
-        acq.centre_S[f] = X_PS.inverse() * target.p_PoOo_P;
-        acq.tip_radius_m[f] = bench_.tip_radius_m[f];
+      for (std::size_t f = 0; f < 4; ++f)
         acq.touch_distance_m[f] = target.surface_distance_m + bench_.tip_radius_m[f];
-        acq.R_SP[f] = X_PS.linear().transpose();
-      }
     }
     acq.model = &bench_.model;
     acq.controller = slip_.get();

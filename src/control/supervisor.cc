@@ -733,9 +733,10 @@ double Supervisor::CentreDistance(std::size_t f) const {
 }
 
 double Supervisor::CentreDistance(std::size_t f, const Pose& X_Sf) const {
-  const Vector3 F_S = X_Sf.translation() - acquire_.tip_radius_m[f] * X_Sf.linear().col(0);
-  const Vector3 c_S = acquire_.centre_S[f] + acquire_.R_SP[f] * object_moved_P_;
-  return (F_S - c_S).norm();
+  const Pose& X_PS = acquire_.X_PS[f];
+  const Vector3 c_S =
+      X_PS.inverse() * acquire_.centre_P + X_PS.linear().transpose() * object_moved_P_;
+  return (FingerCentre(f, X_Sf) - c_S).norm();
 }
 
 void Supervisor::StartClosing(std::uint32_t mask) {
@@ -759,9 +760,8 @@ void Supervisor::MeasureCompliance(double now_s) {
     Vector3 F_P[2];
     for (std::size_t i = 0; i < 2; ++i) {
       const std::size_t f = i == 0 ? a : b;
-      const Pose X_Sf = kinematics::ForwardKinematics(*acquire_.model, joints_[f]);
       F_P[i] = acquire_.X_PS[f] *
-               (X_Sf.translation() - acquire_.tip_radius_m[f] * X_Sf.linear().col(0));
+               FingerCentre(f, kinematics::ForwardKinematics(*acquire_.model, joints_[f]));
     }
     const double width = (F_P[0] - F_P[1]).norm();
     const double r_f = 0.5 * (acquire_.tip_radius_m[a] + acquire_.tip_radius_m[b]);

@@ -356,10 +356,8 @@ AcquireRun RunAcquire(Rig& rig, PadVolts pad_volts, int max_ticks) {
   acq.centre_P = ball.p_PoOo_P;
   acq.object_radius_m = ball.surface_distance_m;
   for (std::size_t f = 0; f < 4; ++f) {
-    acq.centre_S[f] = bench.X_PS[f].inverse() * ball.p_PoOo_P;
     acq.tip_radius_m[f] = bench.tip_radius_m[f];
     acq.touch_distance_m[f] = ball.surface_distance_m + bench.tip_radius_m[f];
-    acq.R_SP[f] = bench.X_PS[f].linear().transpose();
     acq.X_PS[f] = bench.X_PS[f];
   }
   rig.sup_->SetAcquisition(acq);

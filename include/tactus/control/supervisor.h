@@ -129,17 +129,15 @@ struct AcquireConfig {
   /// sphere (else a flat face, seed eq. 3.29).
   double object_radius_m = 0.0;
   bool object_is_sphere = true;
-  /// Station → palm poses, for the finger pairs' widths.
+  /// Station → palm poses (the finger pairs' widths, the depth input's centre).
   std::array<Pose, kFingers> X_PS{};
-  /// kDepth: the object's nominal resting centre in each station frame, and
-  /// each finger's centre-to-centre distance at touch (surface distance
-  /// along the approach + r_f). depth = distance − |F − c|, F the finger
-  /// centre, c the centre moved by the lift and the translations since.
-  Vector3 centre_P = Vector3::Zero();  ///< the nominal resting centre, palm frame
-  std::array<Vector3, kFingers> centre_S{};
-  std::array<double, kFingers> touch_distance_m{};
   std::array<double, kFingers> tip_radius_m{};
-  std::array<Matrix3, kFingers> R_SP{};  ///< palm → station rotations, for translations
+  /// kDepth: the object's nominal resting centre, and each finger's
+  /// centre-to-centre distance at touch (surface distance along the
+  /// approach + r_f). depth = distance − |F − c|, F the finger centre, c the
+  /// centre moved by the lift and the translations since.
+  Vector3 centre_P = Vector3::Zero();  ///< the nominal resting centre, palm frame
+  std::array<double, kFingers> touch_distance_m{};
   kinematics::IkOptions ik;
   double tolerance_m = 0.00127;  ///< |Δ| < 0.05 in ends the closing (seed 5.3)
   /// Fraction of Δ applied per step. The seed applied all of it (gain 1),
@@ -422,6 +420,11 @@ class Supervisor {
   // pose X_Sf = FK(joints_[f]) when the caller has it.
   double CentreDistance(std::size_t f) const;
   double CentreDistance(std::size_t f, const Pose& X_Sf) const;
+  // Finger f's centre F (the tip ball's centre, r_f behind the fingertip
+  // along its x axis) in its station frame, from its fingertip pose X_Sf.
+  Vector3 FingerCentre(std::size_t f, const Pose& X_Sf) const {
+    return X_Sf.translation() - acquire_.tip_radius_m[f] * X_Sf.linear().col(0);
+  }
   // After a manipulation motion (rotation step, regrasp phase, release phase).
   void NextManipulationStep(double now_s);
   bool RequestRotationStep(double now_s);
