@@ -55,6 +55,19 @@ steps:
 limits: {settle_s: 0.1}
 )";
 
+// A rolling run that completed with the object held, every reconfiguration
+// a roll: `rolled` of them and none regrasped; its rotation about the report
+// axis in `*degrees`. Call under ASSERT_NO_FATAL_FAILURE.
+void ExpectRolledAndHeld(const ScenarioResult& r, int rolled, double* degrees) {
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.reconfigurations.rolled, rolled);
+  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  *degrees = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+}
+
 ScenarioOptions CsvOnly(const std::string& csv) {
   ScenarioOptions o;
   o.csv_path = csv;
@@ -411,14 +424,9 @@ TEST(ScenarioTest, CubeGraspedOnItsEdgesIsLiftedAndTranslated) {
 TEST(ScenarioTest, CubeFingersRollHomeOnTheirFaces) {
   const ScenarioResult r =
       RunScenario(LoadScenario(Source("config/scenarios/ci/cube_rolling_faces.yaml")), {});
-  ASSERT_EQ(r.outcome, "completed") << r.reason;
-  EXPECT_FALSE(r.dropped) << r.drop_reason;
-  EXPECT_EQ(r.faults, 0u);
-  EXPECT_EQ(r.reconfigurations.rolled, 4);
-  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  double got = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectRolledAndHeld(r, 4, &got));
   EXPECT_EQ(r.reconfigurations.rolls_refused, 0);
-  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
-  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
   std::printf("cube rolled home on its faces: %.2f deg of 10 deg about z\n", got);
   EXPECT_GT(got, 4.0);
   EXPECT_LT(got, 11.0);
@@ -434,14 +442,9 @@ TEST(ScenarioTest, CubeFingersRollHomeOnTheirFaces) {
 TEST(ScenarioTest, CubeFingersRollHomeOnTheirFacesWithThreeFingers) {
   const ScenarioResult r = RunScenario(
       LoadScenario(Source("config/scenarios/ci/cube_rolling_faces_three_fingers.yaml")), {});
-  ASSERT_EQ(r.outcome, "completed") << r.reason;
-  EXPECT_FALSE(r.dropped) << r.drop_reason;
-  EXPECT_EQ(r.faults, 0u);
-  EXPECT_EQ(r.reconfigurations.rolled, 3);
-  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  double got = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectRolledAndHeld(r, 3, &got));
   EXPECT_EQ(r.reconfigurations.rolls_refused, 0);
-  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
-  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
   std::printf("three fingers rolled home on the cube's faces: %.2f deg of 10 deg about z\n", got);
   EXPECT_GT(got, 6.0);
   EXPECT_LT(got, 11.0);
@@ -456,14 +459,9 @@ TEST(ScenarioTest, CubeFingersRollHomeOnTheirFacesWithThreeFingers) {
 TEST(ScenarioTest, CubeFingersRollOnTheirEdges) {
   const ScenarioResult r =
       RunScenario(LoadScenario(Source("config/scenarios/ci/cube_edge_rolling.yaml")), {});
-  ASSERT_EQ(r.outcome, "completed") << r.reason;
-  EXPECT_FALSE(r.dropped) << r.drop_reason;
-  EXPECT_EQ(r.faults, 0u);
-  EXPECT_EQ(r.reconfigurations.rolled, 4);
-  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  double got = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectRolledAndHeld(r, 4, &got));
   EXPECT_EQ(r.reconfigurations.rolls_refused, 0);
-  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
-  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
   std::printf("cube rolled on its edges: %.2f deg of 20 deg about z\n", got);
   EXPECT_NEAR(got, 20.0, 1.0);
   EXPECT_NEAR(r.translation_m.z(), units::InchesToMetres(5.0), units::InchesToMetres(0.3));
@@ -479,13 +477,8 @@ TEST(ScenarioTest, CubeFingersRollOnTheirEdges) {
 TEST(ScenarioTest, CubeFingersRollOnTheirEdgesTwice) {
   const ScenarioResult r =
       RunScenario(LoadScenario(Source("config/scenarios/ci/cube_edge_rolling_30.yaml")), {});
-  ASSERT_EQ(r.outcome, "completed") << r.reason;
-  EXPECT_FALSE(r.dropped) << r.drop_reason;
-  EXPECT_EQ(r.faults, 0u);
-  EXPECT_EQ(r.reconfigurations.rolled, 8);
-  EXPECT_EQ(r.reconfigurations.regrasped, 0);
-  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
-  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+  double got = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectRolledAndHeld(r, 8, &got));
   std::printf("cube rolled on its edges twice: %.2f deg of 30 deg about z\n", got);
   EXPECT_NEAR(got, 30.0, 2.5);
   EXPECT_NEAR(r.translation_m.z(), units::InchesToMetres(5.0), units::InchesToMetres(0.3));
@@ -499,13 +492,8 @@ TEST(ScenarioTest, CubeFingersRollOnTheirEdgesTwice) {
 TEST(ScenarioTest, AThreeFingerHandRollsOnWhereTheWristStallsInTheFirstCharts) {
   const ScenarioResult r = RunScenario(
       LoadScenario(Source("config/scenarios/ci/rotate_ball_three_fingers_rolling.yaml")), {});
-  ASSERT_EQ(r.outcome, "completed") << r.reason;
-  EXPECT_FALSE(r.dropped) << r.drop_reason;
-  EXPECT_EQ(r.faults, 0u);
-  EXPECT_EQ(r.reconfigurations.rolled, 3);
-  EXPECT_EQ(r.reconfigurations.regrasped, 0);
-  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
-  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+  double got = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectRolledAndHeld(r, 3, &got));
   std::printf("three fingers rolling: %.2f deg of 16 about (-1, 1, 1)\n", got);
   EXPECT_NEAR(got, 16.0, 2.0);  // each roll turns the ball back ~0.3° (docs/results.md)
 }
@@ -560,14 +548,9 @@ TEST(ScenarioTest, RotationAfterATranslationRegraspsWhereTheBallIs) {
 TEST(ScenarioTest, RollingReconfigurationBetweenStepsKeepsTheBall) {
   const ScenarioResult r =
       RunScenario(LoadScenario(Source("config/scenarios/ci/rotate_ball_z_10_rolling.yaml")), {});
-  ASSERT_EQ(r.outcome, "completed") << r.reason;
-  EXPECT_FALSE(r.dropped) << r.drop_reason;
-  EXPECT_EQ(r.faults, 0u);
-  EXPECT_EQ(r.reconfigurations.rolled, 4);  // every finger, once
-  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  double got = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectRolledAndHeld(r, 4, &got));  // every finger, once
   EXPECT_EQ(r.reconfigurations.rolls_refused, 0);
-  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
-  const double got = *r.rotation_about_axis_rad * 180.0 / 3.141592653589793;
   std::printf("rolling: commanded 10 deg about z, measured %.2f deg in %.0f s simulated\n", got,
               r.sim_time_s);
   EXPECT_NEAR(got, 10.0, 1.5);
@@ -582,19 +565,14 @@ TEST(ScenarioTest, RollingReconfigurationBetweenStepsKeepsTheBall) {
 TEST(ScenarioTest, OppositeFingersRollHomeTogether) {
   const ScenarioResult r = RunScenario(
       LoadScenario(Source("config/scenarios/ci/rotate_ball_z_10_rolling_pairs.yaml")), {});
-  ASSERT_EQ(r.outcome, "completed") << r.reason;
-  EXPECT_FALSE(r.dropped) << r.drop_reason;
-  EXPECT_EQ(r.faults, 0u);
   // Fingers 1+2 roll together, then 3+4. Finger 4's roll in the measured
   // chart stalls at the joint-speed limit (SUPCI's path takes its wrist near
   // the singularity); re-planned in the chart turned about its contact
   // (manipulation.yaml retry_chart_turns_deg) it rolls, so nothing is
   // refused and nothing regrasped (docs/results.md).
-  EXPECT_EQ(r.reconfigurations.rolled, 4);
-  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  double got = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectRolledAndHeld(r, 4, &got));
   EXPECT_EQ(r.reconfigurations.rolls_refused, 0);
-  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
-  const double got = *r.rotation_about_axis_rad * 180.0 / 3.141592653589793;
   std::printf("rolling in pairs: commanded 10 deg about z, measured %.2f deg in %.0f s simulated\n",
               got, r.sim_time_s);
   EXPECT_NEAR(got, 10.0, 2.0);  // 8.78°: two rolling at once turn the ball back more
