@@ -9,6 +9,9 @@
 #include <cstring>
 #include <span>
 
+#include <Eigen/Geometry>
+
+#include "tactus/contact/grasp.h"
 #include "tactus/core/units.h"
 #include "tactus/kinematics/forward_kinematics.h"
 
@@ -789,6 +792,7 @@ void Supervisor::NextAcquireStep(double now_s) {
     object_moved_P_ = Vector3(0.0, 0.0, acquire_.lift_m);  // station z is palm z
     drop_check_armed_ = true;
     home_grasp_ = joints_;
+    turn_since_acquire_.setIdentity();
     Enter(SupervisorState::kIdle, now_s, "acquired: closed and lifted");
     return;
   }
@@ -825,6 +829,11 @@ void Supervisor::NextAcquireStep(double now_s) {
 }
 
 int Supervisor::HandSize() const { return std::popcount(hand_mask_); }
+
+double Supervisor::TurnFromGraspSymmetry() const {
+  if (manipulate_.regrasp_at == ManipulateConfig::RegraspAt::kAnyTurn) return 0.0;
+  return contact::AngleFromCubeSymmetry(turn_since_acquire_);
+}
 
 std::size_t Supervisor::NextHandFinger(std::size_t from) const {
   for (std::size_t f = from; f < kFingers; ++f)
@@ -973,6 +982,24 @@ void Supervisor::NextManipulationStep(double now_s) {
   const auto next_rotation = [&] {
     if (!RequestRotationStep(now_s)) queue_full();
   };
+  // After a step: the hand's regrasps, or (decision 59) none where the
+  // object's turn since the acquire would make every home pose meet it
+  // elsewhere than at the acquire.
+  const auto reconfigure_hand = [&] {
+    const double off_rad = manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRegrasp
+                               ? TurnFromGraspSymmetry()
+                               : 0.0;
+    if (off_rad <= manipulate_.regrasp_symmetry_tolerance_rad) {
+      start_regrasp(NextHandFinger(0));
+      return;
+    }
+    ++reconfigurations_.steps_without_regrasp;
+    Event(now_s,
+          "step %d: no regrasps: the object is turned %.1f deg from its grasp's symmetry, where a "
+          "finger's home pose meets it obliquely",
+          rotation_steps_, off_rad * 180.0 / kPiRad);
+    next_rotation();
+  };
   // A finger's regrasp is over: the next finger of the hand, or the next step.
   const auto regrasped = [&] {
     const std::uint32_t done = reconfiguring();
@@ -991,6 +1018,8 @@ void Supervisor::NextManipulationStep(double now_s) {
       rotated_rad_ += step_rad_;
       remaining_rad_ -= step_rad_;
       ++rotation_steps_;
+      turn_since_acquire_ =
+          Eigen::AngleAxisd(step_rad_, rotate_.axis_unit).toRotationMatrix() * turn_since_acquire_;
       if (std::abs(remaining_rad_) < 1e-9) {
         finish("rotation complete");
         return;
@@ -1006,7 +1035,7 @@ void Supervisor::NextManipulationStep(double now_s) {
       // regrasps (off by default: lighter grips, more drops here).
       StartClosing(hand_mask_);
       if (!manipulate_.slip_check_after_step) {
-        start_regrasp(NextHandFinger(0));
+        reconfigure_hand();
         return;
       }
       [[fallthrough]];
@@ -1023,7 +1052,7 @@ void Supervisor::NextManipulationStep(double now_s) {
         Event(now_s, "slip check after step %d: settled in %d steps (max |delta| %.2f mm)",
               rotation_steps_, close_iterations_, largest * 1e3);
       }
-      start_regrasp(NextHandFinger(0));
+      reconfigure_hand();
       return;
     }
     case ManipPhase::kSecure:
@@ -1048,10 +1077,11 @@ void Supervisor::NextManipulationStep(double now_s) {
         // The planner refused the rolling plan (its reason is in the daemon's
         // log): a four-finger hand regrasps that finger instead; three
         // fingers cannot let one go, and on some grasps a regrasp is worse
-        // than stopping (regrasp_refused_rolls), so the rotation stops, the
-        // object held.
+        // than stopping (regrasp_refused_rolls, or a turn off the grasp's
+        // symmetry: regrasp_at), so the rotation stops, the object held.
         roll_refused_ = false;
-        if (HandSize() < 4 || !manipulate_.regrasp_refused_rolls) {
+        if (HandSize() < 4 || !manipulate_.regrasp_refused_rolls ||
+            TurnFromGraspSymmetry() > manipulate_.regrasp_symmetry_tolerance_rad) {
           finish("planning failed: rolling reconfiguration refused");
           return;
         }

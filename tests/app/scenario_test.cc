@@ -519,6 +519,42 @@ TEST(ScenarioTest, CubeRollingPastTheEdgesRangeStopsWithTheCubeHeld) {
   EXPECT_NEAR(got, 30.0, 1.5);
 }
 
+// The cube on its faces past one step (decision 59,
+// config/scenarios/ci/cube_faces_steps_without_regrasp.yaml): at 30° no
+// regrasp restores the face grasp, so none runs and the two 30° steps follow
+// each other. Before, the first regrasping finger's home pose met the turned
+// face obliquely, the cube turned back under it and dropped at 21.6°.
+TEST(ScenarioTest, CubeOnItsFacesTurnsPastOneStepWithoutRegrasps) {
+  const ScenarioResult r = RunScenario(
+      LoadScenario(Source("config/scenarios/ci/cube_faces_steps_without_regrasp.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  EXPECT_EQ(r.reconfigurations.steps_without_regrasp, 1);
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
+  std::printf("cube on its faces, 60 deg in 30-degree steps: %.2f deg\n", got);
+  EXPECT_NEAR(got, 60.0, 1.0);
+}
+
+// Past the arms' reach on the faces (config/scenarios/ci/cube_faces_past_reach.yaml):
+// the third 30° step is refused by the planner (finger 1's elbow), and the
+// rotation stops with the cube held where the second left it.
+TEST(ScenarioTest, CubeOnItsFacesPastTheArmsReachStopsWithTheCubeHeld) {
+  const ScenarioResult r =
+      RunScenario(LoadScenario(Source("config/scenarios/ci/cube_faces_past_reach.yaml")), {});
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_THAT(r.reason, HasSubstr("planning refused"));
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.final_state, control::SupervisorState::kIdle);
+  EXPECT_EQ(r.reconfigurations.regrasped, 0);
+  EXPECT_EQ(r.reconfigurations.steps_without_regrasp, 2);
+  ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
+  EXPECT_NEAR(*r.rotation_about_axis_rad / units::kRadiansPerDegree, 60.0, 1.0);
+}
+
 // A translation moves the home grasp with the object: the regrasps of a
 // later rotation return the fingers to where the translation left them
 // (config/scenarios/ci/translate_then_rotate_ball.yaml). Before, they went

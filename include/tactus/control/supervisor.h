@@ -175,6 +175,20 @@ struct ManipulateConfig {
   /// the daemon's choice for the cube held on its edges, where a regrasp
   /// drops it (docs/results.md "Rolling on the cube's edges").
   bool regrasp_refused_rolls = true;
+  /// Where between steps a regrasp runs (decision 59). A regrasping finger
+  /// goes back to its home pose, which meets the object as at the acquire
+  /// only if the object's turn since then maps the grasp onto itself:
+  /// any turn for a ball. kCubeSymmetry, the daemon's choice for the cube
+  /// held on its faces (square to the palm axes, as the face acquisition
+  /// grasps it): only a turn in the cube's symmetry group (within
+  /// `regrasp_symmetry_tolerance_rad`). Anywhere else the home pose meets a
+  /// face obliquely, off the opposite finger's normal, and the cube turns
+  /// under the closing finger and drops (docs/results.md "Regrasping on the
+  /// cube's faces"); the steps then follow each other without regrasps, and
+  /// a refused roll stops the rotation, the cube held.
+  enum class RegraspAt : std::uint8_t { kAnyTurn, kCubeSymmetry };
+  RegraspAt regrasp_at = RegraspAt::kAnyTurn;
+  double regrasp_symmetry_tolerance_rad = 0.03490658503988659;  ///< 2°
   /// The names of Reconfigure's and RollGroup's values in their order (config
   /// and scenario files); the index is also set-parameter's code.
   static constexpr std::array<const char*, 3> kReconfigureNames{"none", "regrasp", "rolling"};
@@ -361,6 +375,9 @@ class Supervisor {
     int rolled = 0;
     int regrasped = 0;
     int rolls_refused = 0;
+    /// Steps after which the hand was not regrasped: the turn since the
+    /// acquire did not map the grasp onto itself (ManipulateConfig::regrasp_at).
+    int steps_without_regrasp = 0;
   };
   const ReconfigurationCounts& reconfigurations() const { return reconfigurations_; }
   /// How fingers are reconfigured between rotation steps (config, or set-parameter `reconfigure`).
@@ -518,6 +535,7 @@ class Supervisor {
   std::uint8_t hand_mask_ = 0x0F;          // the fingers that acquired the object (bits)
   std::array<bool, kFingers> contacts_{};  // the pads' contact, latest tick
   BenchJoints home_grasp_{};       // the joints at the end of acquire: every finger's home contact
+  Matrix3 turn_since_acquire_ = Matrix3::Identity();  // the completed steps' rotations, palm frame
   double too_few_since_s_ = -1.0;  // drop check: fewer than two expected contacts since then
   bool drop_check_armed_ = false;
   // Face switch.
@@ -530,6 +548,9 @@ class Supervisor {
   bool RequestFaceSwitchLeg(std::uint8_t leg);
   bool RequestRoll(std::uint32_t mask);
   int HandSize() const;  // fingers in the hand
+  // The angle by which the object's turn since the acquire misses mapping
+  // the grasp onto itself (ManipulateConfig::regrasp_at): 0 for kAnyTurn.
+  double TurnFromGraspSymmetry() const;
   // A plan request from where the arms are (from = to = the joints now), and
   // its hand-over to the planner (false: the queue is full).
   PlanRequest NewRequest(CommandKind kind);
