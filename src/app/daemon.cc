@@ -222,10 +222,10 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
   // hand loses the cube (docs/results.md "Rolling on the cube's edges").
   control::ManipulateConfig manipulate = config_.manipulate;
   manipulate.regrasp_refused_rolls = !(config_.acquire_object == "cube" && CubeHeldOnEdges());
-  // On its faces, a regrasp returns the cube's grasp only at a turn in its
-  // symmetry group (decision 59, docs/results.md "Regrasping on the cube's faces").
+  // On its faces, a finger regrasps only where its home pose meets a face
+  // square (decision 59, docs/results.md "Regrasping on the cube's faces").
   if (config_.acquire_object == "cube" && !CubeHeldOnEdges())
-    manipulate.regrasp_at = control::ManipulateConfig::RegraspAt::kCubeSymmetry;
+    manipulate.regrasp_at = control::ManipulateConfig::RegraspAt::kSquareFaces;
   supervisor_->SetManipulation(manipulate);
   // Prime the supervisor with the boards' first records, so that a command
   // in the very first tick already knows where the arms are.

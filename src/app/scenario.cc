@@ -793,7 +793,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
        {{"rolled", r.reconfigurations.rolled},
         {"regrasped", r.reconfigurations.regrasped},
         {"rolls_refused", r.reconfigurations.rolls_refused},
-        {"steps_without_regrasp", r.reconfigurations.steps_without_regrasp}}},
+        {"regrasps_skipped", r.reconfigurations.regrasps_skipped}}},
       {"compliance",
        {{"used_m_per_v", r.compliance_used_m_per_v},
         {"measured", r.compliance_measured},

@@ -1,6 +1,5 @@
 #include "tactus/contact/grasp.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -149,27 +148,6 @@ JointRates FixedContactRates(const Jacobian6& J_spatial, const Pose& X_PS, const
   const Rhs y = ldlt.solve(b);
   out.qdot = A.transpose() * y;
   return out;
-}
-
-double AngleFromCubeSymmetry(const Matrix3& R) {
-  // The nearest g maximises tr(gᵀR) = Σ_i s_i R(π(i), i) over the column
-  // permutations π and signs s with det g = sign(π) s_0 s_1 s_2 = +1.
-  static constexpr int kPermutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
-                                              {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  static constexpr int kParity[6] = {1, -1, -1, 1, 1, -1};
-  double best = -3.0;
-  for (int p = 0; p < 6; ++p)
-    for (int signs = 0; signs < 8; ++signs) {
-      int det = kParity[p];
-      double trace = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        const int s = (signs >> i) & 1 ? -1 : 1;
-        det *= s;
-        trace += s * R(kPermutations[p][i], i);
-      }
-      if (det == 1) best = std::max(best, trace);
-    }
-  return std::acos(std::clamp((best - 1.0) / 2.0, -1.0, 1.0));
 }
 
 }  // namespace tactus::contact

@@ -11,7 +11,6 @@
 
 #include <Eigen/Geometry>
 
-#include "tactus/contact/grasp.h"
 #include "tactus/core/units.h"
 #include "tactus/kinematics/forward_kinematics.h"
 
@@ -793,6 +792,10 @@ void Supervisor::NextAcquireStep(double now_s) {
     drop_check_armed_ = true;
     home_grasp_ = joints_;
     turn_since_acquire_.setIdentity();
+    for (std::size_t f = 0; f < kFingers; ++f)
+      home_approach_P_[f] =
+          acquire_.X_PS[f].linear() *
+          kinematics::ForwardKinematics(*acquire_.model, joints_[f]).linear().col(0);
     Enter(SupervisorState::kIdle, now_s, "acquired: closed and lifted");
     return;
   }
@@ -830,9 +833,12 @@ void Supervisor::NextAcquireStep(double now_s) {
 
 int Supervisor::HandSize() const { return std::popcount(hand_mask_); }
 
-double Supervisor::TurnFromGraspSymmetry() const {
+double Supervisor::HomeObliquity(std::size_t f) const {
   if (manipulate_.regrasp_at == ManipulateConfig::RegraspAt::kAnyTurn) return 0.0;
-  return contact::AngleFromCubeSymmetry(turn_since_acquire_);
+  // The home approach in the turned cube's axes; square to a face when
+  // along one of them.
+  const Vector3 d = turn_since_acquire_.transpose() * home_approach_P_[f];
+  return std::acos(std::clamp(d.cwiseAbs().maxCoeff() / d.norm(), -1.0, 1.0));
 }
 
 std::size_t Supervisor::NextHandFinger(std::size_t from) const {
@@ -982,23 +988,30 @@ void Supervisor::NextManipulationStep(double now_s) {
   const auto next_rotation = [&] {
     if (!RequestRotationStep(now_s)) queue_full();
   };
-  // After a step: the hand's regrasps, or (decision 59) none where the
-  // object's turn since the acquire would make every home pose meet it
-  // elsewhere than at the acquire.
+  // After a step: the hand's regrasps, less (decision 59) the fingers whose
+  // home pose would meet the turned object obliquely, which stay as they are.
   const auto reconfigure_hand = [&] {
-    const double off_rad = manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRegrasp
-                               ? TurnFromGraspSymmetry()
-                               : 0.0;
-    if (off_rad <= manipulate_.regrasp_symmetry_tolerance_rad) {
-      start_regrasp(NextHandFinger(0));
-      return;
-    }
-    ++reconfigurations_.steps_without_regrasp;
-    Event(now_s,
-          "step %d: no regrasps: the object is turned %.1f deg from its grasp's symmetry, where a "
-          "finger's home pose meets it obliquely",
-          rotation_steps_, off_rad * 180.0 / kPiRad);
-    next_rotation();
+    double worst_rad = 0.0;
+    if (manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRegrasp)
+      for (std::size_t f = 0; f < kFingers; ++f) {
+        if (((hand_mask_ >> f) & 1u) == 0) continue;
+        const double off_rad = HomeObliquity(f);
+        if (off_rad <= manipulate_.regrasp_square_tolerance_rad) continue;
+        reconfigured_ |= 1u << f;
+        ++reconfigurations_.regrasps_skipped;
+        worst_rad = std::max(worst_rad, off_rad);
+      }
+    if (reconfigured_ != 0)
+      Event(now_s,
+            "step %d: fingers (mask %u) not regrasped: their home poses would meet the turned "
+            "object up to %.1f deg obliquely",
+            rotation_steps_, static_cast<unsigned>(reconfigured_), worst_rad * 180.0 / kPiRad);
+    std::size_t first = NextHandFinger(0);
+    while (first < kFingers && ((reconfigured_ >> first) & 1u)) first = NextHandFinger(first + 1);
+    if (first < kFingers)
+      start_regrasp(first);
+    else
+      next_rotation();
   };
   // A finger's regrasp is over: the next finger of the hand, or the next step.
   const auto regrasped = [&] {
@@ -1077,11 +1090,11 @@ void Supervisor::NextManipulationStep(double now_s) {
         // The planner refused the rolling plan (its reason is in the daemon's
         // log): a four-finger hand regrasps that finger instead; three
         // fingers cannot let one go, and on some grasps a regrasp is worse
-        // than stopping (regrasp_refused_rolls, or a turn off the grasp's
-        // symmetry: regrasp_at), so the rotation stops, the object held.
+        // than stopping (regrasp_refused_rolls, or a home pose oblique to
+        // the turned object: regrasp_at), so the rotation stops, the object held.
         roll_refused_ = false;
         if (HandSize() < 4 || !manipulate_.regrasp_refused_rolls ||
-            TurnFromGraspSymmetry() > manipulate_.regrasp_symmetry_tolerance_rad) {
+            HomeObliquity(regrasp_finger_) > manipulate_.regrasp_square_tolerance_rad) {
           finish("planning failed: rolling reconfiguration refused");
           return;
         }

@@ -531,17 +531,19 @@ TEST(ScenarioTest, CubeOnItsFacesTurnsPastOneStepWithoutRegrasps) {
   EXPECT_FALSE(r.dropped) << r.drop_reason;
   EXPECT_EQ(r.faults, 0u);
   EXPECT_EQ(r.reconfigurations.regrasped, 0);
-  EXPECT_EQ(r.reconfigurations.steps_without_regrasp, 1);
+  EXPECT_EQ(r.reconfigurations.regrasps_skipped, 4);  // all four fingers at 30°
   ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
   const double got = *r.rotation_about_axis_rad / units::kRadiansPerDegree;
   std::printf("cube on its faces, 60 deg in 30-degree steps: %.2f deg\n", got);
   EXPECT_NEAR(got, 60.0, 1.0);
 }
 
-// Past the arms' reach on the faces (config/scenarios/ci/cube_faces_past_reach.yaml):
-// the third 30° step is refused by the planner (finger 1's elbow), and the
-// rotation stops with the cube held where the second left it.
-TEST(ScenarioTest, CubeOnItsFacesPastTheArmsReachStopsWithTheCubeHeld) {
+// About x on the faces (config/scenarios/ci/cube_faces_past_reach.yaml):
+// after the first 30° step fingers 3 and 4, on the axis, meet their faces
+// square at home and regrasp; 1 and 2 would meet theirs 30° obliquely and
+// are carried on. The second step is refused by the planner (finger 1's
+// elbow), and the rotation stops with the cube held where the first left it.
+TEST(ScenarioTest, CubeOnItsFacesRegraspsOnlyTheSquareFingersAndStopsHeldAtTheArmsReach) {
   const ScenarioResult r =
       RunScenario(LoadScenario(Source("config/scenarios/ci/cube_faces_past_reach.yaml")), {});
   EXPECT_EQ(r.outcome, "failed");
@@ -549,10 +551,10 @@ TEST(ScenarioTest, CubeOnItsFacesPastTheArmsReachStopsWithTheCubeHeld) {
   EXPECT_FALSE(r.dropped) << r.drop_reason;
   EXPECT_EQ(r.faults, 0u);
   EXPECT_EQ(r.final_state, control::SupervisorState::kIdle);
-  EXPECT_EQ(r.reconfigurations.regrasped, 0);
-  EXPECT_EQ(r.reconfigurations.steps_without_regrasp, 2);
+  EXPECT_EQ(r.reconfigurations.regrasped, 2);
+  EXPECT_EQ(r.reconfigurations.regrasps_skipped, 2);
   ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
-  EXPECT_NEAR(*r.rotation_about_axis_rad / units::kRadiansPerDegree, 60.0, 1.0);
+  EXPECT_NEAR(*r.rotation_about_axis_rad / units::kRadiansPerDegree, 30.0, 1.0);
 }
 
 // A translation moves the home grasp with the object: the regrasps of a

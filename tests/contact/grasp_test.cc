@@ -1,11 +1,7 @@
 #include "tactus/contact/grasp.h"
 
-#include <algorithm>
-#include <numbers>
 #include <random>
-#include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "alloc_counter.h"
@@ -170,55 +166,8 @@ TEST(GraspTest, RateFunctionsDoNotAllocate) {
   sink += ModifiedConstraintRates(Js, b.X_PS[0], V, X_SC, V).qdot.sum();
   sink += GraspMatrix(C, models, 4).sum();
   sink += FingerJacobian(X_SC, Js, FingerModel::kSoftFinger).sum();
-  sink += AngleFromCubeSymmetry(X_SC.linear());
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(std::isfinite(sink));
-}
-
-Matrix3 Turn(double angle_deg, const Vector3& axis) {
-  return Eigen::AngleAxisd(angle_deg * std::numbers::pi / 180.0, axis.normalized()).matrix();
-}
-
-TEST(GraspTest, CubeSymmetryAngleOfKnownTurns) {
-  const double deg = std::numbers::pi / 180.0;
-  EXPECT_NEAR(AngleFromCubeSymmetry(Matrix3::Identity()), 0.0, 1e-12);
-  const Vector3 axes[3] = {Vector3::UnitX(), Vector3::UnitY(), Vector3::UnitZ()};
-  for (const Vector3& axis : axes) {
-    EXPECT_NEAR(AngleFromCubeSymmetry(Turn(90, axis)), 0.0, 1e-7);
-    EXPECT_NEAR(AngleFromCubeSymmetry(Turn(-270, axis)), 0.0, 1e-7);
-    EXPECT_NEAR(AngleFromCubeSymmetry(Turn(30, axis)), 30 * deg, 1e-9);
-    EXPECT_NEAR(AngleFromCubeSymmetry(Turn(60, axis)), 30 * deg, 1e-9);  // 30° short of 90°
-    EXPECT_NEAR(AngleFromCubeSymmetry(Turn(45, axis)), 45 * deg, 1e-9);
-  }
-  EXPECT_NEAR(AngleFromCubeSymmetry(Turn(120, Vector3(1, 1, 1))), 0.0, 1e-7);
-  EXPECT_NEAR(AngleFromCubeSymmetry(Turn(180, Vector3(1, 1, 0))), 0.0, 1e-7);
-  EXPECT_NEAR(AngleFromCubeSymmetry(Turn(100, Vector3(-1, 1, 1))), 20 * deg, 1e-9);
-}
-
-// Against the group built independently: the closure of two quarter turns,
-// and the smallest angle of gᵀR over it, for seeded random rotations.
-TEST(GraspTest, CubeSymmetryAngleMatchesTheGeneratedGroup) {
-  std::vector<Matrix3> group{Matrix3::Identity()};
-  const Matrix3 generators[2] = {Turn(90, Vector3::UnitZ()), Turn(90, Vector3::UnitX())};
-  for (std::size_t i = 0; i < group.size(); ++i)
-    for (const Matrix3& g : generators) {
-      const Matrix3 h = (g * group[i]).array().round().matrix();
-      bool known = false;
-      for (const Matrix3& k : group) known = known || (k - h).norm() < 1e-9;
-      if (!known) group.push_back(h);
-    }
-  ASSERT_EQ(group.size(), 24u);
-  std::mt19937 rng(7);
-  std::normal_distribution<double> normal;
-  for (int trial = 0; trial < 500; ++trial) {
-    const Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
-    const Matrix3 R = q.normalized().matrix();
-    double nearest = 10.0;
-    for (const Matrix3& g : group)
-      nearest = std::min(nearest, Eigen::AngleAxisd(g.transpose() * R).angle());
-    EXPECT_NEAR(AngleFromCubeSymmetry(R), nearest, 1e-7) << "trial " << trial;
-    EXPECT_LE(AngleFromCubeSymmetry(R), 62.81 * std::numbers::pi / 180.0);
-  }
 }
 
 }  // namespace

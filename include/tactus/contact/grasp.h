@@ -89,12 +89,4 @@ JointRates FixedContactRates(const Jacobian6& J_spatial, const Pose& X_PS, const
                              const Twist& V_PO, FingerModel model, bool hold_theta6,
                              bool no_rolling = false);
 
-/// The angle [rad] from the rotation R to the nearest of the cube's 24
-/// rotations (the signed permutation matrices of determinant 1): 0 for any
-/// turn that maps an axis-aligned cube onto itself (90° about a face axis,
-/// 120° about a diagonal, 180° about an edge's), at most 62.8°. A grasp on
-/// the faces of a cube square to the frame of R is the same grasp again
-/// exactly when this is 0. Allocation-free.
-double AngleFromCubeSymmetry(const Matrix3& R);
-
 }  // namespace tactus::contact

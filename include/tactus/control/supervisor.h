@@ -175,20 +175,22 @@ struct ManipulateConfig {
   /// the daemon's choice for the cube held on its edges, where a regrasp
   /// drops it (docs/results.md "Rolling on the cube's edges").
   bool regrasp_refused_rolls = true;
-  /// Where between steps a regrasp runs (decision 59). A regrasping finger
+  /// Which fingers regrasp between steps (decision 59). A regrasping finger
   /// goes back to its home pose, which meets the object as at the acquire
-  /// only if the object's turn since then maps the grasp onto itself:
-  /// any turn for a ball. kCubeSymmetry, the daemon's choice for the cube
+  /// only where the object's turn since then brings a face back square to
+  /// it: any turn for a ball. kSquareFaces, the daemon's choice for the cube
   /// held on its faces (square to the palm axes, as the face acquisition
-  /// grasps it): only a turn in the cube's symmetry group (within
-  /// `regrasp_symmetry_tolerance_rad`). Anywhere else the home pose meets a
-  /// face obliquely, off the opposite finger's normal, and the cube turns
-  /// under the closing finger and drops (docs/results.md "Regrasping on the
-  /// cube's faces"); the steps then follow each other without regrasps, and
-  /// a refused roll stops the rotation, the cube held.
-  enum class RegraspAt : std::uint8_t { kAnyTurn, kCubeSymmetry };
+  /// grasps it): a finger regrasps only if its home approach is within
+  /// `regrasp_square_tolerance_rad` of a face normal of the turned cube (a
+  /// finger on the rotation axis always; every finger at a turn in the
+  /// cube's symmetry group). Otherwise its home pose meets a face
+  /// obliquely, off the opposite finger's normal, and the cube turns under
+  /// the closing finger and drops (docs/results.md "Regrasping on the cube's
+  /// faces"); that finger is carried on to the next step as it is, and a
+  /// refused roll of it stops the rotation, the cube held.
+  enum class RegraspAt : std::uint8_t { kAnyTurn, kSquareFaces };
   RegraspAt regrasp_at = RegraspAt::kAnyTurn;
-  double regrasp_symmetry_tolerance_rad = 0.03490658503988659;  ///< 2°
+  double regrasp_square_tolerance_rad = 0.03490658503988659;  ///< 2°
   /// The names of Reconfigure's and RollGroup's values in their order (config
   /// and scenario files); the index is also set-parameter's code.
   static constexpr std::array<const char*, 3> kReconfigureNames{"none", "regrasp", "rolling"};
@@ -375,9 +377,9 @@ class Supervisor {
     int rolled = 0;
     int regrasped = 0;
     int rolls_refused = 0;
-    /// Steps after which the hand was not regrasped: the turn since the
-    /// acquire did not map the grasp onto itself (ManipulateConfig::regrasp_at).
-    int steps_without_regrasp = 0;
+    /// Finger regrasps left out between steps: the finger's home pose would
+    /// meet the turned object obliquely (ManipulateConfig::regrasp_at).
+    int regrasps_skipped = 0;
   };
   const ReconfigurationCounts& reconfigurations() const { return reconfigurations_; }
   /// How fingers are reconfigured between rotation steps (config, or set-parameter `reconfigure`).
@@ -536,6 +538,7 @@ class Supervisor {
   std::array<bool, kFingers> contacts_{};  // the pads' contact, latest tick
   BenchJoints home_grasp_{};       // the joints at the end of acquire: every finger's home contact
   Matrix3 turn_since_acquire_ = Matrix3::Identity();  // the completed steps' rotations, palm frame
+  std::array<Vector3, kFingers> home_approach_P_{};   // each fingertip's x at its home pose, palm
   double too_few_since_s_ = -1.0;  // drop check: fewer than two expected contacts since then
   bool drop_check_armed_ = false;
   // Face switch.
@@ -548,9 +551,10 @@ class Supervisor {
   bool RequestFaceSwitchLeg(std::uint8_t leg);
   bool RequestRoll(std::uint32_t mask);
   int HandSize() const;  // fingers in the hand
-  // The angle by which the object's turn since the acquire misses mapping
-  // the grasp onto itself (ManipulateConfig::regrasp_at): 0 for kAnyTurn.
-  double TurnFromGraspSymmetry() const;
+  // The angle between finger f's home approach and the nearest face normal
+  // of the object as turned since the acquire (ManipulateConfig::regrasp_at):
+  // 0 for kAnyTurn.
+  double HomeObliquity(std::size_t f) const;
   // A plan request from where the arms are (from = to = the joints now), and
   // its hand-over to the planner (false: the queue is full).
   PlanRequest NewRequest(CommandKind kind);
