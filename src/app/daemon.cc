@@ -29,6 +29,25 @@ std::string CheckText(const planning::PlanCheck& c) {
   return std::string(planning::PlanStatusName(c.status)) + ": " + c.detail;
 }
 
+// A plan's first sample is the IK of the measured grasp, on the arm's own
+// branch (GraspContact::q_now), and a hair from the arm's joints (the plan's
+// squeeze against each finger's, rounding): the stream carries that offset.
+// Farther, the stream would not be the motion the plan checked: refused.
+constexpr double kMaxPlanStartOffsetRad = 0.05;  // 2.9°
+
+bool StartsAtTheArm(const JointVector& offset, std::size_t finger, const std::string& what,
+                    std::string* why) {
+  Eigen::Index joint = 0;
+  const double worst = offset.cwiseAbs().maxCoeff(&joint);
+  if (worst <= kMaxPlanStartOffsetRad) return true;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "the plan starts %.2f deg from finger %zu's joint %d (another IK branch?)",
+                units::RadiansToDegrees(worst), finger + 1, static_cast<int>(joint) + 1);
+  *why = what + text;
+  return false;
+}
+
 std::int64_t WallMicros() {
   return std::chrono::duration_cast<std::chrono::microseconds>(
              std::chrono::system_clock::now().time_since_epoch())
@@ -395,7 +414,7 @@ planning::Grasp Daemon::GraspInChart(const control::PlanRequest& r, const Pose& 
     if (((r.fingers >> f) & 1u) == 0) continue;
     const planning::MeasuredContact mc = planning::ContactFromJoints(
         bench_, f, r.from[static_cast<std::size_t>(f)], X_PO, grasp.object);
-    grasp.contacts.push_back({f, mc.x, model});
+    grasp.contacts.push_back({f, mc.x, model, r.from[static_cast<std::size_t>(f)]});
     depth += mc.depth_m;
     ++fingers;
   }
@@ -465,6 +484,10 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
   // plan's first sample is the IK of the measured grasp and the arms are a
   // hair away (rounding, compliance): carry that offset so the stream starts
   // exactly where the arms are.
+  for (const auto& ft : plan.fingers) {
+    const auto f = static_cast<std::size_t>(ft.finger);
+    if (!StartsAtTheArm(r.from[f] - ft.q.front(), f, "", why)) return nullptr;
+  }
   auto traj = std::make_unique<control::BenchTrajectory>();
   const int n = plan.samples();
   if (n < 2) {
@@ -590,6 +613,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
     // the arm: carry that offset.
     std::vector<JointVector>& q = plan.fingers[static_cast<std::size_t>(index)].q;
     const JointVector offset = r.from[fi] - q.front();
+    if (!StartsAtTheArm(offset, fi, "rolling reconfiguration: ", why)) return nullptr;
     rolls.push_back({fi, std::move(q), offset});
   }
   return MergeRolls(r, rolls, period, why);
@@ -654,7 +678,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCube(const contro
     try {
       const planning::MeasuredContact now =
           planning::ContactFromJoints(bench_, fi, r.from[f], grasp.X_PO, grasp.object);
-      grasp.contacts.push_back({fi, now.x, contact::FingerModel::kCompliantFinger});
+      grasp.contacts.push_back({fi, now.x, contact::FingerModel::kCompliantFinger, r.from[f]});
       grasp.squeeze_m = std::max(0.0, now.depth_m);
       if (!edges) {
         const planning::ContactCoords target =
@@ -696,6 +720,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCube(const contro
     period = plan.sample_period_s;
     std::vector<JointVector>& q = plan.fingers.front().q;
     const JointVector offset = r.from[f] - q.front();
+    if (!StartsAtTheArm(offset, f, what, why)) return nullptr;
     rolls.push_back({f, std::move(q), offset});
   }
   return MergeRolls(r, rolls, period, why);

@@ -641,11 +641,15 @@ std::optional<JointVector> GraspJoints(const BenchKinematics& bench, const Grasp
       FingerCentreInObject(c.x, TipRadius(bench, c.finger), grasp.object, grasp.squeeze_m);
   const kinematics::IkSolutions sols = kinematics::SolveIk(
       bench.model, FingertipInStation(bench, c.finger, grasp.X_PO, X_OF), bench.ik);
-  const kinematics::IkSolutions start =
-      kinematics::SolveIk(bench.model, bench.Acquisition("ball").X_Sf, bench.ik);
   JointVector q0, q;
-  if (!kinematics::NearestSolution(bench.model, start, JointVector::Zero(), {}, &q0))
-    return std::nullopt;
+  if (c.q_now) {
+    q0 = *c.q_now;
+  } else {
+    const kinematics::IkSolutions start =
+        kinematics::SolveIk(bench.model, bench.Acquisition("ball").X_Sf, bench.ik);
+    if (!kinematics::NearestSolution(bench.model, start, JointVector::Zero(), {}, &q0))
+      return std::nullopt;
+  }
   if (!kinematics::NearestSolution(bench.model, sols, q0, {}, &q)) return std::nullopt;
   return q;
 }

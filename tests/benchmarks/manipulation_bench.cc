@@ -205,7 +205,7 @@ void BM_EdgeRoll(benchmark::State& state) {
   g.contacts.push_back(
       {finger,
        ContactFromJoints(Bench(), finger, joints(e.turn * e.X_PF_home), g.X_PO, e.edge).x,
-       contact::FingerModel::kCompliantFinger});
+       contact::FingerModel::kCompliantFinger, std::nullopt});
   const ManipulationOptions& plan_options = shipped;
   ManipulationPlan p;
   for (auto _ : state) {

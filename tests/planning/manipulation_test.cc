@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -106,6 +107,37 @@ TEST(FixedPointPlanTest, GraspStartsAtTheSeedsSqueezedFingertipPose) {
     EXPECT_TRUE(X_Sf.linear().isIdentity(1e-9));
     EXPECT_NEAR(ContactFromJoints(Bench(), c.finger, *q, g.X_PO, g.object).depth_m, g.squeeze_m,
                 1e-12);
+  }
+}
+
+// With the arm's joints given (GraspContact::q_now), a plan starts on the
+// arm's own IK branch. Finger 1 touches a plane with its wrist at θ4 = 1 rad,
+// where another IK solution of the same pose is inside the limits too:
+// GraspJoints returns whichever of the two the arm is on.
+TEST(FixedPointPlanTest, GraspJointsStartOnTheBranchTheArmIsOn) {
+  JointVector arm;
+  arm << 0.2, -0.3, 0.4, 1.0, 0.6, 0.3;
+  const Pose X_Sf = kinematics::ForwardKinematics(Bench().model, arm);
+  const kinematics::IkSolutions sols = kinematics::SolveIk(Bench().model, X_Sf, Bench().ik);
+  std::optional<JointVector> other;
+  for (int i = 0; i < sols.count && !other; ++i) {
+    const kinematics::IkSolution& s = sols.solutions[static_cast<std::size_t>(i)];
+    if (s.limit_mask == 0 && s.branch != kinematics::BranchOf(Bench().model, arm)) other = s.q;
+  }
+  ASSERT_TRUE(other.has_value()) << "no second in-limit solution of the pose";
+  ASSERT_GT((*other - arm).cwiseAbs().maxCoeff(), 0.5);
+  // A plane under the fingertip, +z along the fingertip's x (into the object).
+  const Pose X_PS = Bench().X_PS[0];
+  Grasp g;
+  g.object = contact::ObjectSurface::Plane();
+  g.X_PO = X_PS * X_Sf * Pose(Eigen::AngleAxisd(kPi / 2, Vector3::UnitY()));
+  const MeasuredContact m = ContactFromJoints(Bench(), 0, arm, g.X_PO, g.object);
+  g.squeeze_m = std::max(0.0, m.depth_m);
+  for (const JointVector& now : {arm, *other}) {
+    GraspContact c{0, m.x, FingerModel::kPointWithFriction, now};
+    const auto q = GraspJoints(Bench(), g, c);
+    ASSERT_TRUE(q.has_value());
+    EXPECT_LT((*q - now).cwiseAbs().maxCoeff(), 1e-6);
   }
 }
 
@@ -331,7 +363,7 @@ TEST(ReconfigurationPlanTest, TwistsFiveDegreesOnACubeFaceAsTheSphereOnPlaneSyst
   g.X_PO.linear().col(1) = -Vector3::UnitY();
   g.X_PO.linear().col(2) = Vector3::UnitX();
   g.X_PO.translation() = units::InchesToMetres(1.0) * Vector3(47 - 2.875, 47, 12.6);
-  g.contacts.push_back({3, ContactCoords::Zero(), FingerModel::kPointWithFriction});
+  g.contacts.push_back({3, ContactCoords::Zero(), FingerModel::kPointWithFriction, std::nullopt});
   ContactCoords target = ContactCoords::Zero();
   target[4] = 5 * kDeg;
   const ManipulationPlan p = PlanReconfiguration(Bench(), g, 0, target, o);
@@ -385,7 +417,7 @@ TEST(ReconfigurationPlanTest, OnACubeEdgeTheFingerHingesBackToItsHomeOrientation
   const MeasuredContact now = ContactFromJoints(Bench(), finger, q_now, g.X_PO, edge);
   EXPECT_LT((now.x - x0).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_NEAR(now.depth_m, squeeze, 1e-9);
-  g.contacts.push_back({finger, now.x, FingerModel::kCompliantFinger});
+  g.contacts.push_back({finger, now.x, FingerModel::kCompliantFinger, std::nullopt});
 
   const EdgeRoll roll = EdgeRollTarget(Bench(), g, 0, q_home);
   const ContactCoords& target = roll.end;

@@ -39,6 +39,10 @@ struct GraspContact {
   int finger = 0;                           ///< bench finger (arm) index, 0-based
   ContactCoords x = ContactCoords::Zero();  ///< contact coordinates at the start (docs/contact.md)
   contact::FingerModel model = contact::FingerModel::kPointWithFriction;
+  /// The arm's joints now, when known (the daemon's measured grasps): a
+  /// plan's first sample is then the IK solution nearest them, on the arm's
+  /// own branch. Otherwise the one nearest the ball acquisition's joints.
+  std::optional<JointVector> q_now;
 };
 
 /// The object, where it is, which fingers touch it where and how hard.
@@ -125,9 +129,10 @@ EdgeRoll EdgeRollTarget(const kinematics::BenchKinematics& bench, const Grasp& g
 Matrix3 BallChartAwayFromPoles(const Matrix3& R_PO, const std::vector<Vector3>& contact_dirs_P);
 
 /// Starting joints for a grasp contact: the IK solution of its pose nearest
-/// (by the largest joint move) to the solution of the acquisition pose nearest
-/// θ = 0 (the branch the seed's arms start in, C.8). Fails (nullopt) when the
-/// pose is unreachable or only reachable outside the limits.
+/// (by the largest joint move) to the contact's `q_now` if set, else to the
+/// solution of the acquisition pose nearest θ = 0 (the branch the seed's
+/// arms start in, C.8). Fails (nullopt) when the pose is unreachable or only
+/// reachable outside the limits.
 std::optional<JointVector> GraspJoints(const kinematics::BenchKinematics& bench, const Grasp& grasp,
                                        const GraspContact& contact);
 
