@@ -19,6 +19,10 @@ constexpr double kPi = std::numbers::pi;
 
 std::size_t U(int i) { return static_cast<std::size_t>(i); }
 
+// A bracket starts from a finger at most this far off its face in the
+// planner's geometry [m]; farther, it is not in contact there.
+constexpr double kBracketMaxGap_m = 0.0005;
+
 Matrix3 Rot(const Vector3& axis, double angle) {
   return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
 }
@@ -117,6 +121,10 @@ const char* FaceSwitchLegName(FaceSwitchLeg leg) {
       return "pivot";
     case FaceSwitchLeg::kRollOnFace:
       return "roll on the new face";
+    case FaceSwitchLeg::kBracketBefore:
+      return "bracket on the first face";
+    case FaceSwitchLeg::kBracketAfter:
+      return "bracket on the new face";
   }
   return "unknown";
 }
@@ -253,6 +261,10 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
                         [=](double p) { return on_face(r.to_face, X(p)); }});
       break;
     }
+    case FaceSwitchLeg::kBracketBefore:
+    case FaceSwitchLeg::kBracketAfter:
+      throw InvalidArgument(std::string("face switch: ") + FaceSwitchLegName(r.leg) +
+                            " is planned by PlanFaceBracket");
   }
 
   ManipulationPlan plan;
@@ -305,6 +317,72 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
   }
   const ContactCoords& end = moving.contact.back();
   plan.target = end;
+  return plan;
+}
+
+ManipulationPlan PlanFaceBracket(const kinematics::BenchKinematics& bench, const CubeHold& hold,
+                                 const FaceSwitchRequest& r, double distance_m,
+                                 double edge_clearance_m, const ManipulationOptions& options) {
+  const CubeGeometry cube(hold.half_width_m);
+  if (r.leg != FaceSwitchLeg::kBracketBefore && r.leg != FaceSwitchLeg::kBracketAfter)
+    throw InvalidArgument(std::string("face bracket: leg ") + FaceSwitchLegName(r.leg) +
+                          " is not a bracket");
+  if (!std::isfinite(distance_m) || !(edge_clearance_m >= 0.0))
+    throw InvalidArgument("face bracket: distance " + std::to_string(distance_m) +
+                          " m or edge clearance " + std::to_string(edge_clearance_m) +
+                          " m is not valid");
+  if (r.finger < 0 || r.finger >= kinematics::kNumFingers || ((r.hand >> r.finger) & 1u) == 0)
+    throw InvalidArgument("face bracket: finger " + std::to_string(r.finger + 1) +
+                          " is not in the hand");
+  if (r.from_face < 1 || r.from_face > kCubeFaceCount || r.to_face < 1 ||
+      r.to_face > kCubeFaceCount || !cube.Adjacent(r.from_face, r.to_face))
+    throw InvalidArgument("face bracket: faces " + std::to_string(r.from_face) + " and " +
+                          std::to_string(r.to_face) + " do not share an edge");
+  const int face = r.leg == FaceSwitchLeg::kBracketBefore ? r.from_face : r.to_face;
+  const CubeFace& f = cube.face(face);
+  const Vector3 e_O = cube.face(r.from_face).normal_out_O.cross(cube.face(r.to_face).normal_out_O);
+  const Vector3 e_C = f.X_OC.linear().transpose() * e_O;  // in the face's chart: (x, y, 0)
+
+  Grasp grasp;
+  grasp.object = contact::ObjectSurface::Plane();
+  grasp.X_PO = hold.X_PO * f.X_OC;
+  const MeasuredContact now =
+      ContactFromJoints(bench, r.finger, r.q[U(r.finger)], grasp.X_PO, grasp.object);
+  if (now.depth_m < -kBracketMaxGap_m) {
+    ManipulationPlan off;
+    off.kind = PlanKind::kReconfiguration;
+    off.build = {PlanStatus::kSteeringFailed, 0, r.finger, -1, now.depth_m,
+                 "bracket on face " + std::to_string(face) + ": finger " +
+                     std::to_string(r.finger + 1) + " is " + std::to_string(-now.depth_m * 1e3) +
+                     " mm off the face in the planner's geometry"};
+    return off;
+  }
+  grasp.contacts.push_back(
+      {r.finger, now.x, contact::FingerModel::kCompliantFinger, r.q[U(r.finger)]});
+  grasp.squeeze_m = std::max(0.0, now.depth_m);
+  ContactCoords target = now.x;
+  target[2] += distance_m * e_C.x();
+  target[3] += distance_m * e_C.y();
+  ManipulationPlan plan = PlanReconfiguration(bench, grasp, 0, target, options);
+  FingerTrajectory& moving = plan.fingers.front();
+  moving.face.assign(moving.contact.size(), face);
+  // The plan starts from the contact at no less than zero depth, on the
+  // arm's wrist branch (GraspContact::q_now); a finger up to
+  // kBracketMaxGap_m off the face starts where it is, the joint difference
+  // kept throughout (as the daemon's rolls do).
+  if (!moving.q.empty()) {
+    const JointVector offset = r.q[U(r.finger)] - moving.q.front();
+    for (JointVector& q : moving.q) q += offset;
+  }
+  const double border = cube.half_width() - edge_clearance_m;
+  for (std::size_t k = 0; k < moving.contact.size() && plan.build.ok(); ++k) {
+    const ContactCoords& x = moving.contact[k];
+    if (std::abs(x[2]) > border || std::abs(x[3]) > border)
+      plan.build = {PlanStatus::kSteeringFailed, static_cast<int>(k), r.finger, -1,
+                    std::max(std::abs(x[2]), std::abs(x[3])),
+                    "bracket on face " + std::to_string(face) + ": the contact comes within " +
+                        std::to_string(edge_clearance_m * 1e3) + " mm of the face's border"};
+  }
   return plan;
 }
 

@@ -2,6 +2,7 @@
 // from the seed's face grasp, run through FK — place, roll to the edge,
 // pivot, roll on the new face — and their expected contacts.
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -144,6 +145,63 @@ TEST(FaceSwitchTest, FingerThreeGoesFromFaceTwoOverTheEdgeOntoFaceFiveAndPassesT
   // In face 5's chart x_o = -x_O: the contact's x_o grows by the roll.
   EXPECT_NEAR(on.fingers[2].contact.back()[2] - on.fingers[2].contact.front()[2],
               s.options.roll_on_new_face_m, 1e-9);
+}
+
+// Lie-bracket motions beside the switch (seed Figs. 6.16-6.17): on face 2
+// before it and on face 5 after it, finger 3's contact moves 0.25 in along
+// the edge (toward +y), checked through FK of the plan's last sample: the
+// finger centre moves by that and turns back to where it was, its own
+// contact point and spin kept; every sample within the limits and the face.
+TEST(FaceSwitchTest, BracketsBesideTheSwitchMoveTheContactAlongTheEdgeOnBothFaces) {
+  CubeCase s = CubeGrasp();
+  // Toward +y (against e = n2 x n5 = -y): toward -y the roll on face 5
+  // stalls at the wrist within 7-24 samples for every placement yaw tried.
+  const double d = -0.25 * kInch;
+  const double clearance = 0.001;
+  const Vector3 e(0, -1, 0);
+  const auto bracket = [&](FaceSwitchLeg leg, int face) {
+    s.request.leg = leg;
+    const Pose F0 = FingerCentre(2, s.request.q[2]);
+    const ManipulationPlan p =
+        PlanFaceBracket(Bench(), s.hold, s.request, d, clearance, s.manipulation);
+    EXPECT_TRUE(p.build.ok()) << FaceSwitchLegName(leg) << ": " << p.build.detail;
+    ASSERT_EQ(p.fingers.size(), 1u);
+    EXPECT_EQ(p.fingers[0].finger, 2);
+    EXPECT_EQ(p.fingers[0].face.front(), face);
+    EXPECT_EQ(p.fingers[0].face.size(), p.fingers[0].q.size());
+    Grasp g;
+    g.object = contact::ObjectSurface::Plane();
+    const PlanCheck c = CheckPlan(Bench(), g, p, s.manipulation.checks);
+    EXPECT_TRUE(c.ok()) << PlanStatusName(c.status) << " at " << c.sample << ": " << c.detail;
+    const Pose F1 = FingerCentre(2, p.fingers[0].q.back());
+    const Vector3 moved = F1.translation() - F0.translation();
+    std::printf("%s: %d samples, %.0f s, %d passes, moved (%.2f, %.2f, %.2f) mm, turned %.3f deg\n",
+                FaceSwitchLegName(leg), p.samples(), p.duration_s(), p.steering_iterations,
+                moved.x() * 1e3, moved.y() * 1e3, moved.z() * 1e3,
+                Eigen::AngleAxisd(F1.linear() * F0.linear().transpose()).angle() * 180 / kPi);
+    EXPECT_NEAR((moved - d * e).norm(), 0.0, 2e-4);
+    EXPECT_LT(Eigen::AngleAxisd(F1.linear() * F0.linear().transpose()).angle(), 0.01);
+    s.request.q[2] = p.fingers[0].q.back();
+  };
+  bracket(FaceSwitchLeg::kBracketBefore, 2);
+  // In the simulation the pads stop the approach near the edge; here,
+  // without pads, it ends at the nominal edge (no overshoot), so that finger
+  // 3 is on face 5 at the squeeze after the pivot.
+  s.options.overshoot_m = 0.0;
+  // The placement yaw that leaves finger 3's wrist room on face 5: at the
+  // default -11.5 deg the roll there stalls at joint 4's limit (-170 deg).
+  s.options.placement_yaw_rad = -25.0 * kPi / 180;
+  Leg(s, FaceSwitchLeg::kPlace);
+  Leg(s, FaceSwitchLeg::kToEdge);
+  Leg(s, FaceSwitchLeg::kPivot);
+  Leg(s, FaceSwitchLeg::kRollOnFace);
+  bracket(FaceSwitchLeg::kBracketAfter, 5);
+  s.request.leg = FaceSwitchLeg::kPivot;
+  EXPECT_THROW(PlanFaceBracket(Bench(), s.hold, s.request, d, clearance, s.manipulation),
+               InvalidArgument);
+  s.request.leg = FaceSwitchLeg::kBracketAfter;
+  EXPECT_THROW(PlanFaceSwitchLeg(Bench(), s.hold, s.request, s.options, s.manipulation),
+               InvalidArgument);
 }
 
 // approach: roll. Pure rolling from the tilted start: the centre rises at rho

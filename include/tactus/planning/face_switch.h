@@ -80,7 +80,18 @@ struct FaceSwitchOptions {
 /// @throws ConfigError naming file, field and value.
 FaceSwitchOptions LoadFaceSwitchConfig(const std::string& path, double* cube_half_width_m);
 
-enum class FaceSwitchLeg : std::uint8_t { kPlace, kToEdge, kPivot, kRollOnFace };
+/// The legs in their order. kBracketBefore and kBracketAfter are the
+/// Lie-bracket motions beside a switch (seed Figs. 6.16–6.17;
+/// PlanFaceBracket): before kPlace on the first face, after kRollOnFace on
+/// the second. The daemon's switch sequence does not run them yet.
+enum class FaceSwitchLeg : std::uint8_t {
+  kPlace,
+  kToEdge,
+  kPivot,
+  kRollOnFace,
+  kBracketBefore,
+  kBracketAfter
+};
 const char* FaceSwitchLegName(FaceSwitchLeg leg);
 
 /// The held cube as the planner believes it.
@@ -106,6 +117,26 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
                                    const FaceSwitchRequest& request,
                                    const FaceSwitchOptions& face_switch,
                                    const ManipulationOptions& options);
+
+/// A Lie-bracket motion beside a face switch (seed 6.3.2, Figs. 6.16–6.17:
+/// "the first bracket motion is along the vertical face ... After switching,
+/// the same bracket motion is performed on the top face"). The moving finger
+/// rolls on the face under it (the request's from_face for kBracketBefore,
+/// to_face for kBracketAfter) so that its contact moves `distance_m` along
+/// the edge between the two faces, +e = n_from × n_to (2 → 5: −y of the
+/// palm), with its own contact point (u_f, v_f) and the spin ψ where they
+/// were: a net motion that only the brackets of the two rolling fields make
+/// (SUPCI, PlanReconfiguration on the face's plane). A reconfiguration plan
+/// of the moving finger alone, sampled every reconfiguration sample period,
+/// starting at the request's joints (a finger up to 0.5 mm off the face is
+/// planned at zero depth and the joint difference kept; farther, `build`
+/// fails: it is not in contact); `face` records the face per sample. `build` fails (kSteeringFailed) if
+/// a sample's contact comes within `edge_clearance_m` of the face's border.
+/// @throws InvalidArgument as PlanFaceSwitchLeg, or for a leg that is not a
+/// bracket.
+ManipulationPlan PlanFaceBracket(const kinematics::BenchKinematics& bench, const CubeHold& hold,
+                                 const FaceSwitchRequest& request, double distance_m,
+                                 double edge_clearance_m, const ManipulationOptions& options);
 
 /// The face whose chart a finger centre at X_PF (palm frame) is over: the
 /// face with the largest outward component of the centre in the cube frame
