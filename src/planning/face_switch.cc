@@ -38,14 +38,20 @@ struct Piece {
 
 double MinimumJerk(double u) { return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u); }
 
-void Validate(const CubeGeometry& cube, const FaceSwitchRequest& r, const FaceSwitchOptions& o) {
+// The moving finger is in the hand and the two faces share an edge.
+void ValidateFingerAndFaces(const CubeGeometry& cube, const FaceSwitchRequest& r,
+                            const std::string& what) {
   if (r.finger < 0 || r.finger >= kinematics::kNumFingers || ((r.hand >> r.finger) & 1u) == 0)
-    throw InvalidArgument("face switch: finger " + std::to_string(r.finger + 1) +
+    throw InvalidArgument(what + ": finger " + std::to_string(r.finger + 1) +
                           " is not in the hand");
   if (r.from_face < 1 || r.from_face > kCubeFaceCount || r.to_face < 1 ||
       r.to_face > kCubeFaceCount || !cube.Adjacent(r.from_face, r.to_face))
-    throw InvalidArgument("face switch: faces " + std::to_string(r.from_face) + " and " +
+    throw InvalidArgument(what + ": faces " + std::to_string(r.from_face) + " and " +
                           std::to_string(r.to_face) + " do not share an edge");
+}
+
+void Validate(const CubeGeometry& cube, const FaceSwitchRequest& r, const FaceSwitchOptions& o) {
+  ValidateFingerAndFaces(cube, r, "face switch");
   const auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v))
       throw InvalidArgument(std::string("face_switch.") + name + " must be finite and > 0, got " +
@@ -331,13 +337,7 @@ ManipulationPlan PlanFaceBracket(const kinematics::BenchKinematics& bench, const
     throw InvalidArgument("face bracket: distance " + std::to_string(distance_m) +
                           " m or edge clearance " + std::to_string(edge_clearance_m) +
                           " m is not valid");
-  if (r.finger < 0 || r.finger >= kinematics::kNumFingers || ((r.hand >> r.finger) & 1u) == 0)
-    throw InvalidArgument("face bracket: finger " + std::to_string(r.finger + 1) +
-                          " is not in the hand");
-  if (r.from_face < 1 || r.from_face > kCubeFaceCount || r.to_face < 1 ||
-      r.to_face > kCubeFaceCount || !cube.Adjacent(r.from_face, r.to_face))
-    throw InvalidArgument("face bracket: faces " + std::to_string(r.from_face) + " and " +
-                          std::to_string(r.to_face) + " do not share an edge");
+  ValidateFingerAndFaces(cube, r, "face bracket");
   const int face = r.leg == FaceSwitchLeg::kBracketBefore ? r.from_face : r.to_face;
   const CubeFace& f = cube.face(face);
   const Vector3 e_O = cube.face(r.from_face).normal_out_O.cross(cube.face(r.to_face).normal_out_O);
