@@ -613,7 +613,6 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingReconfiguration(
     // the arm: carry that offset.
     std::vector<JointVector>& q = plan.fingers[static_cast<std::size_t>(index)].q;
     const JointVector offset = r.from[fi] - q.front();
-    if (!StartsAtTheArm(offset, fi, "rolling reconfiguration: ", why)) return nullptr;
     rolls.push_back({fi, std::move(q), offset});
   }
   return MergeRolls(r, rolls, period, why);
@@ -720,7 +719,6 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCube(const contro
     period = plan.sample_period_s;
     std::vector<JointVector>& q = plan.fingers.front().q;
     const JointVector offset = r.from[f] - q.front();
-    if (!StartsAtTheArm(offset, f, what, why)) return nullptr;
     rolls.push_back({f, std::move(q), offset});
   }
   return MergeRolls(r, rolls, period, why);
@@ -757,6 +755,8 @@ std::unique_ptr<control::BenchTrajectory> Daemon::MergeRolls(const control::Plan
     *why = "rolling reconfiguration: no finger to roll";
     return nullptr;
   }
+  for (const PlannedRoll& roll : rolls)
+    if (!StartsAtTheArm(roll.offset, roll.finger, "rolling reconfiguration: ", why)) return nullptr;
   // Streamed as planned: samples every reconfiguration.sample_period_s (a DT
   // of the boards), at rest at both ends and slowed at every switch of input
   // (planning::PlanReconfiguration).

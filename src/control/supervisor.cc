@@ -792,10 +792,6 @@ void Supervisor::NextAcquireStep(double now_s) {
     drop_check_armed_ = true;
     home_grasp_ = joints_;
     turn_since_acquire_.setIdentity();
-    for (std::size_t f = 0; f < kFingers; ++f)
-      home_approach_P_[f] =
-          acquire_.X_PS[f].linear() *
-          kinematics::ForwardKinematics(*acquire_.model, joints_[f]).linear().col(0);
     Enter(SupervisorState::kIdle, now_s, "acquired: closed and lifted");
     return;
   }
@@ -835,9 +831,11 @@ int Supervisor::HandSize() const { return std::popcount(hand_mask_); }
 
 double Supervisor::HomeObliquity(std::size_t f) const {
   if (manipulate_.regrasp_at == ManipulateConfig::RegraspAt::kAnyTurn) return 0.0;
-  // The home approach in the turned cube's axes; square to a face when
-  // along one of them.
-  const Vector3 d = turn_since_acquire_.transpose() * home_approach_P_[f];
+  // The home pose's approach (its fingertip x, palm frame) in the turned
+  // cube's axes; square to a face when along one of them.
+  const Pose X_Sf = kinematics::ForwardKinematics(*acquire_.model, home_grasp_[f]);
+  const Vector3 x_P = acquire_.X_PS[f].linear() * X_Sf.linear().col(0);
+  const Vector3 d = turn_since_acquire_.transpose() * x_P;
   return std::acos(std::clamp(d.cwiseAbs().maxCoeff() / d.norm(), -1.0, 1.0));
 }
 
@@ -988,6 +986,16 @@ void Supervisor::NextManipulationStep(double now_s) {
   const auto next_rotation = [&] {
     if (!RequestRotationStep(now_s)) queue_full();
   };
+  // The first finger of the hand from `from` on not yet reconfigured since
+  // the step regrasps next; none left, the next step.
+  const auto regrasp_from = [&](std::size_t from) {
+    std::size_t next = NextHandFinger(from);
+    while (next < kFingers && ((reconfigured_ >> next) & 1u)) next = NextHandFinger(next + 1);
+    if (next < kFingers)
+      start_regrasp(next);
+    else
+      next_rotation();
+  };
   // After a step: the hand's regrasps, less (decision 59) the fingers whose
   // home pose would meet the turned object obliquely, which stay as they are.
   const auto reconfigure_hand = [&] {
@@ -1006,12 +1014,7 @@ void Supervisor::NextManipulationStep(double now_s) {
             "step %d: fingers (mask %u) not regrasped: their home poses would meet the turned "
             "object up to %.1f deg obliquely",
             rotation_steps_, static_cast<unsigned>(reconfigured_), worst_rad * 180.0 / kPiRad);
-    std::size_t first = NextHandFinger(0);
-    while (first < kFingers && ((reconfigured_ >> first) & 1u)) first = NextHandFinger(first + 1);
-    if (first < kFingers)
-      start_regrasp(first);
-    else
-      next_rotation();
+    regrasp_from(0);
   };
   // A finger's regrasp is over: the next finger of the hand, or the next step.
   const auto regrasped = [&] {
@@ -1019,12 +1022,7 @@ void Supervisor::NextManipulationStep(double now_s) {
     reconfigured_ |= done;
     regrasps_ += std::popcount(done);
     (rolled_ ? reconfigurations_.rolled : reconfigurations_.regrasped) += std::popcount(done);
-    std::size_t next = NextHandFinger(regrasp_finger_ + 1);
-    while (next < kFingers && ((reconfigured_ >> next) & 1u)) next = NextHandFinger(next + 1);
-    if (next < kFingers)
-      start_regrasp(next);
-    else
-      next_rotation();
+    regrasp_from(regrasp_finger_ + 1);
   };
   switch (manip_phase_) {
     case ManipPhase::kRotateStep:

@@ -20,7 +20,8 @@ constexpr double kPi = std::numbers::pi;
 std::size_t U(int i) { return static_cast<std::size_t>(i); }
 
 // A bracket starts from a finger at most this far off its face in the
-// planner's geometry [m]; farther, it is not in contact there.
+// planner's geometry [m] (planned at zero depth, the caller carrying the
+// difference); farther, it is not in contact there.
 constexpr double kBracketMaxGap_m = 0.0005;
 
 Matrix3 Rot(const Vector3& axis, double angle) {
@@ -366,14 +367,6 @@ ManipulationPlan PlanFaceBracket(const kinematics::BenchKinematics& bench, const
   ManipulationPlan plan = PlanReconfiguration(bench, grasp, 0, target, options);
   FingerTrajectory& moving = plan.fingers.front();
   moving.face.assign(moving.contact.size(), face);
-  // The plan starts from the contact at no less than zero depth, on the
-  // arm's wrist branch (GraspContact::q_now); a finger up to
-  // kBracketMaxGap_m off the face starts where it is, the joint difference
-  // kept throughout (as the daemon's rolls do).
-  if (!moving.q.empty()) {
-    const JointVector offset = r.q[U(r.finger)] - moving.q.front();
-    for (JointVector& q : moving.q) q += offset;
-  }
   const double border = cube.half_width() - edge_clearance_m;
   for (std::size_t k = 0; k < moving.contact.size() && plan.build.ok(); ++k) {
     const ContactCoords& x = moving.contact[k];

@@ -170,7 +170,8 @@ class Daemon {
     JointVector offset;
   };
   // The rolls side by side (each resting at its end until the longest is
-  // done), checked for arm clearance and by the streamer.
+  // done), checked for their start offsets (at most a hair: another IK
+  // branch is refused), arm clearance and by the streamer.
   std::unique_ptr<control::BenchTrajectory> MergeRolls(const control::PlanRequest& r,
                                                        std::vector<PlannedRoll>& rolls,
                                                        double period, std::string* why) const;

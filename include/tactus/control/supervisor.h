@@ -538,7 +538,6 @@ class Supervisor {
   std::array<bool, kFingers> contacts_{};  // the pads' contact, latest tick
   BenchJoints home_grasp_{};       // the joints at the end of acquire: every finger's home contact
   Matrix3 turn_since_acquire_ = Matrix3::Identity();  // the completed steps' rotations, palm frame
-  std::array<Vector3, kFingers> home_approach_P_{};   // each fingertip's x at its home pose, palm
   double too_few_since_s_ = -1.0;  // drop check: fewer than two expected contacts since then
   bool drop_check_armed_ = false;
   // Face switch.
@@ -551,9 +550,9 @@ class Supervisor {
   bool RequestFaceSwitchLeg(std::uint8_t leg);
   bool RequestRoll(std::uint32_t mask);
   int HandSize() const;  // fingers in the hand
-  // The angle between finger f's home approach and the nearest face normal
-  // of the object as turned since the acquire (ManipulateConfig::regrasp_at):
-  // 0 for kAnyTurn.
+  // The angle between the approach of finger f's home pose and the nearest
+  // face normal of the object as turned since the acquire
+  // (ManipulateConfig::regrasp_at): 0 for kAnyTurn.
   double HomeObliquity(std::size_t f) const;
   // A plan request from where the arms are (from = to = the joints now), and
   // its hand-over to the planner (false: the queue is full).

@@ -127,11 +127,14 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
 /// palm), with its own contact point (u_f, v_f) and the spin ψ where they
 /// were: a net motion that only the brackets of the two rolling fields make
 /// (SUPCI, PlanReconfiguration on the face's plane). A reconfiguration plan
-/// of the moving finger alone, sampled every reconfiguration sample period,
-/// starting at the request's joints (a finger up to 0.5 mm off the face is
-/// planned at zero depth and the joint difference kept; farther, `build`
-/// fails: it is not in contact); `face` records the face per sample. `build` fails (kSteeringFailed) if
-/// a sample's contact comes within `edge_clearance_m` of the face's border.
+/// of the moving finger alone, sampled every reconfiguration sample period;
+/// `face` records the face per sample. Its first sample is the IK of the
+/// measured contact on the arm's own branch (GraspContact::q_now); as with
+/// every plan, the caller carries the hair between it and the arm's joints.
+/// `build` fails (kSteeringFailed) if the finger is more than 0.5 mm off
+/// the face in the planner's geometry (not in contact; it is planned at
+/// zero depth) or if a sample's contact comes within `edge_clearance_m` of
+/// the face's border.
 /// @throws InvalidArgument as PlanFaceSwitchLeg, or for a leg that is not a
 /// bracket.
 ManipulationPlan PlanFaceBracket(const kinematics::BenchKinematics& bench, const CubeHold& hold,
