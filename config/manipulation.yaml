@@ -128,7 +128,7 @@ face_switch:
   start_from_edge_in: 0.25        # place: start this short of the edge (rolling all 2.875 in from the face centre would turn the tip 120 deg)
   edge_margin_in: 0.04            # approach roll: the contact meets the edge this far below the tip point
   overshoot_in: 0.2               # the approach runs this far past the nominal edge, on the unfolded face; the pads stop it first
-  roll_on_new_face_in: 0.1        # after the pivot, roll this far on the new face (finger 3: joint 4 is within 4 deg of its -170 deg limit after the pivot)
+  roll_on_new_face_in: 0.1        # after the pivot, roll this far on the new face (at yaw -11.5 finger 3's joint 4 was within 4 deg of its -170 deg limit after it)
   rolling_speed_m_s: 0.0025       # finger-centre speed while rolling (mean; 0.25 in in 2.5 s)
   pivot_rate_deg_s: 1.5           # turning over the edge (mean; 90 deg in 60 s): joints 4 and 6 swing ~150 deg near the wrist singularity on the way
   move_speed_m_s: 0.02            # place: the free moves
@@ -136,5 +136,10 @@ face_switch:
   # Place: turn the finger this much about the edge-ward direction, so its axis
   # does not sweep through the forearm's during the pivot. Finger 3 from face
   # 2 to face 5: with 0 the wrist passes its singularity (joints 4 and 6 need
-  # a flip at ~50 deg of pivot); with -11.5 they swing 130 deg, continuously.
-  placement_yaw_deg: -11.5
+  # a flip at ~50 deg of pivot); with -11.5 they swing 130 deg, continuously,
+  # but joint 4 ends at -168.3 deg, 1.7 deg from its limit, and a bracket on
+  # face 5 stalls there; with -25 it ends at -154.7 deg (sim seed 1).
+  placement_yaw_deg: -25
+  # The brackets beside a switch (switch-face's `bracket`, seed Figs. 6.16-6.17)
+  # are refused if the contact comes this near the face's border.
+  bracket_edge_clearance_in: 0.04

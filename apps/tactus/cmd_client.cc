@@ -128,7 +128,8 @@ void RunSend(const GlobalOptions& g, const SendArgs& a) {
                                                    : control::FingerModelCode::kCf;
   for (std::size_t i = 0; i < a.name.size() && i + 1 < c.name.size(); ++i) c.name[i] = a.name[i];
   c.value = a.value;
-  // switch-face: --fingers is the one finger's bit, --value the face it goes to.
+  // switch-face: --fingers is the one finger's bit, --value the face it goes to, --axis the
+  // brackets beside the switch.
   if (c.kind == CommandKind::kSwitchFace && a.value >= 1.0 && a.value <= 6.0)
     c.to_face = static_cast<std::uint8_t>(a.value);
 
@@ -229,7 +230,11 @@ void RegisterClientCommands(CLI::App& app, GlobalOptions& g) {
   send->add_option("--joints", a->joints, "move: 6 or 24 joint angles")->delimiter(',');
   send->add_flag("--deg", a->deg, "angles in degrees");
   send->add_option("--fingers", a->fingers, "move: finger mask, bit i = finger i+1 (default 15)");
-  send->add_option("--axis", a->axis, "rotate: axis; translate: displacement [m]")->delimiter(',');
+  send
+      ->add_option("--axis", a->axis,
+                   "rotate: axis; translate: displacement [m]; switch-face: bracket along the "
+                   "edge [m]")
+      ->delimiter(',');
   send->add_option("--angle", a->angle, "rotate: angle");
   send->add_option("--max-step", a->max_step, "rotate: max fixed-point rotation per step");
   send->add_option("--iterations", a->iterations, "rotate: bracket iterations");

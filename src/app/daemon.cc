@@ -35,6 +35,10 @@ std::string CheckText(const planning::PlanCheck& c) {
 // Farther, the stream would not be the motion the plan checked: refused.
 constexpr double kMaxPlanStartOffsetRad = 0.05;  // 2.9°
 
+// A face switch's bracket is refused if it leaves the edge's direction by
+// more than this (its part along the edge is what is planned).
+constexpr double kMaxBracketOffEdgeM = 0.0005;
+
 bool StartsAtTheArm(const JointVector& offset, std::size_t finger, const std::string& what,
                     std::string* why) {
   Eigen::Index joint = 0;
@@ -748,15 +752,15 @@ planning::PlanCheck Daemon::EdgeContactCheck(const planning::ManipulationPlan& p
 
 std::unique_ptr<control::BenchTrajectory> Daemon::MergeRolls(const control::PlanRequest& r,
                                                              std::vector<PlannedRoll>& rolls,
-                                                             double period,
-                                                             std::string* why) const {
+                                                             double period, std::string* why,
+                                                             const std::string& what) const {
   const planning::ManipulationOptions& options = manip_;
   if (rolls.empty()) {
-    *why = "rolling reconfiguration: no finger to roll";
+    *why = what + ": no finger to roll";
     return nullptr;
   }
   for (const PlannedRoll& roll : rolls)
-    if (!StartsAtTheArm(roll.offset, roll.finger, "rolling reconfiguration: ", why)) return nullptr;
+    if (!StartsAtTheArm(roll.offset, roll.finger, what + ": ", why)) return nullptr;
   // Streamed as planned: samples every reconfiguration.sample_period_s (a DT
   // of the boards), at rest at both ends and slowed at every switch of input
   // (planning::PlanReconfiguration).
@@ -791,18 +795,17 @@ std::unique_ptr<control::BenchTrajectory> Daemon::MergeRolls(const control::Plan
         if (gap < options.checks.min_arm_clearance_m) {
           char text[128];
           std::snprintf(text, sizeof text,
-                        "rolling reconfiguration: fingers %zu and %zu come within %.1f mm at "
-                        "%.0f s (%s)",
-                        fa + 1, other + 1, gap * 1e3, static_cast<double>(k) * period,
+                        ": fingers %zu and %zu come within %.1f mm at %.0f s (%s)", fa + 1,
+                        other + 1, gap * 1e3, static_cast<double>(k) * period,
                         other_rolls ? "rolling together" : "one holding");
-          *why = text;
+          *why = what + text;
           return nullptr;
         }
       }
     }
   const std::string problem = streamer_->Validate(*traj, r.start_counts);
   if (!problem.empty()) {
-    *why = "rolling reconfiguration: " + problem;
+    *why = what + ": " + problem;
     return nullptr;
   }
   return traj;
@@ -820,27 +823,24 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceSwitch(const control::
   }
   const auto leg = static_cast<planning::FaceSwitchLeg>(r.face_leg);
   const planning::CubeGeometry cube(cube_half_width_m_);
-  if (leg == planning::FaceSwitchLeg::kPlace) {
-    // The cube as the four fingers hold it now: centre = mean of the finger
-    // centres (decision 27), orientation dead-reckoned; squeeze = the mean
-    // depth of the finger centres under their faces.
+  if (leg == planning::FaceSwitchLeg::kPlace || leg == planning::FaceSwitchLeg::kBracketBefore) {
+    // The cube as the four fingers hold it now, at the switch's first leg
+    // and again at the placement after a bracket: centre = mean of the finger
+    // centres (decision 27), orientation dead-reckoned; squeeze = the depth of
+    // the moving finger's centre under its face, so that it presses on each
+    // face as it pressed before it left (the hand's mean would count the
+    // perpendicular pair's extra squeeze: finger 3 arrived on the top face
+    // 3.4 mm compressed instead of 1.6 mm, decision 62).
     std::array<Vector3, 4> F{};
     cube_hold_.half_width_m = cube_half_width_m_;
     cube_hold_.X_PO = HeldCubePose(r, &F);
-    const Vector3 centre = cube_hold_.X_PO.translation();
-    const int n = std::popcount(static_cast<unsigned>(r.fingers) & 0xFu);
-    double depth = 0.0;
-    for (int f = 0; f < 4; ++f) {
-      if (((r.fingers >> f) & 1u) == 0) continue;
-      const auto fi = static_cast<std::size_t>(f);
-      const int face = planning::FaceUnderFinger(cube, cube_hold_.X_PO, F[fi]);
-      const double out =
-          (R_PO_estimate_ * cube.face(face).normal_out_O).dot(F[fi] - centre) - cube_half_width_m_;
-      depth += bench_.tip_radius_m[fi] - out;
-    }
-    cube_hold_.squeeze_m = std::max(0.0, depth / static_cast<double>(n));
-    switch_from_face_ = planning::FaceUnderFinger(
-        cube, cube_hold_.X_PO, F[static_cast<std::size_t>(r.face_finger)]);
+    const auto fm = static_cast<std::size_t>(r.face_finger);
+    const int face = planning::FaceUnderFinger(cube, cube_hold_.X_PO, F[fm]);
+    const double out = (R_PO_estimate_ * cube.face(face).normal_out_O)
+                           .dot(F[fm] - cube_hold_.X_PO.translation()) -
+                       cube_half_width_m_;
+    cube_hold_.squeeze_m = std::max(0.0, bench_.tip_radius_m[fm] - out);
+    switch_from_face_ = face;
   }
   planning::FaceSwitchRequest q;
   q.leg = leg;
@@ -849,6 +849,9 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceSwitch(const control::
   q.to_face = r.to_face;
   q.hand = r.fingers;
   for (std::size_t f = 0; f < 4; ++f) q.q[f] = r.from[f];
+  if (leg == planning::FaceSwitchLeg::kBracketBefore ||
+      leg == planning::FaceSwitchLeg::kBracketAfter)
+    return PlanFaceBracket(r, q, why);
   planning::ManipulationOptions options = manip_;
   options.sample_period_s = config_.streamer.segment_time_s();
   planning::ManipulationPlan plan;
@@ -881,6 +884,69 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceSwitch(const control::
     return nullptr;
   }
   return traj;
+}
+
+std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceBracket(
+    const control::PlanRequest& r, const planning::FaceSwitchRequest& q, std::string* why) const {
+  // The bracket must lie along the edge between the two faces, as the hand
+  // holds the cube now: it is the one direction in both faces' planes.
+  const planning::CubeGeometry cube(cube_half_width_m_);
+  const std::string what = std::string("face switch ") + planning::FaceSwitchLegName(q.leg);
+  Vector3 e_P = Vector3::Zero();
+  try {
+    e_P = cube_hold_.X_PO.linear() *
+          cube.face(q.from_face).normal_out_O.cross(cube.face(q.to_face).normal_out_O);
+  } catch (const std::exception& e) {
+    *why = what + ": " + e.what();
+    return nullptr;
+  }
+  if (!(e_P.norm() > 0.5)) {  // opposite faces
+    *why = what + ": faces " + std::to_string(q.from_face) + " and " +
+           std::to_string(q.to_face) + " share no edge";
+    return nullptr;
+  }
+  e_P.normalize();
+  const double along = r.displacement_m.dot(e_P);
+  const Vector3 across = r.displacement_m - along * e_P;
+  if (across.norm() > kMaxBracketOffEdgeM) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  ": the bracket (%.1f, %.1f, %.1f) mm is %.1f mm off the edge of faces %d and "
+                  "%d, which runs along (%.3f, %.3f, %.3f) in the palm frame",
+                  r.displacement_m.x() * 1e3, r.displacement_m.y() * 1e3,
+                  r.displacement_m.z() * 1e3, across.norm() * 1e3, q.from_face, q.to_face,
+                  e_P.x(), e_P.y(), e_P.z());
+    *why = what + text;
+    return nullptr;
+  }
+  const std::size_t f = static_cast<std::size_t>(q.finger);
+  planning::ManipulationPlan plan;
+  try {
+    plan = planning::PlanFaceBracket(bench_, cube_hold_, q, along,
+                                     face_switch_.bracket_edge_clearance_m, manip_);
+  } catch (const std::exception& e) {
+    *why = what + ": " + e.what();
+    return nullptr;
+  }
+  planning::Grasp grasp;  // a face: CheckPlan needs only the object's surface
+  grasp.object = contact::ObjectSurface::Plane();
+  const planning::PlanCheck check =
+      plan.build.ok() ? planning::CheckPlan(bench_, grasp, plan, manip_.checks) : plan.build;
+  if (!check.ok()) {
+    *why = what + ": " + CheckText(check);
+    return nullptr;
+  }
+  const int face = plan.fingers.front().face.front();
+  std::fprintf(stderr,
+               "tactusd: finger %zu brackets %.1f mm along the edge of faces %d and %d on face "
+               "%d: %d SUPCI passes, %.0f s on the arm, %d samples, contact error %.1e\n",
+               f + 1, along * 1e3, q.from_face, q.to_face, face, plan.steering_iterations,
+               plan.duration_s(), plan.samples(), plan.final_contact_error);
+  std::vector<PlannedRoll> rolls;
+  std::vector<JointVector>& path = plan.fingers.front().q;
+  const JointVector offset = r.from[f] - path.front();
+  rolls.push_back({f, std::move(path), offset});
+  return MergeRolls(r, rolls, plan.sample_period_s, why, what);
 }
 
 std::uint64_t Daemon::plan_refusals() const {

@@ -8,7 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <ostream>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
@@ -146,6 +149,84 @@ json FileEntry(const std::string& role, const std::string& path) {
           {"sha256", Sha256File(path)}};
 }
 
+// Ground truth around a face switch's brackets (ScenarioResult::
+// FaceSwitchOutcome::Bracket): the switching finger's contact on the cube
+// (object frame) when the supervisor's bracket phase begins and when it ends.
+class BracketMeter {
+ public:
+  using Bracket = ScenarioResult::FaceSwitchOutcome::Bracket;
+  explicit BracketMeter(double half_width_m) : half_width_m_(half_width_m) {}
+
+  // After every tick: `phase` is Supervisor::face_bracket_in_flight(), `step`
+  // the switch-face step in flight.
+  void Update(int phase, std::optional<std::size_t> step, const Scenario& sc,
+              const sim::GroundTruth& truth) {
+    if (phase == phase_) return;
+    phase_ = phase;
+    const planning::CubeGeometry cube(half_width_m_);  // only the cube has brackets
+    const Pose X_OP = truth.X_PO.inverse();
+    if (now_) {  // one ended: measure it
+      const ScenarioStep& st = sc.steps[now_->step];
+      const auto& ft = truth.fingers[static_cast<std::size_t>(now_->finger)];
+      const Vector3 e_O = cube.face(now_->from_face)
+                              .normal_out_O.cross(cube.face(st.command.to_face).normal_out_O);
+      const Vector3 d_O = X_OP * ft.p_contact_P - now_->p_O;
+      Bracket b;
+      b.face = now_->face;
+      b.commanded_m = st.command.displacement_m.dot(truth.X_PO.linear() * e_O);
+      b.touching_at_end = ft.touching_object;
+      b.along_edge_m = b.touching_at_end ? d_O.dot(e_O) : 0.0;
+      b.off_edge_m = b.touching_at_end ? (d_O - b.along_edge_m * e_O).norm() : 0.0;
+      done_.emplace_back(now_->step, b);
+      now_.reset();
+    }
+    if (phase == 0 || !step) return;
+    InFlight b;  // one starts
+    b.step = *step;
+    const std::uint8_t mask = sc.steps[*step].command.finger_mask;
+    while (b.finger < 3 && ((mask >> b.finger) & 1u) == 0) ++b.finger;
+    const auto& ft = truth.fingers[static_cast<std::size_t>(b.finger)];
+    b.p_O = X_OP * ft.p_contact_P;
+    b.face = planning::FaceUnderFinger(cube, truth.X_PO, ft.p_contact_P);
+    if (phase == 1) from_face_ = b.face;  // the first bracket is on the switch's first face
+    b.from_face = from_face_;
+    if (ft.touching_object && b.from_face != 0) now_ = b;
+  }
+
+  // The brackets measured during step `step`.
+  std::vector<Bracket> Of(std::size_t step) const {
+    std::vector<Bracket> out;
+    for (const auto& [s, b] : done_)
+      if (s == step) out.push_back(b);
+    return out;
+  }
+
+ private:
+  struct InFlight {
+    std::size_t step = 0;
+    int finger = 0;  // 0-based
+    int face = 0;
+    int from_face = 0;
+    Vector3 p_O = Vector3::Zero();
+  };
+  double half_width_m_;
+  int phase_ = 0;
+  int from_face_ = 0;
+  std::optional<InFlight> now_;
+  std::vector<std::pair<std::size_t, Bracket>> done_;
+};
+
+json BracketsJson(const std::vector<ScenarioResult::FaceSwitchOutcome::Bracket>& brackets) {
+  json out = json::array();
+  for (const auto& b : brackets)
+    out.push_back({{"face", b.face},
+                   {"commanded_m", b.commanded_m},
+                   {"touching_at_end", b.touching_at_end},
+                   {"along_edge_m", b.touching_at_end ? json(b.along_edge_m) : json(nullptr)},
+                   {"off_edge_m", b.touching_at_end ? json(b.off_edge_m) : json(nullptr)}});
+  return out;
+}
+
 }  // namespace
 
 std::string TrajectoryCsvHeader() {
@@ -186,6 +267,9 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   sim::SimModel model = sim::LoadSimModel(cfg.bench_file);
   sim::SelectObject(model, sc.object);
   if (sc.finger_type) sim::SelectFingerType(model, *sc.finger_type);
+  if (sc.ode_stepper)
+    model.ode.stepper =
+        *sc.ode_stepper == "exact" ? sim::OdeStepper::kExact : sim::OdeStepper::kQuick;
   if (sc.object_yaw_rad) model.object.yaw_rad = *sc.object_yaw_rad;
   if (sc.object_mass_kg) model.object.mass_kg = *sc.object_mass_kg;
   if (sc.object_stiffness_n_m) {
@@ -303,6 +387,8 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   double rotation_integral = 0.0;
   Vector3 off_axis_integral = Vector3::Zero();
   Vector3 w_prev = bench.truth().V_PO.tail<3>();
+
+  BracketMeter brackets(model.object.half_extents_m.x());
 
   SupervisorState last_state = daemon.state();
   double next_heartbeat_s = 0.0;
@@ -488,6 +574,13 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
                      sc.steps[i].command.kind == CommandKind::kCalibrate;
       calibrating = in_flight;
     }
+    // The switch step in flight, if any (for a face switch's brackets).
+    std::optional<std::size_t> switching;
+    for (std::size_t i = 0; i < next && !switching; ++i)
+      if (!run[i].finished && !sc.steps[i].is_wait &&
+          sc.steps[i].command.kind == CommandKind::kSwitchFace)
+        switching = i;
+    brackets.Update(daemon.supervisor().face_bracket_in_flight(), switching, sc, truth);
     const Vector3 w = truth.V_PO.tail<3>();
     if (axis_P) {
       const Vector3 dtheta = 0.5 * (w + w_prev) * period_s;  // trapezoid over the tick
@@ -571,6 +664,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
       o.final_face = r.final_contact_faces[static_cast<std::size_t>(f)];
       o.completed = o.final_face == o.to_face && !r.dropped;
       o.edge_felt = daemon.supervisor().edge_detected();
+      o.brackets = brackets.Of(static_cast<std::size_t>(&st - sc.steps.data()));
       r.face_switches.push_back(o);
     }
   // The scenario's success criterion (docs/scenarios.md "Success").
@@ -634,7 +728,8 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
                              {"to_face", o.to_face},
                              {"final_face", o.final_face},
                              {"completed", o.completed},
-                             {"edge_felt", o.edge_felt}});
+                             {"edge_felt", o.edge_felt},
+                             {"brackets", BracketsJson(o.brackets)}});
   json faults = json::array();
   const std::pair<std::uint32_t, const char*> kFaultNames[] = {
       {control::kFaultEStop, "e-stop"},      {control::kFaultBoardLost, "board-lost"},

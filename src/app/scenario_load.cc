@@ -5,8 +5,10 @@
 #include <numbers>
 
 #include "tactus/app/scenario.h"
+#include "tactus/comms/command_codec.h"
 #include "tactus/config/yaml.h"
 #include "tactus/core/error.h"
+#include "tactus/core/units.h"
 
 namespace tactus::app {
 namespace {
@@ -140,7 +142,8 @@ ScenarioStep ReadStep(const Field& item) {
              s.command.kind == CommandKind::kCalibrate) {
     CheckKeys(o, {"fingers", "at_s", "when_state", "after", "timeout_s", "expect"});
   } else if (s.command.kind == CommandKind::kSwitchFace) {
-    CheckKeys(o, {"finger", "to_face", "at_s", "when_state", "after", "timeout_s", "expect"});
+    CheckKeys(o, {"finger", "to_face", "bracket_in", "bracket_m", "at_s", "when_state", "after",
+                  "timeout_s", "expect"});
   } else {
     CheckKeys(o, {"at_s", "when_state", "after", "timeout_s", "expect"});
   }
@@ -198,6 +201,16 @@ ScenarioStep ReadStep(const Field& item) {
     const int face = static_cast<int>(t.NumberIn(1, 6));
     if (t.Number() != face) t.Fail("expected a face number 1..6 (planning/cube.h)");
     s.command.to_face = static_cast<std::uint8_t>(face);
+    // The Lie-bracket motion along the edge on each face beside the switch
+    // (seed Figs. 6.16-6.17), palm frame; the comms layer's limit.
+    if (o.Has("bracket_in") || o.Has("bracket_m")) {
+      s.command.displacement_m = config::ReadLength3(o, "bracket");
+      const double limit = comms::CommandLimits{}.max_face_bracket_m;
+      if (!s.command.displacement_m.allFinite() || s.command.displacement_m.norm() > limit)
+        o[o.Has("bracket_in") ? "bracket_in" : "bracket_m"].Fail(
+            "must be finite and at most " + std::to_string(units::MetresToInches(limit)) +
+            " in long");
+    }
   }
   if (s.command.kind == CommandKind::kTranslate) {
     // One fixed-point translation of the held object, in the palm frame.
@@ -259,7 +272,8 @@ Scenario LoadScenario(const std::string& path) {
   if (const auto sim = root.Find("sim")) {
     CheckKeys(*sim, {"pad_noise_sigma_v", "pad_noise_sigma_mv", "zero_offset_error_deg",
                      "zero_offset_error_rad", "finger_type", "oracle_zero_offset_fraction",
-                     "object_yaw_deg", "object_yaw_rad", "object_mass_kg", "object_stiffness_n_m"});
+                     "object_yaw_deg", "object_yaw_rad", "object_mass_kg", "object_stiffness_n_m",
+                     "ode_stepper"});
     if (const auto f = sim->Find("object_mass_kg")) sc.object_mass_kg = f->NumberIn(0.01, 20.0);
     if (const auto f = sim->Find("object_stiffness_n_m"))
       sc.object_stiffness_n_m = f->NumberIn(100.0, 1.0e7);
@@ -270,6 +284,7 @@ Scenario LoadScenario(const std::string& path) {
       sc.object_yaw_rad = yaw;
     }
     if (const auto f = sim->Find("finger_type")) sc.finger_type = f->OneOf({"compliant", "rigid"});
+    if (const auto f = sim->Find("ode_stepper")) sc.ode_stepper = f->OneOf({"quick", "exact"});
     if (const auto f = sim->Find("oracle_zero_offset_fraction"))
       sc.oracle_zero_offset_fraction = f->NumberIn(0.0, 1.0);
     if (const auto q = config::FindQuantity(*sim, "pad_noise_sigma", {config::kVoltageUnits})) {

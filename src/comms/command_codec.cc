@@ -133,7 +133,8 @@ Verdict CheckCommand(const tactus_lcm::command_t& w, const CommandLimits& lim,
       break;
     }
     case CommandKind::kSwitchFace: {
-      // One finger (finger_mask, a single bit) and the face it goes to (value).
+      // One finger (finger_mask, a single bit), the face it goes to (value)
+      // and the brackets beside the switch (vector).
       const unsigned m = c.finger_mask;
       if (m == 0 || (m & (m - 1)) != 0)
         return Reject(RejectCode::kOutOfRange, "finger_mask %u must select exactly one finger", m);
@@ -142,6 +143,12 @@ Verdict CheckCommand(const tactus_lcm::command_t& w, const CommandLimits& lim,
       if (w.value != std::floor(w.value) || w.value < 1.0 || w.value > 6.0)
         return Reject(RejectCode::kOutOfRange, "value (face) %g is not a face 1..6", w.value);
       c.to_face = static_cast<std::uint8_t>(w.value);
+      const Vector3 b(w.vector[0], w.vector[1], w.vector[2]);  // the brackets beside it
+      if (!b.allFinite()) return Reject(RejectCode::kNotFinite, "vector (bracket) is not finite");
+      if (b.norm() > lim.max_face_bracket_m)
+        return Reject(RejectCode::kOutOfRange, "bracket %g m exceeds %g m", b.norm(),
+                      lim.max_face_bracket_m);
+      c.displacement_m = b;
       break;
     }
     case CommandKind::kSetParameter: {

@@ -350,6 +350,7 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
       rotate_ = RotateArgs{};  // closed loop, CF: the drop check expects the holders' pads
       regrasp_finger_ = f;
       switch_to_face_ = c.to_face;
+      switch_bracket_P_ = c.displacement_m;
       edge_detected_ = false;
       edge_detected_s_ = -1.0;
       const std::uint32_t pair =
@@ -361,9 +362,8 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
           return RejectCode::kNone;  // latched, the event says why
         if (!RequestPlan(CommandKind::kMove, target)) return RejectCode::kBusy;
         manip_phase_ = ManipPhase::kSwitchSqueeze;
-      } else {
-        if (!RequestFaceSwitchLeg(0)) return RejectCode::kBusy;
-        manip_phase_ = ManipPhase::kSwitchPlace;
+      } else if (!StartFaceSwitchLegs()) {
+        return RejectCode::kBusy;
       }
       lease_client_ = c.client_id;
       lease_seen_s_ = now_s;
@@ -421,7 +421,16 @@ bool Supervisor::RequestFaceSwitchLeg(std::uint8_t leg) {
   r.face_leg = leg;
   r.face_finger = static_cast<std::uint8_t>(regrasp_finger_);
   r.to_face = switch_to_face_;
+  r.displacement_m = switch_bracket_P_;
+  if (leg >= 4) r.roll_mask = static_cast<std::uint8_t>(1u << regrasp_finger_);  // it rolls
   return Submit(r);
+}
+
+bool Supervisor::StartFaceSwitchLegs() {
+  const bool bracket = switch_bracket_P_.squaredNorm() > 0.0;
+  if (!RequestFaceSwitchLeg(bracket ? 4 : 0)) return false;
+  manip_phase_ = bracket ? ManipPhase::kSwitchBracketBefore : ManipPhase::kSwitchPlace;
+  return true;
 }
 
 void Supervisor::ObserveEdges(const std::array<bool, kFingers>& at_edge,
@@ -701,7 +710,9 @@ void Supervisor::ObserveContacts(const std::array<bool, kFingers>& in_contact, d
       manip_phase_ == ManipPhase::kRegraspClose || manip_phase_ == ManipPhase::kRoll ||
       manip_phase_ == ManipPhase::kSwitchPlace ||
       manip_phase_ == ManipPhase::kSwitchRoll || manip_phase_ == ManipPhase::kSwitchPivot ||
-      manip_phase_ == ManipPhase::kSwitchRollOn;
+      manip_phase_ == ManipPhase::kSwitchRollOn ||
+      manip_phase_ == ManipPhase::kSwitchBracketBefore ||
+      manip_phase_ == ManipPhase::kSwitchBracketAfter;
   // The fingers on the move: the regrasping one, or those rolling together.
   const std::uint32_t moving =
       !regrasping                              ? 0u
@@ -895,6 +906,11 @@ void Supervisor::NextManipulationStep(double now_s) {
   };
   const auto opposite_bit = [&] {
     return static_cast<std::uint32_t>(hand_mask_) & (1u << manipulate_.opposite[regrasp_finger_]);
+  };
+  // A face switch with brackets: the opposite finger presses in for the bracket on the new face.
+  const auto opposite_presses = [&] {
+    return switch_bracket_P_.squaredNorm() > 0.0 && manipulate_.regrasp_squeeze_m > 0.0 &&
+           opposite_bit() != 0;
   };
   const bool rolling = manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRolling;
   // The fingers that move next: the regrasping finger, or the group that
@@ -1157,6 +1173,11 @@ void Supervisor::NextManipulationStep(double now_s) {
       finish("released");
       return;
     case ManipPhase::kSwitchSqueeze:
+      if (!StartFaceSwitchLegs()) queue_full();
+      return;
+    case ManipPhase::kSwitchBracketBefore:
+      Event(now_s, "face switch finger %zu: bracket on the first face done, placing",
+            regrasp_finger_ + 1);
       switch_leg(0, ManipPhase::kSwitchPlace);
       return;
     case ManipPhase::kSwitchPlace:
@@ -1181,11 +1202,30 @@ void Supervisor::NextManipulationStep(double now_s) {
             static_cast<unsigned>(switch_to_face_));
       switch_leg(3, ManipPhase::kSwitchRollOn);
       return;
-    case ManipPhase::kSwitchRollOn: {
+    case ManipPhase::kSwitchOppositePress:
+      switch_leg(5, ManipPhase::kSwitchBracketAfter);
+      return;
+    case ManipPhase::kSwitchRollOn:
       ++face_switches_;
-      const std::uint32_t pair =
-          static_cast<std::uint32_t>(hand_mask_) &
-          ~((1u << regrasp_finger_) | (1u << manipulate_.opposite[regrasp_finger_]));
+      if (switch_bracket_P_.squaredNorm() > 0.0) {
+        // On the new face, near the edge, the finger's press and its rolling
+        // friction turn the cube about the perpendicular pair's axis; only
+        // the opposite finger's friction holds that. It presses in as the
+        // pair did, for the bracket (docs/manipulation.md).
+        if (opposite_presses()) {
+          BenchJoints target = joints_;
+          if (!OffsetFingertips(opposite_bit(), Vector3::Zero(), manipulate_.regrasp_squeeze_m,
+                                &target, now_s, "face switch: the opposite's press is unreachable"))
+            return;
+          request(target, ManipPhase::kSwitchOppositePress);
+          return;
+        }
+        switch_leg(5, ManipPhase::kSwitchBracketAfter);
+        return;
+      }
+      [[fallthrough]];
+    case ManipPhase::kSwitchBracketAfter: {
+      const std::uint32_t pair = perpendicular() | (opposite_presses() ? opposite_bit() : 0u);
       if (manipulate_.regrasp_squeeze_m > 0.0 && pair != 0) {
         BenchJoints relaxed = joints_;
         if (!OffsetFingertips(pair, Vector3::Zero(), -manipulate_.regrasp_squeeze_m, &relaxed,

@@ -108,6 +108,8 @@ FaceSwitchOptions LoadFaceSwitchConfig(const std::string& path, double* cube_hal
   o.pivot_rate_rad_s = f["pivot_rate_deg_s"].NumberIn(0.01, 180.0) * kPi / 180.0;
   o.move_speed_m_s = speed("move_speed_m_s");
   o.min_leg_s = f["min_leg_s"].NumberIn(0.0, 60.0);
+  if (f.Has("bracket_edge_clearance_in") || f.Has("bracket_edge_clearance_m"))
+    o.bracket_edge_clearance_m = length("bracket_edge_clearance", false);
   if (const auto y = f.Find("placement_yaw_deg"))
     o.placement_yaw_rad = y->NumberIn(-45.0, 45.0) * kPi / 180.0;
   if (const auto ap = f.Find("approach"))

@@ -298,6 +298,51 @@ TEST(ScenarioTest, CubeFaceSwitchFromFaceTwoToFiveCompletesWithTheCubeHeld) {
   EXPECT_EQ(j["object"]["contact_faces"], json::array({1, 3, 5, 4}));
 }
 
+// The face switch between Lie-bracket motions (seed Figs. 6.16-6.17,
+// config/scenarios/ci/cube_face_switch_brackets.yaml): finger 3 brackets
+// 0.1 in along the 2-5 edge on face 2, goes over the edge onto face 5 and
+// brackets there. Ground truth measures each bracket's contact motion on the
+// cube; finger 3 must end on face 5 with the cube held.
+TEST(ScenarioTest, CubeFaceSwitchBetweenBracketsMovesTheContactAlongTheEdge) {
+  const ScenarioResult r =
+      RunScenario(LoadScenario(Source("config/scenarios/ci/cube_face_switch_brackets.yaml")), {});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  ASSERT_EQ(r.face_switches.size(), 1u);
+  const auto& s = r.face_switches[0];
+  EXPECT_TRUE(s.edge_felt);
+  EXPECT_EQ(s.final_face, 5);
+  EXPECT_TRUE(s.completed);
+  ASSERT_EQ(s.brackets.size(), 2u);
+  const int faces[] = {2, 5};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& b = s.brackets[k];
+    EXPECT_EQ(b.face, faces[k]);
+    EXPECT_NEAR(b.commanded_m, -0.1 * 0.0254, 1e-5);  // +y is -e for e = n2 x n5
+    ASSERT_TRUE(b.touching_at_end) << "bracket on face " << b.face;
+    std::printf("bracket on face %d: commanded %.2f mm, along the edge %.2f mm, off it %.2f mm\n",
+                b.face, b.commanded_m * 1e3, b.along_edge_m * 1e3, b.off_edge_m * 1e3);
+    // Measured -2.75 and -3.20 mm for -2.54 mm, 2.1 and 1.8 mm off the edge.
+    EXPECT_NEAR(b.along_edge_m, b.commanded_m, 1.0e-3);
+    EXPECT_LT(b.off_edge_m, 3.0e-3);
+  }
+  EXPECT_TRUE(r.success) << r.success_detail;
+  const json j = json::parse(r.json);
+  EXPECT_EQ(j["object"]["face_switches"][0]["brackets"].size(), 2u);
+}
+
+// A bracket off the edge is refused before finger 3 moves; the cube stays held.
+TEST(ScenarioTest, CubeFaceSwitchBracketOffTheEdgeIsRefused) {
+  const ScenarioResult r = RunScenario(
+      LoadScenario(Source("config/scenarios/ci/cube_face_switch_bracket_off_edge.yaml")), {});
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_NE(r.reason.find("off the edge of faces 2 and 5"), std::string::npos) << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.final_contact_faces[2], 2);  // finger 3 still on face 2
+  EXPECT_EQ(r.faults, 0u);
+}
+
 // `sim.object_mass_kg` reaches the simulated ball: a ten times heavier ball
 // sags further in the same grasp (the slip controller's grip does not
 // depend on the weight; docs/results.md "How heavy an object").
@@ -890,6 +935,10 @@ TEST(ScenarioTest, MalformedFilesAreRefusedWithLineAndField) {
       {"switch_face_half_finger", "steps:\n  - switch-face: {finger: 2.5, to_face: 5}\n",
        "finger number"},
       {"bad_finger_type", "sim: {finger_type: wooden}\nsteps: [enable]\n", "wooden"},
+      {"bad_ode_stepper", "sim: {ode_stepper: fast}\nsteps: [enable]\n", "fast"},
+      {"bracket_too_long",
+       "steps:\n  - switch-face: {finger: 3, to_face: 5, bracket_in: [0, 2, 0]}\n",
+       "bracket_in: must be finite and at most 1.0"},
       {"empty_grasp", "grasp: ''\nsteps: [enable]\n", "must name an acquisition"},
       {"yaw_past_half_turn", "sim: {object_yaw_deg: 200}\nsteps: [enable]\n",
        "sim.object_yaw_deg: must be within"},

@@ -49,8 +49,31 @@ const Case kCases[] = {
      [](tactus_lcm::command_t& w) {
        w.finger_mask = 0x04;
        w.value = 5;
+       w.vector[2] = 0.0;  // no brackets
      },
      RejectCode::kNone},
+    {"valid_switch_face_with_brackets", CommandKind::kSwitchFace,
+     [](tactus_lcm::command_t& w) {
+       w.finger_mask = 0x04;
+       w.value = 5;
+       w.vector[1] = 0.00635;  // 0.25 in along y
+       w.vector[2] = 0.0;
+     },
+     RejectCode::kNone},
+    {"switch_face_bracket_too_long", CommandKind::kSwitchFace,
+     [](tactus_lcm::command_t& w) {
+       w.finger_mask = 0x04;
+       w.value = 5;
+       w.vector[2] = 0.03;  // over the 1 in limit
+     },
+     RejectCode::kOutOfRange},
+    {"switch_face_bracket_nan", CommandKind::kSwitchFace,
+     [](tactus_lcm::command_t& w) {
+       w.finger_mask = 0x04;
+       w.value = 5;
+       w.vector[0] = std::nan("");
+     },
+     RejectCode::kNotFinite},
     {"switch_face_two_fingers", CommandKind::kSwitchFace,
      [](tactus_lcm::command_t& w) {
        w.finger_mask = 0x06;
@@ -151,6 +174,24 @@ TEST(CommandCodecTest, RotateAxisIsNormalisedAndRoundTrips) {
   ASSERT_TRUE(CheckCommand(back, {}, &again).ok());
   EXPECT_TRUE(again.rotate.axis_unit.isApprox(c.rotate.axis_unit));
   EXPECT_EQ(again.rotate.bracket_iterations, 3);
+}
+
+// A switch-face's face and brackets survive the wire both ways.
+TEST(CommandCodecTest, SwitchFaceBracketRoundTrips) {
+  tactus_lcm::command_t w = Base(CommandKind::kSwitchFace);
+  w.finger_mask = 0x04;
+  w.value = 5;
+  w.vector[0] = 0.0;
+  w.vector[1] = 0.00635;
+  w.vector[2] = 0.0;
+  control::Command c;
+  ASSERT_TRUE(CheckCommand(w, {}, &c).ok());
+  EXPECT_EQ(c.to_face, 5);
+  EXPECT_EQ(c.displacement_m, Vector3(0.0, 0.00635, 0.0));
+  control::Command again;
+  ASSERT_TRUE(CheckCommand(ToWire(c, 0), {}, &again).ok());
+  EXPECT_EQ(again.to_face, 5);
+  EXPECT_EQ(again.displacement_m, c.displacement_m);
 }
 
 // Found by the command fuzzer: a finite but huge axis overflowed norm() and

@@ -188,9 +188,9 @@ TEST(FaceSwitchTest, BracketsBesideTheSwitchMoveTheContactAlongTheEdgeOnBothFace
   // without pads, it ends at the nominal edge (no overshoot), so that finger
   // 3 is on face 5 at the squeeze after the pivot.
   s.options.overshoot_m = 0.0;
-  // The placement yaw that leaves finger 3's wrist room on face 5: at the
-  // default -11.5 deg the roll there stalls at joint 4's limit (-170 deg).
-  s.options.placement_yaw_rad = -25.0 * kPi / 180;
+  // The default placement yaw (-25 deg) leaves finger 3's wrist room on face
+  // 5: at -11.5 deg the roll there stalls at joint 4's limit (-170 deg).
+  EXPECT_NEAR(s.options.placement_yaw_rad, -25.0 * kPi / 180, 1e-4);
   Leg(s, FaceSwitchLeg::kPlace);
   Leg(s, FaceSwitchLeg::kToEdge);
   Leg(s, FaceSwitchLeg::kPivot);

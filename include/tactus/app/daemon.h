@@ -172,13 +172,19 @@ class Daemon {
   // The rolls side by side (each resting at its end until the longest is
   // done), checked for their start offsets (at most a hair: another IK
   // branch is refused), arm clearance and by the streamer.
-  std::unique_ptr<control::BenchTrajectory> MergeRolls(const control::PlanRequest& r,
-                                                       std::vector<PlannedRoll>& rolls,
-                                                       double period, std::string* why) const;
+  // `what` begins every refusal.
+  std::unique_ptr<control::BenchTrajectory> MergeRolls(
+      const control::PlanRequest& r, std::vector<PlannedRoll>& rolls, double period,
+      std::string* why, const std::string& what = "rolling reconfiguration") const;
   // A face switch's leg (planner thread): the planning layer's plan from the
   // current joints, checked, as a trajectory; null with `why` when refused.
   std::unique_ptr<control::BenchTrajectory> PlanFaceSwitch(const control::PlanRequest& r,
                                                            std::string* why);
+  // Its brackets (the legs kBracketBefore and kBracketAfter): the request's
+  // displacement along the edge, refused if it is off the edge.
+  std::unique_ptr<control::BenchTrajectory> PlanFaceBracket(const control::PlanRequest& r,
+                                                            const planning::FaceSwitchRequest& q,
+                                                            std::string* why) const;
   // The planner's contact surface for the held object: the ball, or the
   // sphere through the cube's grasped faces or edges (fixed-point plans keep
   // the finger centres in the object frame; decisions 44, 53).

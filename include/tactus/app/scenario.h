@@ -79,6 +79,8 @@ struct Scenario {
   std::optional<double> pad_noise_sigma_v;  ///< overrides `sim.pads.noise_sigma_v` [V]
   /// Overrides `sim.finger_type` (testbed.yaml `sim.finger_types`: compliant | rigid).
   std::optional<std::string> finger_type;
+  /// Overrides testbed.yaml `sim.ode.stepper` (quick | exact; docs/sim.md "Friction creep").
+  std::optional<std::string> ode_stepper;
   /// Zero-offset (homing) error of every motor, at joint scale [rad]: the
   /// simulated encoders read as if each motor were this much further along
   /// than it is, so the controller believes m + δ where the motor is at m.
@@ -178,6 +180,18 @@ struct ScenarioResult {
     /// The supervisor stopped the roll because the pads felt the edge (the
     /// last face switch of the run; what the controller saw, not ground truth).
     bool edge_felt = false;
+    /// The step's Lie-bracket motions (its `bracket`), from ground truth: how
+    /// far the finger's contact moved on the cube (object frame) between the
+    /// bracket's start and end, along the edge between the switch's faces
+    /// (+e = n_from × n_to) and off it.
+    struct Bracket {
+      int face = 0;               ///< the face the finger touched at the start
+      double commanded_m = 0.0;   ///< the command's part along the edge
+      double along_edge_m = 0.0;  ///< measured
+      double off_edge_m = 0.0;    ///< measured, the rest of the displacement
+      bool touching_at_end = true;  ///< false: lost the face; nothing measured (JSON null)
+    };
+    std::vector<Bracket> brackets;
   };
   std::vector<FaceSwitchOutcome> face_switches;
   /// The controller's zero offsets at the end (its start-up calibration plus

@@ -24,6 +24,7 @@ struct CommandLimits {
   double max_rotation_rad = 4.0 * 3.14159265358979;  ///< |angle| of a rotate (two turns)
   double max_step_rad = 1.0;                         ///< max fixed-point rotation per step
   int max_bracket_iterations = 100;
+  double max_face_bracket_m = 0.0254;  ///< |bracket| of a switch-face (1 in; the face is 5.75 in)
   double max_value_abs = 1e9;  ///< set-parameter values
 };
 

@@ -59,8 +59,12 @@ struct Command {
   std::int64_t seq = 0;
   BenchJoints joints{};  ///< kMove
   std::uint8_t finger_mask = 0x0F;
-  Vector3 displacement_m = Vector3::Zero();  ///< kTranslate
-  RotateArgs rotate;                         ///< kRotate
+  /// kTranslate: the displacement. kSwitchFace: the Lie-bracket motion of the
+  /// finger's contact along the edge, on the first face before the switch and
+  /// on the new face after it (seed Figs. 6.16-6.17), palm frame; zero for
+  /// none. It must lie along the edge (the daemon refuses it otherwise).
+  Vector3 displacement_m = Vector3::Zero();
+  RotateArgs rotate;  ///< kRotate
   /// kSwitchFace: the face (1..6, planning/cube.h numbering) the finger in
   /// `finger_mask` (exactly one) goes to; adjacent to the face it is on.
   std::uint8_t to_face = 0;

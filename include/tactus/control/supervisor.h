@@ -272,10 +272,12 @@ struct PlanRequest {
   BenchJoints to{};    ///< where to go [rad] (home, move, acquire)
   board::BenchCounts start_counts{};
   RotateArgs rotate;                         ///< kRotate: axis, angle, finger model
-  Vector3 displacement_m = Vector3::Zero();  ///< kTranslate
+  /// kTranslate: the displacement; kSwitchFace: the brackets' (Command).
+  Vector3 displacement_m = Vector3::Zero();
   std::uint8_t fingers = 0x0F;  ///< kRotate / kTranslate: the hand holding the object (bits)
   /// kSwitchFace: which leg (planning::FaceSwitchLeg: 0 place, 1 roll to the
-  /// edge, 2 pivot, 3 roll on the new face), the finger (0-based), the face it goes to.
+  /// edge, 2 pivot, 3 roll on the new face, 4 bracket on the first face, 5
+  /// bracket on the new face), the finger (0-based), the face it goes to.
   std::uint8_t face_leg = 0;
   std::uint8_t face_finger = 0;
   std::uint8_t to_face = 0;
@@ -398,6 +400,13 @@ class Supervisor {
   /// switch's roll was stopped by the pads feeling the edge.
   int face_switches() const { return face_switches_; }
   bool edge_detected() const { return edge_detected_; }
+  /// The face switch's Lie-bracket motion in flight: 1 on the first face, 2
+  /// on the new face, 0 none (for ground-truth measurement in scenarios).
+  int face_bracket_in_flight() const {
+    return manip_phase_ == ManipPhase::kSwitchBracketBefore  ? 1
+           : manip_phase_ == ManipPhase::kSwitchBracketAfter ? 2
+                                                             : 0;
+  }
   /// The fingers that acquired (and hold) the object, as bits (finger 1 = bit 0).
   std::uint8_t hand() const { return hand_mask_; }
   /// Joint angles from the latest records [rad].
@@ -518,6 +527,9 @@ class Supervisor {
     kSwitchRoll,     // roll toward the edge until the pads feel it
     kSwitchPivot,    // over the edge
     kSwitchRollOn,   // roll on the new face
+    kSwitchBracketBefore,  // the Lie-bracket motion on the first face (a bracket was asked for)
+    kSwitchOppositePress,  // the opposite finger presses in for it
+    kSwitchBracketAfter,   // and on the new face
     kSwitchRelax,    // the pair relaxes
   };
   ManipulateConfig manipulate_;
@@ -542,12 +554,16 @@ class Supervisor {
   bool drop_check_armed_ = false;
   // Face switch.
   std::uint8_t switch_to_face_ = 0;
+  Vector3 switch_bracket_P_ = Vector3::Zero();  // the brackets beside it (zero: none)
   bool edge_armed_ = false;     // the rolling finger's top row was loaded in this roll
   double edge_since_s_ = -1.0;  // the pads have read "edge" since then
   bool edge_detected_ = false;
   double edge_detected_s_ = -1.0;
   int face_switches_ = 0;
   bool RequestFaceSwitchLeg(std::uint8_t leg);
+  // The first leg of a switch after the squeeze: the bracket on the first
+  // face if one was asked for, else the placement (false: the queue is full).
+  bool StartFaceSwitchLegs();
   bool RequestRoll(std::uint32_t mask);
   int HandSize() const;  // fingers in the hand
   // The angle between the approach of finger f's home pose and the nearest

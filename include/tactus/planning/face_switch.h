@@ -62,7 +62,7 @@ struct FaceSwitchOptions {
   /// during the pivot (the wrist singularity of the PUMA: joints 4 and 6
   /// would flip) [rad]. The contact then sits yaw·r_f to the side of the tip
   /// point, still between the pad rows' top and bottom.
-  double placement_yaw_rad = -0.2007;  // −11.5° (config/manipulation.yaml says why)
+  double placement_yaw_rad = -0.4363;  // −25° (config/manipulation.yaml says why)
   /// How the finger goes to the edge. kSlide (default): straight up the face
   /// with its orientation held, so the contact stays at the tip point and the
   /// top pad row passes the edge with the contact — the pads' edge signature
@@ -73,6 +73,9 @@ struct FaceSwitchOptions {
   /// edge never changes and the pads cannot see the edge arrive (measured,
   /// docs/manipulation.md).
   enum class Approach : std::uint8_t { kSlide, kRoll } approach = Approach::kSlide;
+  /// A bracket beside the switch (PlanFaceBracket) is refused if its contact
+  /// comes within this of the face's border (1 mm).
+  double bracket_edge_clearance_m = 0.001;
 };
 
 /// Loads the `face_switch` section of config/manipulation.yaml: the options
@@ -83,7 +86,8 @@ FaceSwitchOptions LoadFaceSwitchConfig(const std::string& path, double* cube_hal
 /// The legs in their order. kBracketBefore and kBracketAfter are the
 /// Lie-bracket motions beside a switch (seed Figs. 6.16–6.17;
 /// PlanFaceBracket): before kPlace on the first face, after kRollOnFace on
-/// the second. The daemon's switch sequence does not run them yet.
+/// the second. The daemon runs them when the switch-face command asks for a
+/// bracket (control::Command::displacement_m).
 enum class FaceSwitchLeg : std::uint8_t {
   kPlace,
   kToEdge,
