@@ -266,33 +266,41 @@ INSTANTIATE_TEST_SUITE_P(
                           30.0, 4.0, false}),
     [](const ::testing::TestParamInfo<ShortManipulation>& p) { return p.param.name; });
 
+// A face-switch scenario that must complete with the cube held and finger 3
+// on face 5, its approach stopped by the pads.
+ScenarioResult RunFaceSwitchToFaceFive(const char* file) {
+  const ScenarioResult r = RunScenario(LoadScenario(Source(file)), {});
+  EXPECT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_FALSE(r.dropped) << r.drop_reason;
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_EQ(r.face_switches.size(), 1u);
+  for (const auto& s : r.face_switches) {
+    EXPECT_EQ(s.finger, 3);
+    EXPECT_EQ(s.final_face, 5);
+    EXPECT_TRUE(s.completed);
+    EXPECT_TRUE(s.edge_felt);  // the pads, not the nominal geometry, stopped the approach
+  }
+  EXPECT_TRUE(r.success) << r.success_detail;
+  return r;
+}
+
 // Issue 7's cube items in CI (config/scenarios/ci/cube_face_switch_2_to_5.yaml):
 // the cube acquired on its faces, a 15° fixed-point turn about z (Table 6.2's
 // kind of trial, PCwF), then finger 3 from face 2 over the edge onto face 5
 // with the edge felt by its pads (seed 6.3.2). Judged from ground truth.
 TEST(ScenarioTest, CubeFaceSwitchFromFaceTwoToFiveCompletesWithTheCubeHeld) {
   const ScenarioResult r =
-      RunScenario(LoadScenario(Source("config/scenarios/ci/cube_face_switch_2_to_5.yaml")), {});
-  ASSERT_EQ(r.outcome, "completed") << r.reason;
-  EXPECT_FALSE(r.dropped) << r.drop_reason;
-  EXPECT_EQ(r.faults, 0u);
+      RunFaceSwitchToFaceFive("config/scenarios/ci/cube_face_switch_2_to_5.yaml");
   ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
   const double got = *r.rotation_about_axis_rad * 180.0 / 3.141592653589793;
   std::printf("cube: commanded 15 deg about z, measured %.2f deg\n", got);
   // The no-rolling PCwF plan turns the cube as commanded (15.0° measured; the
   // seed's least-norm plan rolled it along to 22.7°, docs/results.md).
   EXPECT_NEAR(got, 15.0, 1.0);
-  ASSERT_EQ(r.face_switches.size(), 1u);
-  const auto& s = r.face_switches[0];
-  EXPECT_EQ(s.finger, 3);
-  EXPECT_EQ(s.final_face, 5);
-  EXPECT_TRUE(s.completed);
-  EXPECT_TRUE(s.edge_felt);  // the pads, not the nominal geometry, stopped the approach
   // The other fingers still hold their faces: 1 = -y, 3 = +y, 4 = -x.
   EXPECT_EQ(r.final_contact_faces[0], 1);
   EXPECT_EQ(r.final_contact_faces[1], 3);
   EXPECT_EQ(r.final_contact_faces[3], 4);
-  EXPECT_TRUE(r.success) << r.success_detail;
   const json j = json::parse(r.json);
   EXPECT_EQ(j["object"]["face_switches"][0]["final_face"], 5);
   EXPECT_EQ(j["object"]["contact_faces"], json::array({1, 3, 5, 4}));
@@ -305,15 +313,9 @@ TEST(ScenarioTest, CubeFaceSwitchFromFaceTwoToFiveCompletesWithTheCubeHeld) {
 // cube; finger 3 must end on face 5 with the cube held.
 TEST(ScenarioTest, CubeFaceSwitchBetweenBracketsMovesTheContactAlongTheEdge) {
   const ScenarioResult r =
-      RunScenario(LoadScenario(Source("config/scenarios/ci/cube_face_switch_brackets.yaml")), {});
-  ASSERT_EQ(r.outcome, "completed") << r.reason;
-  EXPECT_FALSE(r.dropped) << r.drop_reason;
-  EXPECT_EQ(r.faults, 0u);
+      RunFaceSwitchToFaceFive("config/scenarios/ci/cube_face_switch_brackets.yaml");
   ASSERT_EQ(r.face_switches.size(), 1u);
   const auto& s = r.face_switches[0];
-  EXPECT_TRUE(s.edge_felt);
-  EXPECT_EQ(s.final_face, 5);
-  EXPECT_TRUE(s.completed);
   ASSERT_EQ(s.brackets.size(), 2u);
   const int faces[] = {2, 5};
   for (std::size_t k = 0; k < 2; ++k) {
@@ -327,7 +329,6 @@ TEST(ScenarioTest, CubeFaceSwitchBetweenBracketsMovesTheContactAlongTheEdge) {
     EXPECT_NEAR(b.along_edge_m, b.commanded_m, 1.0e-3);
     EXPECT_LT(b.off_edge_m, 3.0e-3);
   }
-  EXPECT_TRUE(r.success) << r.success_detail;
   const json j = json::parse(r.json);
   EXPECT_EQ(j["object"]["face_switches"][0]["brackets"].size(), 2u);
 }
