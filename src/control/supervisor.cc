@@ -912,6 +912,18 @@ void Supervisor::NextManipulationStep(double now_s) {
     return switch_bracket_P_.squaredNorm() > 0.0 && manipulate_.regrasp_squeeze_m > 0.0 &&
            opposite_bit() != 0;
   };
+  // The end of a face switch: the pair (and the opposite, if it pressed) relax.
+  const auto relax_after_switch = [&] {
+    const std::uint32_t pair = perpendicular() | (opposite_presses() ? opposite_bit() : 0u);
+    if (manipulate_.regrasp_squeeze_m > 0.0 && pair != 0) {
+      BenchJoints relaxed = joints_;
+      if (OffsetFingertips(pair, Vector3::Zero(), -manipulate_.regrasp_squeeze_m, &relaxed, now_s,
+                           "face switch: the relaxed pose is unreachable"))
+        request(relaxed, ManipPhase::kSwitchRelax);
+      return;
+    }
+    finish("face switch complete");
+  };
   const bool rolling = manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRolling;
   // The fingers that move next: the regrasping finger, or the group that
   // rolls with it (ManipulateConfig::RollGroup) less those already done.
@@ -1203,7 +1215,13 @@ void Supervisor::NextManipulationStep(double now_s) {
       switch_leg(3, ManipPhase::kSwitchRollOn);
       return;
     case ManipPhase::kSwitchOppositePress:
-      switch_leg(5, ManipPhase::kSwitchBracketAfter);
+      if (contacts_[regrasp_finger_]) {
+        switch_leg(5, ManipPhase::kSwitchBracketAfter);
+        return;
+      }
+      Event(now_s, "face switch finger %zu: its pads do not feel face %u: no bracket there",
+            regrasp_finger_ + 1, static_cast<unsigned>(switch_to_face_));
+      relax_after_switch();
       return;
     case ManipPhase::kSwitchRollOn:
       ++face_switches_;
@@ -1220,22 +1238,18 @@ void Supervisor::NextManipulationStep(double now_s) {
           request(target, ManipPhase::kSwitchOppositePress);
           return;
         }
-        switch_leg(5, ManipPhase::kSwitchBracketAfter);
-        return;
-      }
-      [[fallthrough]];
-    case ManipPhase::kSwitchBracketAfter: {
-      const std::uint32_t pair = perpendicular() | (opposite_presses() ? opposite_bit() : 0u);
-      if (manipulate_.regrasp_squeeze_m > 0.0 && pair != 0) {
-        BenchJoints relaxed = joints_;
-        if (!OffsetFingertips(pair, Vector3::Zero(), -manipulate_.regrasp_squeeze_m, &relaxed,
-                              now_s, "face switch: the relaxed pose is unreachable"))
+        if (contacts_[regrasp_finger_]) {
+          switch_leg(5, ManipPhase::kSwitchBracketAfter);
           return;
-        request(relaxed, ManipPhase::kSwitchRelax);
-        return;
+        }
+        Event(now_s, "face switch finger %zu: its pads do not feel face %u: no bracket there",
+              regrasp_finger_ + 1, static_cast<unsigned>(switch_to_face_));
       }
-    }
-      [[fallthrough]];
+      relax_after_switch();
+      return;
+    case ManipPhase::kSwitchBracketAfter:
+      relax_after_switch();
+      return;
     case ManipPhase::kSwitchRelax:
       finish("face switch complete");
       return;

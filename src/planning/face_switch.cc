@@ -21,8 +21,11 @@ std::size_t U(int i) { return static_cast<std::size_t>(i); }
 
 // A bracket starts from a finger at most this far off its face in the
 // planner's geometry [m] (planned at zero depth, the caller carrying the
-// difference); farther, it is not in contact there.
-constexpr double kBracketMaxGap_m = 0.0005;
+// difference); farther, it is not in contact there. The planner's cube is an
+// estimate (centre from the finger centres, orientation dead-reckoned): with
+// ±0.5° zero offsets, after a switch, its top face lay 1.56 mm from a finger
+// whose pads felt it (sim seed 9). The supervisor checks the pads.
+constexpr double kBracketMaxGap_m = 0.003;
 
 Matrix3 Rot(const Vector3& axis, double angle) {
   return Eigen::AngleAxisd(angle, axis).toRotationMatrix();

@@ -325,7 +325,7 @@ TEST(ScenarioTest, CubeFaceSwitchBetweenBracketsMovesTheContactAlongTheEdge) {
     ASSERT_TRUE(b.touching_at_end) << "bracket on face " << b.face;
     std::printf("bracket on face %d: commanded %.2f mm, along the edge %.2f mm, off it %.2f mm\n",
                 b.face, b.commanded_m * 1e3, b.along_edge_m * 1e3, b.off_edge_m * 1e3);
-    // Measured -2.75 and -3.20 mm for -2.54 mm, 2.1 and 1.8 mm off the edge.
+    // Measured -2.75 and -3.17 mm for -2.54 mm, 2.1 and 1.8 mm off the edge.
     EXPECT_NEAR(b.along_edge_m, b.commanded_m, 1.0e-3);
     EXPECT_LT(b.off_edge_m, 3.0e-3);
   }

@@ -135,7 +135,7 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
 /// `face` records the face per sample. Its first sample is the IK of the
 /// measured contact on the arm's own branch (GraspContact::q_now); as with
 /// every plan, the caller carries the hair between it and the arm's joints.
-/// `build` fails (kSteeringFailed) if the finger is more than 0.5 mm off
+/// `build` fails (kSteeringFailed) if the finger is more than 3 mm off
 /// the face in the planner's geometry (not in contact; it is planned at
 /// zero depth) or if a sample's contact comes within `edge_clearance_m` of
 /// the face's border.
