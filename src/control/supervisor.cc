@@ -924,6 +924,16 @@ void Supervisor::NextManipulationStep(double now_s) {
     }
     finish("face switch complete");
   };
+  // The bracket on the new face, if the finger's pads feel that face; else an event and the end.
+  const auto bracket_on_new_face = [&] {
+    if (contacts_[regrasp_finger_]) {
+      switch_leg(5, ManipPhase::kSwitchBracketAfter);
+      return;
+    }
+    Event(now_s, "face switch finger %zu: its pads do not feel face %u: no bracket there",
+          regrasp_finger_ + 1, static_cast<unsigned>(switch_to_face_));
+    relax_after_switch();
+  };
   const bool rolling = manipulate_.reconfigure == ManipulateConfig::Reconfigure::kRolling;
   // The fingers that move next: the regrasping finger, or the group that
   // rolls with it (ManipulateConfig::RollGroup) less those already done.
@@ -1215,13 +1225,7 @@ void Supervisor::NextManipulationStep(double now_s) {
       switch_leg(3, ManipPhase::kSwitchRollOn);
       return;
     case ManipPhase::kSwitchOppositePress:
-      if (contacts_[regrasp_finger_]) {
-        switch_leg(5, ManipPhase::kSwitchBracketAfter);
-        return;
-      }
-      Event(now_s, "face switch finger %zu: its pads do not feel face %u: no bracket there",
-            regrasp_finger_ + 1, static_cast<unsigned>(switch_to_face_));
-      relax_after_switch();
+      bracket_on_new_face();
       return;
     case ManipPhase::kSwitchRollOn:
       ++face_switches_;
@@ -1238,12 +1242,8 @@ void Supervisor::NextManipulationStep(double now_s) {
           request(target, ManipPhase::kSwitchOppositePress);
           return;
         }
-        if (contacts_[regrasp_finger_]) {
-          switch_leg(5, ManipPhase::kSwitchBracketAfter);
-          return;
-        }
-        Event(now_s, "face switch finger %zu: its pads do not feel face %u: no bracket there",
-              regrasp_finger_ + 1, static_cast<unsigned>(switch_to_face_));
+        bracket_on_new_face();
+        return;
       }
       relax_after_switch();
       return;
