@@ -35,10 +35,6 @@ std::string CheckText(const planning::PlanCheck& c) {
 // Farther, the stream would not be the motion the plan checked: refused.
 constexpr double kMaxPlanStartOffsetRad = 0.05;  // 2.9°
 
-// A face switch's bracket is refused if it leaves the edge's direction by
-// more than this (its part along the edge is what is planned).
-constexpr double kMaxBracketOffEdgeM = 0.0005;
-
 bool StartsAtTheArm(const JointVector& offset, std::size_t finger, const std::string& what,
                     std::string* why) {
   Eigen::Index joint = 0;
@@ -888,41 +884,11 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceSwitch(const control::
 
 std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceBracket(
     const control::PlanRequest& r, const planning::FaceSwitchRequest& q, std::string* why) const {
-  // The bracket must lie along the edge between the two faces, as the hand
-  // holds the cube now: it is the one direction in both faces' planes.
-  const planning::CubeGeometry cube(cube_half_width_m_);
   const std::string what = std::string("face switch ") + planning::FaceSwitchLegName(q.leg);
-  Vector3 e_P = Vector3::Zero();
-  try {
-    e_P = cube_hold_.X_PO.linear() *
-          cube.face(q.from_face).normal_out_O.cross(cube.face(q.to_face).normal_out_O);
-  } catch (const std::exception& e) {
-    *why = what + ": " + e.what();
-    return nullptr;
-  }
-  if (!(e_P.norm() > 0.5)) {  // opposite faces
-    *why = what + ": faces " + std::to_string(q.from_face) + " and " +
-           std::to_string(q.to_face) + " share no edge";
-    return nullptr;
-  }
-  e_P.normalize();
-  const double along = r.displacement_m.dot(e_P);
-  const Vector3 across = r.displacement_m - along * e_P;
-  if (across.norm() > kMaxBracketOffEdgeM) {
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  ": the bracket (%.1f, %.1f, %.1f) mm is %.1f mm off the edge of faces %d and "
-                  "%d, which runs along (%.3f, %.3f, %.3f) in the palm frame",
-                  r.displacement_m.x() * 1e3, r.displacement_m.y() * 1e3,
-                  r.displacement_m.z() * 1e3, across.norm() * 1e3, q.from_face, q.to_face,
-                  e_P.x(), e_P.y(), e_P.z());
-    *why = what + text;
-    return nullptr;
-  }
   const std::size_t f = static_cast<std::size_t>(q.finger);
   planning::ManipulationPlan plan;
   try {
-    plan = planning::PlanFaceBracket(bench_, cube_hold_, q, along,
+    plan = planning::PlanFaceBracket(bench_, cube_hold_, q, r.displacement_m,
                                      face_switch_.bracket_edge_clearance_m, manip_);
   } catch (const std::exception& e) {
     *why = what + ": " + e.what();
@@ -940,8 +906,9 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceBracket(
   std::fprintf(stderr,
                "tactusd: finger %zu brackets %.1f mm along the edge of faces %d and %d on face "
                "%d: %d SUPCI passes, %.0f s on the arm, %d samples, contact error %.1e\n",
-               f + 1, along * 1e3, q.from_face, q.to_face, face, plan.steering_iterations,
-               plan.duration_s(), plan.samples(), plan.final_contact_error);
+               f + 1, r.displacement_m.norm() * 1e3, q.from_face, q.to_face, face,
+               plan.steering_iterations, plan.duration_s(), plan.samples(),
+               plan.final_contact_error);
   std::vector<PlannedRoll> rolls;
   std::vector<JointVector>& path = plan.fingers.front().q;
   const JointVector offset = r.from[f] - path.front();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <numbers>
 #include <string>
@@ -26,6 +27,10 @@ std::size_t U(int i) { return static_cast<std::size_t>(i); }
 // ±0.5° zero offsets, after a switch, its top face lay 1.56 mm from a finger
 // whose pads felt it (sim seed 9). The supervisor checks the pads.
 constexpr double kBracketMaxGap_m = 0.003;
+
+// A bracket more than this off the edge's direction is refused [m] (its part
+// along the edge is what is planned).
+constexpr double kBracketMaxOffEdge_m = 0.0005;
 
 Matrix3 Rot(const Vector3& axis, double angle) {
   return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
@@ -333,20 +338,31 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
 }
 
 ManipulationPlan PlanFaceBracket(const kinematics::BenchKinematics& bench, const CubeHold& hold,
-                                 const FaceSwitchRequest& r, double distance_m,
+                                 const FaceSwitchRequest& r, const Vector3& bracket_P,
                                  double edge_clearance_m, const ManipulationOptions& options) {
   const CubeGeometry cube(hold.half_width_m);
   if (r.leg != FaceSwitchLeg::kBracketBefore && r.leg != FaceSwitchLeg::kBracketAfter)
     throw InvalidArgument(std::string("face bracket: leg ") + FaceSwitchLegName(r.leg) +
                           " is not a bracket");
-  if (!std::isfinite(distance_m) || !(edge_clearance_m >= 0.0))
-    throw InvalidArgument("face bracket: distance " + std::to_string(distance_m) +
-                          " m or edge clearance " + std::to_string(edge_clearance_m) +
-                          " m is not valid");
+  if (!bracket_P.allFinite() || !(edge_clearance_m >= 0.0))
+    throw InvalidArgument("face bracket: the bracket or the edge clearance " +
+                          std::to_string(edge_clearance_m) + " m is not valid");
   ValidateFingerAndFaces(cube, r, "face bracket");
   const int face = r.leg == FaceSwitchLeg::kBracketBefore ? r.from_face : r.to_face;
   const CubeFace& f = cube.face(face);
   const Vector3 e_O = cube.face(r.from_face).normal_out_O.cross(cube.face(r.to_face).normal_out_O);
+  const Vector3 e_P = hold.X_PO.linear() * e_O;
+  const double distance_m = bracket_P.dot(e_P);
+  const double off_edge_m = (bracket_P - distance_m * e_P).norm();
+  if (off_edge_m > kBracketMaxOffEdge_m) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "face bracket: the bracket (%.1f, %.1f, %.1f) mm is %.1f mm off the edge of "
+                  "faces %d and %d, which runs along (%.3f, %.3f, %.3f) in the palm frame",
+                  bracket_P.x() * 1e3, bracket_P.y() * 1e3, bracket_P.z() * 1e3,
+                  off_edge_m * 1e3, r.from_face, r.to_face, e_P.x(), e_P.y(), e_P.z());
+    throw InvalidArgument(text);
+  }
   const Vector3 e_C = f.X_OC.linear().transpose() * e_O;  // in the face's chart: (x, y, 0)
 
   Grasp grasp;

@@ -163,7 +163,7 @@ TEST(FaceSwitchTest, BracketsBesideTheSwitchMoveTheContactAlongTheEdgeOnBothFace
     s.request.leg = leg;
     const Pose F0 = FingerCentre(2, s.request.q[2]);
     const ManipulationPlan p =
-        PlanFaceBracket(Bench(), s.hold, s.request, d, clearance, s.manipulation);
+        PlanFaceBracket(Bench(), s.hold, s.request, d * e, clearance, s.manipulation);
     EXPECT_TRUE(p.build.ok()) << FaceSwitchLegName(leg) << ": " << p.build.detail;
     ASSERT_EQ(p.fingers.size(), 1u);
     EXPECT_EQ(p.fingers[0].finger, 2);
@@ -197,11 +197,21 @@ TEST(FaceSwitchTest, BracketsBesideTheSwitchMoveTheContactAlongTheEdgeOnBothFace
   Leg(s, FaceSwitchLeg::kRollOnFace);
   bracket(FaceSwitchLeg::kBracketAfter, 5);
   s.request.leg = FaceSwitchLeg::kPivot;
-  EXPECT_THROW(PlanFaceBracket(Bench(), s.hold, s.request, d, clearance, s.manipulation),
+  EXPECT_THROW(PlanFaceBracket(Bench(), s.hold, s.request, d * e, clearance, s.manipulation),
                InvalidArgument);
   s.request.leg = FaceSwitchLeg::kBracketAfter;
   EXPECT_THROW(PlanFaceSwitchLeg(Bench(), s.hold, s.request, s.options, s.manipulation),
                InvalidArgument);
+  // A bracket 1 mm across the edge's direction is refused, naming it.
+  try {
+    PlanFaceBracket(Bench(), s.hold, s.request, d * e + Vector3(0.001, 0, 0), clearance,
+                    s.manipulation);
+    ADD_FAILURE() << "an off-edge bracket was planned";
+  } catch (const InvalidArgument& x) {
+    EXPECT_NE(std::string(x.what()).find("1.0 mm off the edge of faces 2 and 5"),
+              std::string::npos)
+        << x.what();
+  }
 }
 
 // approach: roll. Pure rolling from the tilted start: the centre rises at rho

@@ -181,7 +181,7 @@ class Daemon {
   std::unique_ptr<control::BenchTrajectory> PlanFaceSwitch(const control::PlanRequest& r,
                                                            std::string* why);
   // Its brackets (the legs kBracketBefore and kBracketAfter): the request's
-  // displacement along the edge, refused if it is off the edge.
+  // displacement along the edge (the planner refuses one off the edge).
   std::unique_ptr<control::BenchTrajectory> PlanFaceBracket(const control::PlanRequest& r,
                                                             const planning::FaceSwitchRequest& q,
                                                             std::string* why) const;

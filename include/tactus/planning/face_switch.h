@@ -126,10 +126,11 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
 /// "the first bracket motion is along the vertical face ... After switching,
 /// the same bracket motion is performed on the top face"). The moving finger
 /// rolls on the face under it (the request's from_face for kBracketBefore,
-/// to_face for kBracketAfter) so that its contact moves `distance_m` along
-/// the edge between the two faces, +e = n_from × n_to (2 → 5: −y of the
-/// palm), with its own contact point (u_f, v_f) and the spin ψ where they
-/// were: a net motion that only the brackets of the two rolling fields make
+/// to_face for kBracketAfter) so that its contact moves by `bracket_P`
+/// (palm frame). That must lie along the edge between the two faces, the one
+/// direction in both their planes: +e = n_from × n_to of the cube as `hold`
+/// has it (2 → 5: −y of the palm). The finger's own contact point (u_f, v_f)
+/// and the spin ψ end where they were: a net motion that only the brackets of the two rolling fields make
 /// (SUPCI, PlanReconfiguration on the face's plane). A reconfiguration plan
 /// of the moving finger alone, sampled every reconfiguration sample period;
 /// `face` records the face per sample. Its first sample is the IK of the
@@ -139,10 +140,11 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
 /// the face in the planner's geometry (not in contact; it is planned at
 /// zero depth) or if a sample's contact comes within `edge_clearance_m` of
 /// the face's border.
-/// @throws InvalidArgument as PlanFaceSwitchLeg, or for a leg that is not a
-/// bracket.
+/// @throws InvalidArgument as PlanFaceSwitchLeg, for a leg that is not a
+/// bracket, or for a bracket more than 0.5 mm off the edge's direction (the
+/// message names that direction).
 ManipulationPlan PlanFaceBracket(const kinematics::BenchKinematics& bench, const CubeHold& hold,
-                                 const FaceSwitchRequest& request, double distance_m,
+                                 const FaceSwitchRequest& request, const Vector3& bracket_P,
                                  double edge_clearance_m, const ManipulationOptions& options);
 
 /// The face whose chart a finger centre at X_PF (palm frame) is over: the
