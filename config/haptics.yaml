@@ -29,6 +29,16 @@ fault_below_v: 0.5
 # sensor_radius r = 3/16 in: du = (r, r, -r, -r, -r, r),
 # dv = (0, -2r, -2r, 0, 2r, 2r). Pads 1, 2 and 6 are the top row (they
 # unload at a cube edge, seed 6.3.2). threshold: loaded at or above.
+# Each pad's sensing disc (FlexiForce A201: 3/8 in across): the contact fit
+# integrates the modelled pressure over it (docs/haptics.md).
+pad_radius_in: 0.1875
+# The compliant tip's squeeze against a stiff face, h = at_reference (F /
+# reference_force)^(2/3) (Hertz), for the contact fit's scale when only two
+# pad columns are loaded. The bench's compliant tip on its cube: 10 N over
+# 4762 N/m (testbed.yaml: 5000 N/m in series with the cube's 1e5 N/m).
+tip_squeeze:
+  at_reference_m: 0.0021
+  reference_force_n: 10
 pads:
   - {u_in:  0.1875, v_in:  0.0,   top_row: true,  threshold_v: 0.05}   # pad 1
   - {u_in:  0.1875, v_in: -0.375, top_row: true,  threshold_v: 0.05}   # pad 2

@@ -1,5 +1,5 @@
 # Fingertip pads, contact centroid, edge detection, slip check (DESIGN.md §2, §8).
 tactus_add_layer(haptics
-  SOURCES sensor.cc contact.cc slip_check.cc load.cc
+  SOURCES sensor.cc contact.cc contact_fit.cc slip_check.cc load.cc
   PUBLIC_DEPS tactus::core tactus::fuzzy
   PRIVATE_DEPS tactus::config)

@@ -77,6 +77,13 @@ HapticsConfig Read(const Field& root) {
   }
   base.fault_below_v = Positive(root, "fault_below", ReadVoltage(root, "fault_below"));
 
+  base.pad_radius_m = Positive(root, "pad_radius", config::ReadLength(root, "pad_radius"));
+  if (const auto law = root.Find("tip_squeeze")) {
+    base.squeeze_at_reference_m =
+        Positive(*law, "at_reference", config::ReadLength(*law, "at_reference"));
+    base.squeeze_reference_force_n =
+        Positive(*law, "reference_force", ReadForce(*law, "reference_force"));
+  }
   const Field pads = root["pads"];
   if (!pads.IsSequence() || pads.Size() != kPadsPerFingertip)
     pads.Fail("expected " + std::to_string(kPadsPerFingertip) + " pads (pad 1 first)");

@@ -8,5 +8,5 @@ tactus_add_test(tactus_haptics_no_alloc_test
 
 # The pads as the controller sees them vs. the simulated sensor (tactus::sim).
 tactus_add_test(tactus_haptics_sim_consistency_test
-  SOURCES sim_consistency_test.cc
+  SOURCES sim_consistency_test.cc contact_fit_test.cc
   DEPS tactus::haptics tactus::sim)

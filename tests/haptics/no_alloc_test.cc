@@ -8,6 +8,7 @@
 #include "tactus/core/units.h"
 #include "tactus/fuzzy/load.h"
 #include "tactus/haptics/contact.h"
+#include "tactus/haptics/contact_fit.h"
 #include "tactus/haptics/load.h"
 #include "tactus/haptics/slip_check.h"
 
@@ -46,6 +47,33 @@ TEST(HapticsNoAllocTest, ReadContactAndStepDoNotAllocateWhenConfigured) {
     allocations = counter.count();
   }
   EXPECT_EQ(allocations, 0u);
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
+// The contact fit (planner thread) is allocation-free too, as its header says.
+TEST(HapticsNoAllocTest, ContactFitDoesNotAllocate) {
+  const HapticsConfig h =
+      LoadHapticsConfig(std::string(TACTUS_SOURCE_DIR) + "/config/haptics.yaml");
+  FingertipReading reading;
+  double sum = 0.0;
+  int fitted = 0;
+  std::size_t allocations = 0;
+  {
+    testing::AllocationCounter counter;
+    for (int i = 0; i < 50; ++i) {
+      const double v = 0.5 + 0.02 * i;  // a contact drifting across the pads
+      const PadVolts volts = {v, 0.6 * v, 0.4 * v, 0.9 * v, 0.7 * v, 1.1 * v - 0.02 * i};
+      ReadFingertip(h.fingers[0], volts, &reading);
+      const FlatContactFit fit = FitFlatContact(h.fingers[0], reading, 0.034925);
+      if (fit.ok) {
+        ++fitted;
+        sum += fit.n_F.x();
+      }
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_GT(fitted, 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
 

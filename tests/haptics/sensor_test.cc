@@ -227,6 +227,7 @@ TEST(HapticsConfigTest, FailsWithFieldWhenInvalid) {
        "fingers[0].dead_pads[0]: pad number 7 is not in 1..6"},
       {"threshold_v: 0.05}   # pad 3", "threshold_v: 0}   # pad 3",
        "pads[2]: 'threshold' must be positive"},
+      {"pad_radius_in: 0.1875", "pad_radius_in: 0", "'pad_radius' must be positive"},
       {"model: power", "model: cubic",
        "calibration.model: value 'cubic' is not one of: power, linear, divider"},
       {"saturation_v: 9.0", "saturation_v: 12.0", "calibration: the pads saturate at"},

@@ -95,6 +95,14 @@ struct PadConfig {
 /// The sensor of one fingertip.
 struct FingertipSensorConfig {
   std::array<PadConfig, kPadsPerFingertip> pads{};
+  /// Radius of each pad's sensing disc, metres (FlexiForce A201: 3/16 in);
+  /// the contact fit integrates over it (contact_fit.h).
+  double pad_radius_m = 0.0;
+  /// The tip's squeeze law against a stiff face, h = h_ref (F / F_ref)^(2/3)
+  /// (Hertz): the contact fit's scale when the loaded pads cannot give it
+  /// (contact_fit.h). 0: not known.
+  double squeeze_at_reference_m = 0.0;
+  double squeeze_reference_force_n = 10.0;
   Calibration calibration;
   /// A reading below −fault_below_v, or within 0.1 % of the converter's full
   /// scale, or not finite, is a fault (wiring), not a force. Volts.
