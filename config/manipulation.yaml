@@ -143,3 +143,20 @@ face_switch:
   # The brackets beside a switch (switch-face's `bracket`, seed Figs. 6.16-6.17)
   # are refused if the contact comes this near the face's border.
   bracket_edge_clearance_in: 0.04
+
+# The held cube's orientation for every plan of it (decision 63; on its faces
+# only: on its edges the pads see an edge, not a face normal).
+#   dead_reckoning: the rotations planned since the acquire, summed (seed 5.4);
+#   touch: measured before each step, roll and face switch from the face
+#     normals the pads feel under the fingers (haptics' contact fit, then the
+#     rotation nearest them), dead reckoning where they cannot tell.
+cube_orientation:
+  source: touch
+  max_face_angle_deg: 20   # a contact this far from every face's normal is not used (an edge)
+  # Touch replaces dead reckoning only when they differ by this much: with
+  # +-0.5 deg joint zero offsets the pads' measurement is itself up to 1.2 deg
+  # off (the fingertips' orientations come from the joints), and taking it
+  # for a cube nothing had turned made 2 of 10 plain face switches miss the
+  # edge (sim seeds 2, 6). The last step's sizing uses the pads' own before
+  # and after, where that error cancels.
+  min_correction_deg: 1.5

@@ -18,6 +18,7 @@
 #include "tactus/contact/chart.h"
 #include "tactus/core/error.h"
 #include "tactus/core/units.h"
+#include "tactus/haptics/contact_fit.h"
 #include "tactus/kinematics/forward_kinematics.h"
 #include "tactus/kinematics/inverse_kinematics.h"
 
@@ -236,6 +237,9 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
     supervisor_->SetCalibration(routine);
   }
   face_switch_ = planning::LoadFaceSwitchConfig(config.manipulation_file, &cube_half_width_m_);
+  cube_orientation_ = planning::LoadCubeOrientationConfig(config.manipulation_file);
+  cube_touch_.by_touch =
+      cube_orientation_.source == planning::CubeOrientationOptions::Source::kTouch;
   // On the cube's edges a refused roll stops the rotation rather than
   // regrasping: there a regrasping finger going home meets a face and the
   // hand loses the cube (docs/results.md "Rolling on the cube's edges").
@@ -338,6 +342,7 @@ void Daemon::ControlTick() {
       volts[b][static_cast<std::size_t>(ch)] = records[b].analog_v(ch);
   board::BenchPadVolts pads{};
   map_.GatherPads(volts, pads);
+  supervisor_->ObservePads(pads);
   // Haptics: the pads of each fingertip (allocation-free), then the force limit.
   std::array<double, 4> max_force{}, max_volts{};
   std::array<bool, 4> in_contact{}, at_edge{}, on_face{};
@@ -433,6 +438,33 @@ planning::Grasp Daemon::GraspInChart(const control::PlanRequest& r, const Pose& 
 std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control::PlanRequest& r,
                                                                    std::string* why) {
   if (r.roll_mask != 0) return PlanRollingReconfiguration(r, why);
+  if (r.kind == control::CommandKind::kRotate) {
+    const double angle = LastStepByTouch(r);
+    if (angle != r.rotate.angle_rad) {
+      control::PlanRequest sized = r;
+      sized.rotate.angle_rad = angle;
+      auto traj = PlanFixedPointMotion(sized, why);
+      if (traj) {
+        std::fprintf(stderr,
+                     "tactusd: the last step sized by touch: %.2f deg (asked %.2f deg of %.2f)\n",
+                     angle * 180.0 / std::numbers::pi, r.rotate.angle_rad * 180.0 / std::numbers::pi,
+                     r.rotate_total_rad * 180.0 / std::numbers::pi);
+        const std::lock_guard<std::mutex> lock(refusal_mutex_);
+        cube_touch_.last_step_change_rad = angle - r.rotate.angle_rad;
+        return traj;
+      }
+      // Out of reach as touch sized it: the step as asked.
+      const std::lock_guard<std::mutex> lock(refusal_mutex_);
+      cube_touch_.last_why = "the last step sized by touch (" +
+                             std::to_string(angle * 180.0 / std::numbers::pi) +
+                             " deg) was refused, " + *why + "; planned as asked";
+    }
+  }
+  return PlanFixedPointMotion(r, why);
+}
+
+std::unique_ptr<control::BenchTrajectory> Daemon::PlanFixedPointMotion(const control::PlanRequest& r,
+                                                                       std::string* why) {
   const contact::FingerModel model = r.rotate.finger_model == control::FingerModelCode::kPcwf
                                          ? contact::FingerModel::kPointWithFriction
                                      : r.rotate.finger_model == control::FingerModelCode::kSf
@@ -519,7 +551,7 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
     return nullptr;
   }
   if (r.kind == control::CommandKind::kRotate)
-    R_PO_estimate_ = Eigen::AngleAxisd(r.rotate.angle_rad, r.rotate.axis_unit).toRotationMatrix() *
+    R_PO_estimate_ = Eigen::AngleAxisd(motion.angle_rad, r.rotate.axis_unit).toRotationMatrix() *
                      R_PO_estimate_;
   return traj;
 }
@@ -632,6 +664,107 @@ Pose Daemon::HeldCubePose(const control::PlanRequest& r, std::array<Vector3, 4>*
     X_PO.linear() = R_PO_estimate_ * Eigen::AngleAxisd(std::numbers::pi / 4, Vector3::UnitZ()).matrix();
   X_PO.translation() = planning::HandCentre(X_PF);
   return X_PO;
+}
+
+planning::TouchedOrientation Daemon::TouchCube(const control::PlanRequest& r,
+                                               const Matrix3& R_prior) const {
+  // Each finger of the hand: where its pads say the face touches it, turned
+  // into the palm frame by the fingertip's orientation from its joints.
+  std::vector<planning::TouchedFace> touches;
+  std::string why;
+  for (std::size_t f = 0; f < 4; ++f) {
+    if (((r.fingers >> f) & 1u) == 0) continue;
+    haptics::PadVolts v{};
+    for (std::size_t p = 0; p < 6; ++p) v[p] = r.pad_volts[f][p];
+    haptics::FingertipReading reading;
+    haptics::ReadFingertip(haptics_.fingers[f], v, &reading);
+    const haptics::FlatContactFit fit =
+        haptics::FitFlatContact(haptics_.fingers[f], reading, bench_.tip_radius_m[f]);
+    if (!fit.ok) {
+      why += "finger " + std::to_string(f + 1) + ": " + fit.why + "; ";
+      continue;
+    }
+    const Pose X_PF = bench_.X_PS[f] * kinematics::ForwardKinematics(
+                                           bench_.model, r.from[f], bench_.X_fF(static_cast<int>(f)));
+    touches.push_back({static_cast<int>(f), X_PF.linear() * fit.n_F});
+  }
+  const planning::CubeGeometry cube(cube_half_width_m_);
+  planning::TouchedOrientation t =
+      planning::CubeOrientationFromTouch(cube, R_prior, touches, cube_orientation_);
+  if (!t.ok) t.why = why + t.why;
+  return t;
+}
+
+double Daemon::LastStepByTouch(const control::PlanRequest& r) {
+  const double step = r.rotate.angle_rad;
+  if (!CubeByTouch()) return step;
+  if (r.rotate_done_rad == 0.0) touch_at_command_start_ = touch_now_;  // the command's first step
+  if (std::abs(r.rotate_done_rad + step - r.rotate_total_rad) > 1e-9) return step;  // not the last
+  if (!touch_at_command_start_ || !touch_now_) return step;  // the pads could not tell
+  // The turn since the command began as the pads measured it, now against
+  // then, about the command's axis. Each finger is back where it was (at
+  // home) or near it, so the error its joints' zero offsets put into its
+  // fingertip's orientation cancels.
+  const Eigen::AngleAxisd turned(*touch_now_ * touch_at_command_start_->transpose());
+  const double done = turned.angle() * turned.axis().dot(r.rotate.axis_unit);
+  const double left = r.rotate_total_rad - done;
+  // Sized to what is left, in the same sense and within four times the step
+  // asked for: beyond that the measurement, not the cube, is suspect. A step
+  // out of the arms' reach is refused by the plan's checks and planned as
+  // asked (PlanObjectMotion).
+  if (!(left * step > 0.0) || std::abs(left) > 4.0 * std::abs(step)) {
+    const std::lock_guard<std::mutex> lock(refusal_mutex_);
+    cube_touch_.last_why = "the last step kept as asked: touch says " +
+                           std::to_string(left * 180.0 / std::numbers::pi) + " deg are left";
+    return step;
+  }
+  return left;
+}
+
+void Daemon::MeasureCubeOrientation(const control::PlanRequest& r) {
+  if (!CubeByTouch()) return;
+  const planning::TouchedOrientation t = TouchCube(r, R_PO_estimate_);
+  const std::lock_guard<std::mutex> lock(refusal_mutex_);
+  touch_now_.reset();
+  if (!t.ok) {
+    ++cube_touch_.unmeasured;
+    cube_touch_.last_why = t.why;
+    return;
+  }
+  touch_now_ = t.R_PO;
+  ++cube_touch_.measured;
+  cube_touch_.last_residual_rad = t.rms_residual_rad;
+  // A correction within what the measurement itself may be off (the
+  // fingertips' orientations carry their joints' zero offsets) leaves dead
+  // reckoning be: it is exact for a cube nothing has turned unplanned.
+  if (t.change_rad < cube_orientation_.min_correction_rad) return;
+  R_PO_estimate_ = t.R_PO;
+  ++cube_touch_.corrected;
+  cube_touch_.largest_change_rad = std::max(cube_touch_.largest_change_rad, t.change_rad);
+}
+
+void Daemon::set_cube_orientation_source(planning::CubeOrientationOptions::Source source) {
+  const std::lock_guard<std::mutex> lock(refusal_mutex_);
+  cube_orientation_.source = source;
+  cube_touch_.by_touch = source == planning::CubeOrientationOptions::Source::kTouch;
+}
+
+planning::TouchedOrientation Daemon::TouchCubeNow() const {
+  control::PlanRequest r;
+  r.from = supervisor_->joints();
+  r.pad_volts = supervisor_->pad_volts();
+  r.fingers = 0x0F;
+  const std::lock_guard<std::mutex> lock(refusal_mutex_);
+  return TouchCube(r, R_PO_estimate_);
+}
+
+Daemon::CubeOrientationReport Daemon::cube_orientation() const {
+  const std::lock_guard<std::mutex> lock(refusal_mutex_);
+  CubeOrientationReport report = cube_touch_;
+  report.R_PO = R_PO_estimate_;  // read between plans (lockstep), or as of the last plan
+  if (CubeHeldOnEdges())
+    report.R_PO = R_PO_estimate_ * Eigen::AngleAxisd(std::numbers::pi / 4, Vector3::UnitZ()).matrix();
+  return report;
 }
 
 std::unique_ptr<control::BenchTrajectory> Daemon::PlanRollingOnCube(const control::PlanRequest& r,
@@ -1011,6 +1144,15 @@ void Daemon::PlannerStep() {
     }
     std::unique_ptr<control::BenchTrajectory> traj;
     try {
+      // The cube's orientation by touch, where the hand holds it on its
+      // faces: before a step, a roll, or the start of a face switch.
+      const auto leg = static_cast<planning::FaceSwitchLeg>(req.face_leg);
+      if (req.kind == control::CommandKind::kRotate ||
+          req.kind == control::CommandKind::kTranslate ||
+          (req.kind == control::CommandKind::kSwitchFace &&
+           (leg == planning::FaceSwitchLeg::kPlace ||
+            leg == planning::FaceSwitchLeg::kBracketBefore)))
+        MeasureCubeOrientation(req);
       traj = (req.kind == control::CommandKind::kRotate ||
               req.kind == control::CommandKind::kTranslate)
                  ? PlanObjectMotion(req, &why)

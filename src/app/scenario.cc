@@ -300,6 +300,10 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
 
   auto node = std::make_shared<comms::LcmNode>("memq://");
   Daemon daemon(cfg, node, &model);
+  if (sc.cube_orientation)
+    daemon.set_cube_orientation_source(*sc.cube_orientation == "touch"
+                                           ? planning::CubeOrientationOptions::Source::kTouch
+                                           : planning::CubeOrientationOptions::Source::kDeadReckoning);
   const sim::SimBench& bench = daemon.sim()->bench();
   const double period_s = 1.0 / cfg.rate_hz;
 
@@ -654,6 +658,23 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
           ft.touching_object ? planning::FaceUnderFinger(cube, X_PO, ft.p_contact_P) : 0;
     }
   }
+  if (model.object.shape != sim::ObjectShape::kSphere) {
+    const Daemon::CubeOrientationReport co = daemon.cube_orientation();
+    ScenarioResult::CubeOrientationOutcome o;
+    o.by_touch = co.by_touch;
+    o.belief_error_rad = Eigen::AngleAxisd(co.R_PO * X_PO.linear().transpose()).angle();
+    o.measured = co.measured;
+    o.corrected = co.corrected;
+    o.unmeasured = co.unmeasured;
+    o.largest_correction_rad = co.largest_change_rad;
+    o.last_step_change_rad = co.last_step_change_rad;
+    const planning::TouchedOrientation now = daemon.TouchCubeNow();
+    if (now.ok)
+      o.touch_now_error_rad = Eigen::AngleAxisd(now.R_PO * X_PO.linear().transpose()).angle();
+    else
+      o.touch_now_why = now.why;
+    r.cube_orientation = o;
+  }
   for (const auto& st : sc.steps)
     if (!st.is_wait && st.command.kind == CommandKind::kSwitchFace) {
       ScenarioResult::FaceSwitchOutcome o;
@@ -721,6 +742,21 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
                          : json(nullptr);
     }
     steps.push_back(j);
+  }
+  json cube_orientation_json = nullptr;
+  if (r.cube_orientation) {
+    const auto& o = *r.cube_orientation;
+    cube_orientation_json = {
+        {"source", o.by_touch ? "touch" : "dead_reckoning"},
+        {"belief_error_rad", o.belief_error_rad},
+        {"plans_measured", o.measured},
+        {"plans_corrected", o.corrected},
+        {"plans_not_measured", o.unmeasured},
+        {"largest_correction_rad", o.largest_correction_rad},
+        {"last_step_change_rad", o.last_step_change_rad},
+        {"touch_now_error_rad",
+         o.touch_now_error_rad ? json(*o.touch_now_error_rad) : json(nullptr)},
+        {"touch_now_why", o.touch_now_why}};
   }
   json face_switches = json::array();
   for (const auto& o : r.face_switches)
@@ -861,7 +897,8 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
         {"contact_faces", model.object.shape == sim::ObjectShape::kSphere
                               ? json(nullptr)
                               : json(r.final_contact_faces)},
-        {"face_switches", face_switches}}},
+        {"face_switches", face_switches},
+        {"orientation_estimate", cube_orientation_json}}},
       {"definitions",
        {{"rotation",
          {{"measure",

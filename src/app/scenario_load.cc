@@ -248,9 +248,8 @@ ScenarioStep ReadStep(const Field& item) {
 
 Scenario LoadScenario(const std::string& path) {
   const Field root = Field::LoadFile(path);
-  CheckKeys(root, {"name", "description", "daemon_config", "object", "grasp", "seed", "sim",
-                   "perturb",
-                   "report", "success", "limits", "steps"});
+  CheckKeys(root, {"name", "description", "daemon_config", "object", "grasp", "seed",
+                   "cube_orientation", "sim", "perturb", "report", "success", "limits", "steps"});
   Scenario sc;
   sc.file = path;
   sc.name = root["name"].String();
@@ -268,6 +267,8 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (const auto f = root.Find("seed"))
     sc.seed = static_cast<std::uint64_t>(f->NumberIn(0, 9.0e15));
+  if (const auto f = root.Find("cube_orientation"))
+    sc.cube_orientation = f->OneOf({"touch", "dead_reckoning"});
 
   if (const auto sim = root.Find("sim")) {
     CheckKeys(*sim, {"pad_noise_sigma_v", "pad_noise_sigma_mv", "zero_offset_error_deg",

@@ -102,6 +102,7 @@ PlanRequest Supervisor::NewRequest(CommandKind kind) {
   r.from = joints_;
   r.to = joints_;
   r.start_counts = counts_;
+  r.pad_volts = pad_volts_;
   return r;
 }
 
@@ -862,6 +863,8 @@ bool Supervisor::RequestRotationStep(double now_s) {
   PlanRequest r = NewRequest(CommandKind::kRotate);
   r.rotate = rotate_;
   r.rotate.angle_rad = step;
+  r.rotate_total_rad = rotate_.angle_rad;
+  r.rotate_done_rad = rotated_rad_;
   r.fingers = hand_mask_;
   if (!Submit(r)) return false;
   step_rad_ = step;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/SVD>
+
 #include "sample_ik.h"
 #include "tactus/config/yaml.h"
 #include "tactus/core/error.h"
@@ -144,6 +146,76 @@ const char* FaceSwitchLegName(FaceSwitchLeg leg) {
       return "bracket on the new face";
   }
   return "unknown";
+}
+
+CubeOrientationOptions LoadCubeOrientationConfig(const std::string& path) {
+  const config::Field root = config::Field::LoadFile(path);
+  CubeOrientationOptions o;
+  const auto found = root.Find("cube_orientation");
+  if (!found) return o;
+  const config::Field f = *found;
+  o.source = f["source"].OneOf({"dead_reckoning", "touch"}) == "touch"
+                 ? CubeOrientationOptions::Source::kTouch
+                 : CubeOrientationOptions::Source::kDeadReckoning;
+  if (const auto a = f.Find("max_face_angle_deg"))
+    o.max_face_angle_rad = a->NumberIn(1.0, 44.0) * kPi / 180.0;
+  if (const auto c = f.Find("min_correction_deg"))
+    o.min_correction_rad = c->NumberIn(0.0, 10.0) * kPi / 180.0;
+  return o;
+}
+
+TouchedOrientation CubeOrientationFromTouch(const CubeGeometry& cube, const Matrix3& R_prior,
+                                            const std::vector<TouchedFace>& touches,
+                                            const CubeOrientationOptions& options) {
+  TouchedOrientation out;
+  // Wahba: the R maximising Σ m_iᵀ R f_i, m_i the measured outward normal in
+  // P, f_i its face's in O, is U diag(1, 1, det(U V)) Vᵀ for B = Σ m_i f_iᵀ = U S Vᵀ.
+  Matrix3 B = Matrix3::Zero();
+  std::vector<std::pair<Vector3, Vector3>> used;  // (m_i, f_i)
+  for (const TouchedFace& t : touches) {
+    const Vector3 m = -t.n_P.normalized();
+    int best = 0;
+    double best_cos = -2.0;
+    for (int f = 1; f <= kCubeFaceCount; ++f) {
+      const double c = (R_prior * cube.face(f).normal_out_O).dot(m);
+      if (c > best_cos) {
+        best_cos = c;
+        best = f;
+      }
+    }
+    if (best_cos < std::cos(options.max_face_angle_rad)) continue;  // an edge, or a bad fit
+    if (t.finger >= 0 && t.finger < 4) out.face[U(t.finger)] = best;
+    B += m * cube.face(best).normal_out_O.transpose();
+    used.emplace_back(m, cube.face(best).normal_out_O);
+  }
+  out.fingers_used = static_cast<int>(used.size());
+  const Eigen::JacobiSVD<Matrix3> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vector3 sv = svd.singularValues();
+  // Parallel normals leave B of rank one: its second singular value is the
+  // measure of how well two directions are seen.
+  if (used.size() < 2 || !(sv[1] > 0.2 * sv[0])) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "%zu finger(s) on a face within %.0f deg, and no two faces at an angle: the "
+                  "turn about their normal cannot be seen",
+                  used.size(), options.max_face_angle_rad * 180.0 / kPi);
+    out.why = why;
+    return out;
+  }
+  const Matrix3 U_ = svd.matrixU();
+  const Matrix3 V = svd.matrixV();
+  Matrix3 D = Matrix3::Identity();
+  D(2, 2) = (U_ * V.transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+  out.R_PO = U_ * D * V.transpose();
+  double sq = 0.0;
+  for (const auto& [m, f] : used) {
+    const double e = std::acos(std::clamp(m.dot(out.R_PO * f), -1.0, 1.0));
+    sq += e * e;
+  }
+  out.rms_residual_rad = std::sqrt(sq / static_cast<double>(used.size()));
+  out.change_rad = Eigen::AngleAxisd(out.R_PO * R_prior.transpose()).angle();
+  out.ok = true;
+  return out;
 }
 
 int FaceUnderFinger(const CubeGeometry& cube, const Pose& X_PO, const Vector3& p_PF) {

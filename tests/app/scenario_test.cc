@@ -465,8 +465,10 @@ TEST(ScenarioTest, CubeGraspedOnItsEdgesIsLiftedAndTranslated) {
 // Lie brackets on the cube's faces (config/scenarios/ci/cube_rolling_faces.yaml):
 // between two 5° steps each finger rolls home on the face under it, a sphere
 // on that face's plane, while the other three hold. Every roll is planned
-// and none refused, the cube is held; the rolls turn it back (about 1° each
-// here, docs/results.md), so the rotation is checked loosely.
+// and none refused, the cube is held. The rolls turn it back (1-3.5° each,
+// docs/results.md); the pads see that (decision 63: the cube's orientation by
+// touch before every plan), and the last step makes it up: the command is
+// met, where dead reckoning reached 5.8°.
 TEST(ScenarioTest, CubeFingersRollHomeOnTheirFaces) {
   const ScenarioResult r =
       RunScenario(LoadScenario(Source("config/scenarios/ci/cube_rolling_faces.yaml")), {});
@@ -474,8 +476,24 @@ TEST(ScenarioTest, CubeFingersRollHomeOnTheirFaces) {
   ASSERT_NO_FATAL_FAILURE(ExpectRolledAndHeld(r, 4, &got));
   EXPECT_EQ(r.reconfigurations.rolls_refused, 0);
   std::printf("cube rolled home on its faces: %.2f deg of 10 deg about z\n", got);
-  EXPECT_GT(got, 4.0);
+  EXPECT_GT(got, 9.0);
   EXPECT_LT(got, 11.0);
+  // The orientation came from the pads for every plan, and is right.
+  ASSERT_TRUE(r.cube_orientation.has_value());
+  const auto& o = *r.cube_orientation;
+  EXPECT_TRUE(o.by_touch);
+  EXPECT_GE(o.measured, 5);  // two steps and four rolls
+  EXPECT_EQ(o.unmeasured, 0);
+  EXPECT_GE(o.corrected, 2);  // the rolls turned it back by more than 1.5° twice
+  EXPECT_GT(o.last_step_change_rad, units::kRadiansPerDegree * 1.0);  // it made the rolls up
+  EXPECT_LT(o.belief_error_rad, units::kRadiansPerDegree * 1.0);
+  ASSERT_TRUE(o.touch_now_error_rad.has_value()) << o.touch_now_why;
+  EXPECT_LT(*o.touch_now_error_rad, units::kRadiansPerDegree * 0.5);
+  std::printf("  by touch: %d plans (%d corrected), last step %+.2f deg, belief %.2f deg off, "
+              "touch now %.2f\n",
+              o.measured, o.corrected, o.last_step_change_rad / units::kRadiansPerDegree,
+              o.belief_error_rad / units::kRadiansPerDegree,
+              *o.touch_now_error_rad / units::kRadiansPerDegree);
   // Still held at the lift: it did not slide out of the grasp.
   EXPECT_NEAR(r.translation_m.z(), units::InchesToMetres(5.0), units::InchesToMetres(0.3));
 }
@@ -937,6 +955,7 @@ TEST(ScenarioTest, MalformedFilesAreRefusedWithLineAndField) {
        "finger number"},
       {"bad_finger_type", "sim: {finger_type: wooden}\nsteps: [enable]\n", "wooden"},
       {"bad_ode_stepper", "sim: {ode_stepper: fast}\nsteps: [enable]\n", "fast"},
+      {"bad_cube_orientation", "cube_orientation: vision\nsteps: [enable]\n", "vision"},
       {"bracket_too_long",
        "steps:\n  - switch-face: {finger: 3, to_face: 5, bracket_in: [0, 2, 0]}\n",
        "bracket_in: must be finite and at most 1.0"},

@@ -56,3 +56,6 @@ tactus_add_benchmark(tactus_bench_simboard simboard_bench.cc DEPS tactus::sim)
 
 # --- render (issue 8): one 640x480 frame of the full bench, OSMesa/llvmpipe, PNG ---
 tactus_add_benchmark(tactus_bench_render render_bench.cc DEPS tactus::render)
+
+# --- touch (issue 7, decision 63): the pad-model contact fit, the cube's orientation ---
+tactus_add_benchmark(tactus_bench_touch touch_bench.cc DEPS tactus::haptics tactus::planning tactus::sim)

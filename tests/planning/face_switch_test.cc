@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -285,6 +286,56 @@ TEST(FaceSwitchTest, EdgeUnderFingerNamesTheTwoFacesOfTheEdgeAFingerCentreIsOver
             std::make_pair(3, 4));
   EXPECT_EQ(EdgeUnderFinger(cube, X_PO, X_PO.translation() + Vector3(0.0, -0.15, 0.01)),
             std::make_pair(1, 4));
+}
+
+// The cube's orientation from the face normals the fingertips feel: seeded
+// random turns within 15° of the prior, four fingers on the vertical ring
+// (faces 1-4) with 0.3° of measurement noise each.
+TEST(FaceSwitchTest, CubeOrientationFromTouchRecoversTheTurnFromTheFaceNormals) {
+  const CubeGeometry cube(0.073);
+  const CubeOrientationOptions options;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.3 * kPi / 180.0);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto random_axis = [&] { return Vector3(unit(rng), unit(rng), unit(rng)).normalized(); };
+  double worst = 0.0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Matrix3 R_prior = Eigen::AngleAxisd(unit(rng), Vector3::UnitZ()).toRotationMatrix();
+    const Matrix3 R_true =
+        Eigen::AngleAxisd(15.0 * kPi / 180.0 * std::abs(unit(rng)), random_axis()) * R_prior;
+    std::vector<TouchedFace> touches;
+    for (int f = 0; f < 4; ++f) {
+      const Vector3 n = -(R_true * cube.face(f + 1).normal_out_O);  // into the cube
+      touches.push_back({f, (Eigen::AngleAxisd(noise(rng), random_axis()) * n).normalized()});
+    }
+    const TouchedOrientation t = CubeOrientationFromTouch(cube, R_prior, touches, options);
+    ASSERT_TRUE(t.ok) << t.why;
+    EXPECT_EQ(t.fingers_used, 4);
+    for (int f = 0; f < 4; ++f) EXPECT_EQ(t.face[static_cast<std::size_t>(f)], f + 1);
+    const double e = Eigen::AngleAxisd(t.R_PO * R_true.transpose()).angle();
+    worst = std::max(worst, e);
+  }
+  EXPECT_LT(worst, 0.6 * kPi / 180.0);
+}
+
+TEST(FaceSwitchTest, CubeOrientationFromTouchRefusesWhatItCannotSee) {
+  const CubeGeometry cube(0.073);
+  const CubeOrientationOptions options;
+  const Matrix3 I = Matrix3::Identity();
+  // Two opposite fingers (faces 2 and 4): the turn about x is not seen.
+  const std::vector<TouchedFace> pair = {{0, -Vector3::UnitX()}, {1, Vector3::UnitX()}};
+  const TouchedOrientation t = CubeOrientationFromTouch(cube, I, pair, options);
+  EXPECT_FALSE(t.ok);
+  EXPECT_NE(t.why.find("cannot be seen"), std::string::npos) << t.why;
+  // A contact 30° from every face (an edge) is left out; two faces remain.
+  const Vector3 edge = -Vector3(1.0, 0.6, 0.0).normalized();
+  const std::vector<TouchedFace> three = {
+      {0, -Vector3::UnitX()}, {1, edge}, {2, -Vector3::UnitY()}};
+  const TouchedOrientation u = CubeOrientationFromTouch(cube, I, three, options);
+  ASSERT_TRUE(u.ok) << u.why;
+  EXPECT_EQ(u.fingers_used, 2);
+  EXPECT_EQ(u.face[1], 0);
+  EXPECT_LT(Eigen::AngleAxisd(u.R_PO).angle(), 1e-9);
 }
 
 }  // namespace

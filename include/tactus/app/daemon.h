@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -113,6 +114,30 @@ class Daemon {
   };
   CalibrationReport calibration() const;
 
+  /// The held cube's orientation as the controller believes it (palm frame,
+  /// the labelled cube of the acquire: on its edges, the acquire's 45° turn
+  /// included), and how the touch measurement of it has gone (decision 63).
+  struct CubeOrientationReport {
+    Matrix3 R_PO = Matrix3::Identity();
+    bool by_touch = false;  ///< cube_orientation.source is touch
+    int measured = 0;       ///< plans before which the pads measured the cube
+    int corrected = 0;      ///< ... and their measurement replaced dead reckoning
+    int unmeasured = 0;     ///< plans before which the pads could not tell
+    double largest_change_rad = 0.0;  ///< largest correction of dead reckoning by touch
+    double last_residual_rad = 0.0;   ///< RMS misfit of the latest measurement
+    /// The last rotation step sized by touch: planned minus asked [rad].
+    double last_step_change_rad = 0.0;
+    std::string last_why;             ///< why the latest fallback happened
+  };
+  CubeOrientationReport cube_orientation() const;
+  /// The cube's orientation as the four fingertips' pads feel it now, from
+  /// the supervisor's last joints and pad volts (the controller's own
+  /// measurement; a lockstep caller's check of it). For the cube on its faces.
+  planning::TouchedOrientation TouchCubeNow() const;
+  /// Overrides manipulation.yaml's cube_orientation.source (a scenario's
+  /// `cube_orientation`). Before the first plan.
+  void set_cube_orientation_source(planning::CubeOrientationOptions::Source source);
+
  private:
   struct AckItem {
     std::int64_t client_id, seq;
@@ -132,6 +157,10 @@ class Daemon {
   // from the measured grasp; null with *why set when it cannot be done.
   std::unique_ptr<control::BenchTrajectory> PlanObjectMotion(const control::PlanRequest& r,
                                                              std::string* why);
+  // The same for the request's step exactly as given (PlanObjectMotion sizes
+  // a cube's last rotation step by touch first).
+  std::unique_ptr<control::BenchTrajectory> PlanFixedPointMotion(const control::PlanRequest& r,
+                                                                 std::string* why);
   // The hand's grasp of the held object measured from the request's joints
   // (planner thread): centre, chart, every finger's contact and the mean
   // squeeze, each contact of the given model.
@@ -153,8 +182,27 @@ class Daemon {
   // frame), orientation dead-reckoned. For the face switch and the rolls on
   // the faces.
   Pose HeldCubePose(const control::PlanRequest& r, std::array<Vector3, 4>* F) const;
+  // cube_orientation.source touch, the cube on its faces: R_PO_estimate_
+  // from the face normals the pads of r.fingers feel in the request's pad
+  // volts (haptics::FitFlatContact, planning::CubeOrientationFromTouch);
+  // unchanged where they cannot tell (planner thread).
+  void MeasureCubeOrientation(const control::PlanRequest& r);
+  // A rotation step's angle: as asked, except the command's last step of the
+  // cube on its faces by touch, which is what touch says is left (within
+  // four times the step asked for, in its sense).
+  double LastStepByTouch(const control::PlanRequest& r);
+  // The measurement itself, with R_prior naming the faces under the fingers.
+  planning::TouchedOrientation TouchCube(const control::PlanRequest& r,
+                                         const Matrix3& R_prior) const;
   // The acquisition closes on the cube's edges (centre to surface a√2, not a).
   bool CubeHeldOnEdges() const { return cube_grasp_distance_m_ > 1.1 * cube_half_width_m_; }
+  // The held cube's orientation comes from touch: cube_orientation.source
+  // touch, and the cube held on its faces (on its edges the pads feel no
+  // face normal).
+  bool CubeByTouch() const {
+    return cube_orientation_.source == planning::CubeOrientationOptions::Source::kTouch &&
+           config_.acquire_object == "cube" && !CubeHeldOnEdges();
+  }
   // Rolling on the cube's faces (sphere on plane, one face per finger).
   std::unique_ptr<control::BenchTrajectory> PlanRollingOnCube(const control::PlanRequest& r,
                                                               std::string* why);
@@ -207,7 +255,12 @@ class Daemon {
   planning::CubeHold cube_hold_;             // the cube at the start of the current face switch
   int switch_from_face_ = 0;                 // the face the switching finger leaves
   Matrix3 R_PO_estimate_ =
-      Matrix3::Identity();                   // dead-reckoned object orientation (planner thread)
+      Matrix3::Identity();  // object orientation, dead-reckoned or by touch (planner thread)
+  planning::CubeOrientationOptions cube_orientation_;
+  // The pads' measurement of the cube for the plan in hand (none: they could
+  // not tell), and the one at the rotate command's first step.
+  std::optional<Matrix3> touch_now_, touch_at_command_start_;
+  CubeOrientationReport cube_touch_;  // planner thread writes (under refusal_mutex_)
   std::unique_ptr<fuzzy::Controller> slip_;  // the acquisition's slip controller
   std::unique_ptr<fuzzy::Workspace> slip_ws_;
   std::array<board::FakeBoard, board::kBoardCount> fake_;      // backend "fake"

@@ -81,6 +81,9 @@ struct Scenario {
   std::optional<std::string> finger_type;
   /// Overrides testbed.yaml `sim.ode.stepper` (quick | exact; docs/sim.md "Friction creep").
   std::optional<std::string> ode_stepper;
+  /// Overrides manipulation.yaml `cube_orientation.source` (touch |
+  /// dead_reckoning; decision 63).
+  std::optional<std::string> cube_orientation;
   /// Zero-offset (homing) error of every motor, at joint scale [rad]: the
   /// simulated encoders read as if each motor were this much further along
   /// than it is, so the controller believes m + δ where the motor is at m.
@@ -194,6 +197,20 @@ struct ScenarioResult {
     std::vector<Bracket> brackets;
   };
   std::vector<FaceSwitchOutcome> face_switches;
+  /// The cube: its orientation as the controller believes it at the end
+  /// against ground truth, and what touch measured (decision 63).
+  struct CubeOrientationOutcome {
+    bool by_touch = false;         ///< cube_orientation.source touch
+    double belief_error_rad = 0.0;  ///< the controller's orientation at the end vs truth
+    int measured = 0, corrected = 0, unmeasured = 0;  ///< Daemon::CubeOrientationReport
+    double largest_correction_rad = 0.0;
+    double last_step_change_rad = 0.0;  ///< the last rotation step sized by touch: planned − asked
+    /// The pads' measurement at the end (the cube on its faces), vs truth;
+    /// nullopt when they could not tell (touch_now_why).
+    std::optional<double> touch_now_error_rad;
+    std::string touch_now_why;
+  };
+  std::optional<CubeOrientationOutcome> cube_orientation;
   /// The controller's zero offsets at the end (its start-up calibration plus
   /// every `calibrate`), and how many `calibrate` estimates were applied.
   control::BenchJoints controller_zero_offsets_rad = [] {

@@ -286,6 +286,16 @@ struct PlanRequest {
   /// contacts their joints `to[f]` make with the object, all at once; every
   /// other finger holds.
   std::uint8_t roll_mask = 0;
+  /// Every pad's volts at the request (the tick's last read): what the
+  /// fingertips feel where `from` was measured, for plans that measure the
+  /// object by touch (decision 63).
+  board::BenchPadVolts pad_volts{};
+  /// kRotate steps: the command's whole angle and the part the supervisor
+  /// has stepped before this one (its dead reckoning) [rad]. With the cube's
+  /// orientation measured by touch, the last step is sized to what touch
+  /// says is left (decision 63).
+  double rotate_total_rad = 0.0;
+  double rotate_done_rad = 0.0;
 };
 
 /// The planner's answer: a trajectory it owns until it is handed back.
@@ -325,6 +335,8 @@ class Supervisor {
   void ObserveForces(const std::array<double, kFingers>& max_force_n, double now_s);
   /// The largest pad voltage of each finger this tick [V], the slip controller's input.
   void ObservePadVolts(const std::array<double, kFingers>& max_volts) { max_volts_ = max_volts; }
+  /// Every pad's volts this tick, carried by the plan requests. Real-time safe.
+  void ObservePads(const board::BenchPadVolts& volts) { pad_volts_ = volts; }
   /// Which fingertips feel contact this tick (pads): the drop check while an
   /// object is held. Real-time safe.
   void ObserveContacts(const std::array<bool, kFingers>& in_contact, double now_s);
@@ -411,6 +423,7 @@ class Supervisor {
   std::uint8_t hand() const { return hand_mask_; }
   /// Joint angles from the latest records [rad].
   const BenchJoints& joints() const { return joints_; }
+  const board::BenchPadVolts& pad_volts() const { return pad_volts_; }
   const board::BenchCounts& counts() const { return counts_; }
 
   // Outputs for the other threads (single consumer each).
@@ -490,6 +503,7 @@ class Supervisor {
   AcquirePhase acquire_phase_ = AcquirePhase::kNone;
   int close_iterations_ = 0;
   std::array<double, kFingers> max_volts_{};
+  board::BenchPadVolts pad_volts_{};
   std::array<double, kFingers> approach_x_m_{};
   // kDepth: how far the object has been moved from its resting centre (palm
   // frame): the lift, then each completed translation; zero again on release.

@@ -38,6 +38,7 @@
 #include <cstdint>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "tactus/core/types.h"
 #include "tactus/kinematics/bench.h"
@@ -146,6 +147,60 @@ ManipulationPlan PlanFaceSwitchLeg(const kinematics::BenchKinematics& bench, con
 ManipulationPlan PlanFaceBracket(const kinematics::BenchKinematics& bench, const CubeHold& hold,
                                  const FaceSwitchRequest& request, const Vector3& bracket_P,
                                  double edge_clearance_m, const ManipulationOptions& options);
+
+/// Where the held cube's orientation comes from, for every plan of the cube
+/// (config/manipulation.yaml `cube_orientation`; decision 63).
+struct CubeOrientationOptions {
+  /// kDeadReckoning: the rotations planned since the acquire, summed (the
+  /// seed's 5.4). kTouch: measured before each plan from the face normals
+  /// the pads feel (CubeOrientationFromTouch), dead reckoning where they
+  /// cannot tell or differ by less than min_correction_rad; and the last
+  /// step of a rotate command sized by the turn the pads measured.
+  enum class Source : std::uint8_t { kDeadReckoning, kTouch } source = Source::kDeadReckoning;
+  /// A contact direction farther than this from the nearest face's normal is
+  /// not used (a finger on an edge, or a bad fit) [rad].
+  double max_face_angle_rad = 0.3491;  // 20°
+  /// The measurement replaces dead reckoning only when they differ by at
+  /// least this [rad]: less is within the measurement's own error with the
+  /// joints' zero offsets (config/manipulation.yaml says how much).
+  double min_correction_rad = 0.02618;  // 1.5°
+};
+
+/// Loads the `cube_orientation` section of config/manipulation.yaml (absent:
+/// dead reckoning). @throws ConfigError naming file, field and value.
+CubeOrientationOptions LoadCubeOrientationConfig(const std::string& path);
+
+/// One fingertip's measured contact with the cube: the unit direction from
+/// its centre to the contact, in the palm frame (haptics::FitFlatContact's
+/// n_F turned by the fingertip's orientation from forward kinematics).
+struct TouchedFace {
+  int finger = 0;  ///< 0-based
+  Vector3 n_P = Vector3::UnitX();
+};
+
+/// The cube's orientation from the faces it presses on the fingertips.
+struct TouchedOrientation {
+  bool ok = false;
+  Matrix3 R_PO = Matrix3::Identity();
+  /// The face each used finger touches (1..6; 0: not used), by the prior.
+  std::array<int, 4> face{};
+  int fingers_used = 0;
+  /// RMS angle between the measured normals and the fitted cube's [rad].
+  double rms_residual_rad = 0.0;
+  /// The rotation from the prior to the fitted orientation [rad].
+  double change_rad = 0.0;
+  std::string why;  ///< when !ok
+};
+
+/// Wahba's problem on the face normals: each touched finger's face is the one
+/// whose outward normal, by the prior orientation R_prior, is nearest −n_P
+/// (within max_face_angle_rad, else the finger is left out); the fitted R_PO
+/// turns those faces' normals nearest onto the measured −n_P (SVD). At least
+/// two touched faces must be non-parallel (two opposite fingers cannot fix
+/// the turn about their axis): otherwise !ok, saying so.
+TouchedOrientation CubeOrientationFromTouch(const CubeGeometry& cube, const Matrix3& R_prior,
+                                            const std::vector<TouchedFace>& touches,
+                                            const CubeOrientationOptions& options);
 
 /// The face whose chart a finger centre at X_PF (palm frame) is over: the
 /// face with the largest outward component of the centre in the cube frame
