@@ -656,14 +656,18 @@ Pose Daemon::HeldCubePose(const control::PlanRequest& r, std::array<Vector3, 4>*
   for (std::size_t f = 0; f < 4; ++f)
     if (((r.fingers >> f) & 1u) != 0) (*F)[f] = X_PF[i++].translation();
   Pose X_PO = Pose::Identity();
-  X_PO.linear() = R_PO_estimate_;
+  X_PO.linear() = HeldCubeOrientation();
+  X_PO.translation() = planning::HandCentre(X_PF);
+  return X_PO;
+}
+
+Matrix3 Daemon::HeldCubeOrientation() const {
   // Held on its edges, the cube was acquired turned 45° about the palm's z
   // (the cube_edge acquisition: its vertical edges face the four fingers);
   // the dead-reckoned rotations since then act in the palm frame.
   if (CubeHeldOnEdges())
-    X_PO.linear() = R_PO_estimate_ * Eigen::AngleAxisd(std::numbers::pi / 4, Vector3::UnitZ()).matrix();
-  X_PO.translation() = planning::HandCentre(X_PF);
-  return X_PO;
+    return R_PO_estimate_ * Eigen::AngleAxisd(std::numbers::pi / 4, Vector3::UnitZ()).matrix();
+  return R_PO_estimate_;
 }
 
 planning::TouchedOrientation Daemon::TouchCube(const control::PlanRequest& r,
@@ -761,9 +765,7 @@ planning::TouchedOrientation Daemon::TouchCubeNow() const {
 Daemon::CubeOrientationReport Daemon::cube_orientation() const {
   const std::lock_guard<std::mutex> lock(refusal_mutex_);
   CubeOrientationReport report = cube_touch_;
-  report.R_PO = R_PO_estimate_;  // read between plans (lockstep), or as of the last plan
-  if (CubeHeldOnEdges())
-    report.R_PO = R_PO_estimate_ * Eigen::AngleAxisd(std::numbers::pi / 4, Vector3::UnitZ()).matrix();
+  report.R_PO = HeldCubeOrientation();  // between plans (lockstep), or as of the last plan
   return report;
 }
 

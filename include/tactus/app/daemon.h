@@ -182,6 +182,8 @@ class Daemon {
   // frame), orientation dead-reckoned. For the face switch and the rolls on
   // the faces.
   Pose HeldCubePose(const control::PlanRequest& r, std::array<Vector3, 4>* F) const;
+  // Its orientation alone: R_PO_estimate_, with the edge grasp's 45° turn.
+  Matrix3 HeldCubeOrientation() const;
   // cube_orientation.source touch, the cube on its faces: R_PO_estimate_
   // from the face normals the pads of r.fingers feel in the request's pad
   // volts (haptics::FitFlatContact, planning::CubeOrientationFromTouch);
