@@ -71,6 +71,7 @@ manipulate:               # rotations beyond one step, and release (seed 5.13, F
   regrasp_relieve_in: 0     # ... and its opposite backs off this much meanwhile
   slip_check_after_step: false  # seed 5.13's slip check of every finger after a step; lighter grips and more drops here
   edge_confirm_s: 0.02      # switch-face: the pads must read "edge" this long (after "face") before the approach stops
+  edge_approach_retries: 1  # switch-face: an approach ending on the face with no edge felt goes on, one overshoot further, this often
 
 calibration:              # joint zero offsets by touch (`calibrate`, docs/calibration.md; seed 3.7)
   load: ""                # offsets to apply at start (a file `calibrate` saved, relative to this file); "" none

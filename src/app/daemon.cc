@@ -972,6 +972,16 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanFaceSwitch(const control::
                        cube_half_width_m_;
     cube_hold_.squeeze_m = std::max(0.0, bench_.tip_radius_m[fm] - out);
     switch_from_face_ = face;
+    switch_retries_applied_ = 0;
+  }
+  if (leg == planning::FaceSwitchLeg::kToEdge && r.face_retry > switch_retries_applied_) {
+    // The approach ended on the face with no edge felt: the edge lies higher
+    // than this cube says. Take the cube one overshoot further towards the
+    // new face for this approach and every leg after it.
+    const Vector3 up = cube_hold_.X_PO.linear() * cube.face(r.to_face).normal_out_O;
+    cube_hold_.X_PO.translation() +=
+        (r.face_retry - switch_retries_applied_) * face_switch_.overshoot_m * up;
+    switch_retries_applied_ = r.face_retry;
   }
   planning::FaceSwitchRequest q;
   q.leg = leg;

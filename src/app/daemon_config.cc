@@ -302,6 +302,11 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
     c.manipulate.slip_check_after_step = (*man)["slip_check_after_step"].Bool();
     if (const auto f = man->Find("edge_confirm_s"))
       c.manipulate.edge_confirm_s = f->NumberIn(0.0, 1.0);
+    if (const auto f = man->Find("edge_approach_retries")) {
+      c.manipulate.edge_approach_retries = static_cast<int>(f->Integer());
+      if (c.manipulate.edge_approach_retries < 0 || c.manipulate.edge_approach_retries > 5)
+        f->Fail("must be an integer in 0..5");
+    }
   }
 
   if (const auto cal = root.Find("calibration")) ReadCalibration(path, *cal, &c.calibration);

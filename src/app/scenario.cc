@@ -685,6 +685,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
       o.final_face = r.final_contact_faces[static_cast<std::size_t>(f)];
       o.completed = o.final_face == o.to_face && !r.dropped;
       o.edge_felt = daemon.supervisor().edge_detected();
+      o.approach_retries = daemon.supervisor().edge_retries();
       o.brackets = brackets.Of(static_cast<std::size_t>(&st - sc.steps.data()));
       r.face_switches.push_back(o);
     }
@@ -765,6 +766,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
                              {"final_face", o.final_face},
                              {"completed", o.completed},
                              {"edge_felt", o.edge_felt},
+                             {"approach_retries", o.approach_retries},
                              {"brackets", BracketsJson(o.brackets)}});
   json faults = json::array();
   const std::pair<std::uint32_t, const char*> kFaultNames[] = {

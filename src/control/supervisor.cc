@@ -354,6 +354,7 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
       switch_bracket_P_ = c.displacement_m;
       edge_detected_ = false;
       edge_detected_s_ = -1.0;
+      edge_retries_ = 0;
       const std::uint32_t pair =
           static_cast<std::uint32_t>(hand_mask_) & ~((1u << f) | (1u << manipulate_.opposite[f]));
       if (manipulate_.regrasp_squeeze_m > 0.0 && pair != 0) {
@@ -423,6 +424,7 @@ bool Supervisor::RequestFaceSwitchLeg(std::uint8_t leg) {
   r.face_finger = static_cast<std::uint8_t>(regrasp_finger_);
   r.to_face = switch_to_face_;
   r.displacement_m = switch_bracket_P_;
+  r.face_retry = static_cast<std::uint8_t>(edge_retries_);
   if (leg >= 4) r.roll_mask = static_cast<std::uint8_t>(1u << regrasp_finger_);  // it rolls
   return Submit(r);
 }
@@ -1214,6 +1216,16 @@ void Supervisor::NextManipulationStep(double now_s) {
       switch_leg(1, ManipPhase::kSwitchRoll);
       return;
     case ManipPhase::kSwitchRoll:
+      if (!edge_detected_ && contacts_[regrasp_finger_] &&
+          edge_retries_ < manipulate_.edge_approach_retries) {
+        // Still on the face and no edge: it lies higher than planned.
+        ++edge_retries_;
+        Event(now_s, "face switch finger %zu: the approach ended on the face, no edge felt: "
+              "going on (%d of %d)", regrasp_finger_ + 1, edge_retries_,
+              manipulate_.edge_approach_retries);
+        switch_leg(1, ManipPhase::kSwitchRoll);
+        return;
+      }
       if (!edge_detected_) {
         HaltAllBoards();
         Latch(kFaultEdge, now_s,

@@ -90,6 +90,8 @@ const Bad kBad[] = {
      "backend: value 'robots' is not one of"},
     {"rate_zero", "rate_hz: 1000", "rate_hz: 0", "control.rate_hz: value 0 is outside"},
     {"dt_nine", "dt: 3 ", "dt: 9 ", "streamer.dt: value 9 is outside"},
+    {"approach_retries", "edge_approach_retries: 1", "edge_approach_retries: 9",
+     "manipulate.edge_approach_retries: must be an integer in 0..5"},
     {"watermarks", "buffer_target_segments: 6", "buffer_target_segments: 2",
      "must exceed buffer_low_segments"},
     {"negative_speed", "[10000, 17000,", "[-10000, 17000,",

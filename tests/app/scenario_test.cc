@@ -333,6 +333,20 @@ TEST(ScenarioTest, CubeFaceSwitchBetweenBracketsMovesTheContactAlongTheEdge) {
   EXPECT_EQ(j["object"]["face_switches"][0]["brackets"].size(), 2u);
 }
 
+// With zero offsets (sim seed 2) the placement after the first bracket lands
+// low and the approach ends on face 2 with no edge felt; it goes on once, one
+// overshoot further, the pads feel the edge and the switch completes
+// (config/scenarios/ci/cube_face_switch_short_approach.yaml; before the
+// retry this seed faulted: docs/results.md "Face switching").
+TEST(ScenarioTest, CubeFaceSwitchApproachThatFallsShortGoesOnToTheEdge) {
+  const ScenarioResult r =
+      RunFaceSwitchToFaceFive("config/scenarios/ci/cube_face_switch_short_approach.yaml");
+  ASSERT_EQ(r.face_switches.size(), 1u);
+  EXPECT_EQ(r.face_switches[0].approach_retries, 1);
+  const json j = json::parse(r.json);
+  EXPECT_EQ(j["object"]["face_switches"][0]["approach_retries"], 1);
+}
+
 // A bracket off the edge is refused before finger 3 moves; the cube stays held.
 TEST(ScenarioTest, CubeFaceSwitchBracketOffTheEdgeIsRefused) {
   const ScenarioResult r = RunScenario(

@@ -256,6 +256,7 @@ class Daemon {
   double cube_grasp_distance_m_ = 0.0;       // centre to the grasped faces or edges (bench)
   planning::CubeHold cube_hold_;             // the cube at the start of the current face switch
   int switch_from_face_ = 0;                 // the face the switching finger leaves
+  int switch_retries_applied_ = 0;           // approaches retried, cube_hold_ moved for them
   Matrix3 R_PO_estimate_ =
       Matrix3::Identity();  // object orientation, dead-reckoned or by touch (planner thread)
   planning::CubeOrientationOptions cube_orientation_;

@@ -183,6 +183,9 @@ struct ScenarioResult {
     /// The supervisor stopped the roll because the pads felt the edge (the
     /// last face switch of the run; what the controller saw, not ground truth).
     bool edge_felt = false;
+    /// Approaches that ended on the face with no edge felt and went on (the
+    /// last face switch of the run; ManipulateConfig::edge_approach_retries).
+    int approach_retries = 0;
     /// The step's Lie-bracket motions (its `bracket`), from ground truth: how
     /// far the finger's contact moved on the cube (object frame) between the
     /// bracket's start and end, along the edge between the switch's faces

@@ -220,6 +220,11 @@ struct ManipulateConfig {
   /// (top row unloaded, bottom row loaded) this long in a row, after they
   /// have read "face" in the same roll, before the roll stops for the pivot [s].
   double edge_confirm_s = 0.02;
+  /// Face switch: an approach that ends with the pads still on the face and
+  /// no edge felt goes on this many more times, each the planner's overshoot
+  /// further (the edge lies higher than the planner's cube says: with zero
+  /// offsets the placement can land millimetres low). 0: the seed's one try.
+  int edge_approach_retries = 1;
 };
 const char* ReconfigureName(ManipulateConfig::Reconfigure r);
 
@@ -281,6 +286,10 @@ struct PlanRequest {
   std::uint8_t face_leg = 0;
   std::uint8_t face_finger = 0;
   std::uint8_t to_face = 0;
+  /// kSwitchFace, leg 1 (to the edge): how many times this approach has
+  /// ended short of the edge already; the planner's cube is taken that many
+  /// overshoots further up for it and every leg after.
+  std::uint8_t face_retry = 0;
   /// kRotate with roll_mask != 0 (bits, finger 1 = bit 0): not a step but
   /// those fingers' rolling reconfiguration back to their home contacts, the
   /// contacts their joints `to[f]` make with the object, all at once; every
@@ -412,6 +421,8 @@ class Supervisor {
   /// switch's roll was stopped by the pads feeling the edge.
   int face_switches() const { return face_switches_; }
   bool edge_detected() const { return edge_detected_; }
+  /// Approaches of the last face switch that ended on the face and went on.
+  int edge_retries() const { return edge_retries_; }
   /// The face switch's Lie-bracket motion in flight: 1 on the first face, 2
   /// on the new face, 0 none (for ground-truth measurement in scenarios).
   int face_bracket_in_flight() const {
@@ -573,6 +584,7 @@ class Supervisor {
   double edge_since_s_ = -1.0;  // the pads have read "edge" since then
   bool edge_detected_ = false;
   double edge_detected_s_ = -1.0;
+  int edge_retries_ = 0;  // approaches of this switch that ended short of the edge
   int face_switches_ = 0;
   bool RequestFaceSwitchLeg(std::uint8_t leg);
   // The first leg of a switch after the squeeze: the bracket on the first
