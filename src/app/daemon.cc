@@ -445,10 +445,10 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
       sized.rotate.angle_rad = angle;
       auto traj = PlanFixedPointMotion(sized, why);
       if (traj) {
+        constexpr double kDeg = 180.0 / std::numbers::pi;
         std::fprintf(stderr,
                      "tactusd: the last step sized by touch: %.2f deg (asked %.2f deg of %.2f)\n",
-                     angle * 180.0 / std::numbers::pi, r.rotate.angle_rad * 180.0 / std::numbers::pi,
-                     r.rotate_total_rad * 180.0 / std::numbers::pi);
+                     angle * kDeg, r.rotate.angle_rad * kDeg, r.rotate_total_rad * kDeg);
         const std::lock_guard<std::mutex> lock(refusal_mutex_);
         cube_touch_.last_step_change_rad = angle - r.rotate.angle_rad;
         return traj;
@@ -463,8 +463,8 @@ std::unique_ptr<control::BenchTrajectory> Daemon::PlanObjectMotion(const control
   return PlanFixedPointMotion(r, why);
 }
 
-std::unique_ptr<control::BenchTrajectory> Daemon::PlanFixedPointMotion(const control::PlanRequest& r,
-                                                                       std::string* why) {
+std::unique_ptr<control::BenchTrajectory> Daemon::PlanFixedPointMotion(
+    const control::PlanRequest& r, std::string* why) {
   const contact::FingerModel model = r.rotate.finger_model == control::FingerModelCode::kPcwf
                                          ? contact::FingerModel::kPointWithFriction
                                      : r.rotate.finger_model == control::FingerModelCode::kSf
@@ -688,9 +688,10 @@ planning::TouchedOrientation Daemon::TouchCube(const control::PlanRequest& r,
       why += "finger " + std::to_string(f + 1) + ": " + fit.why + "; ";
       continue;
     }
-    const Pose X_PF = bench_.X_PS[f] * kinematics::ForwardKinematics(
-                                           bench_.model, r.from[f], bench_.X_fF(static_cast<int>(f)));
-    touches.push_back({static_cast<int>(f), X_PF.linear() * fit.n_F});
+    const int fi = static_cast<int>(f);
+    const Pose X_PF =
+        bench_.X_PS[f] * kinematics::ForwardKinematics(bench_.model, r.from[f], bench_.X_fF(fi));
+    touches.push_back({fi, X_PF.linear() * fit.n_F});
   }
   const planning::CubeGeometry cube(cube_half_width_m_);
   planning::TouchedOrientation t =

@@ -300,10 +300,11 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
 
   auto node = std::make_shared<comms::LcmNode>("memq://");
   Daemon daemon(cfg, node, &model);
-  if (sc.cube_orientation)
-    daemon.set_cube_orientation_source(*sc.cube_orientation == "touch"
-                                           ? planning::CubeOrientationOptions::Source::kTouch
-                                           : planning::CubeOrientationOptions::Source::kDeadReckoning);
+  if (sc.cube_orientation) {
+    using Source = planning::CubeOrientationOptions::Source;
+    daemon.set_cube_orientation_source(*sc.cube_orientation == "touch" ? Source::kTouch
+                                                                       : Source::kDeadReckoning);
+  }
   const sim::SimBench& bench = daemon.sim()->bench();
   const double period_s = 1.0 / cfg.rate_hz;
 

@@ -207,7 +207,8 @@ struct ScenarioResult {
     double belief_error_rad = 0.0;  ///< the controller's orientation at the end vs truth
     int measured = 0, corrected = 0, unmeasured = 0;  ///< Daemon::CubeOrientationReport
     double largest_correction_rad = 0.0;
-    double last_step_change_rad = 0.0;  ///< the last rotation step sized by touch: planned − asked
+    /// The last rotation step sized by touch: planned − asked [rad].
+    double last_step_change_rad = 0.0;
     /// The pads' measurement at the end (the cube on its faces), vs truth;
     /// nullopt when they could not tell (touch_now_why).
     std::optional<double> touch_now_error_rad;

@@ -6,12 +6,13 @@
 ///
 /// The centroid (sensor.h) lies in the convex hull of the loaded pad centres
 /// and is pulled towards the middle of the array: with a contact cap wider
-/// than the array (2 mm of squeeze on the 1.375 in tip makes a cap 12 mm
-/// across) it moves about half as far as the contact does, by an amount that
-/// changes with the squeeze. The fit inverts the model instead. Against a
-/// plane, the undeformed tip sphere's interference at the unit direction d
-/// (in F) is δ(d) = h − r_f (1 − n·d) where the face touches at n with depth
-/// h; a Winkler layer carries pressure ∝ δ, so pad k carries
+/// than the array (2 mm of squeeze on the 1.375 in tip makes a cap 24 mm
+/// across; the pad centres span 9.5 × 19 mm) it moves about half as far as
+/// the contact does, by an amount that changes with the squeeze. The fit
+/// inverts the model instead. Against a plane, the undeformed tip sphere's
+/// interference at the unit direction d (in F) is δ(d) = h − r_f (1 − n·d)
+/// where the face touches at n with depth h; a Winkler layer carries
+/// pressure ∝ δ, so pad k carries
 ///   F_k = Σ_s w · max(0, A + b·d_s)      (samples s of pad k's disc)
 /// with b = c r_f n and A = c (h − r_f), c the unknown stiffness scale. On the
 /// samples in contact this is linear in (A, b): four unknowns, six pads. The
