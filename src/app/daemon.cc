@@ -238,8 +238,6 @@ Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
   }
   face_switch_ = planning::LoadFaceSwitchConfig(config.manipulation_file, &cube_half_width_m_);
   cube_orientation_ = planning::LoadCubeOrientationConfig(config.manipulation_file);
-  cube_touch_.by_touch =
-      cube_orientation_.source == planning::CubeOrientationOptions::Source::kTouch;
   // On the cube's edges a refused roll stops the rotation rather than
   // regrasping: there a regrasping finger going home meets a face and the
   // hand loses the cube (docs/results.md "Rolling on the cube's edges").
@@ -674,10 +672,13 @@ planning::TouchedOrientation Daemon::TouchCube(const control::PlanRequest& r,
                                                const Matrix3& R_prior) const {
   // Each finger of the hand: where its pads say the face touches it, turned
   // into the palm frame by the fingertip's orientation from its joints.
+  const std::vector<Pose> X_PF = HandFingerCentres(r);  // the hand's fingers, in order
   std::vector<planning::TouchedFace> touches;
   std::string why;
+  std::size_t i = 0;
   for (std::size_t f = 0; f < 4; ++f) {
     if (((r.fingers >> f) & 1u) == 0) continue;
+    const Pose& X_PF_f = X_PF[i++];
     haptics::PadVolts v{};
     for (std::size_t p = 0; p < 6; ++p) v[p] = r.pad_volts[f][p];
     haptics::FingertipReading reading;
@@ -688,10 +689,7 @@ planning::TouchedOrientation Daemon::TouchCube(const control::PlanRequest& r,
       why += "finger " + std::to_string(f + 1) + ": " + fit.why + "; ";
       continue;
     }
-    const int fi = static_cast<int>(f);
-    const Pose X_PF =
-        bench_.X_PS[f] * kinematics::ForwardKinematics(bench_.model, r.from[f], bench_.X_fF(fi));
-    touches.push_back({fi, X_PF.linear() * fit.n_F});
+    touches.push_back({static_cast<int>(f), X_PF_f.linear() * fit.n_F});
   }
   const planning::CubeGeometry cube(cube_half_width_m_);
   planning::TouchedOrientation t =
@@ -751,7 +749,6 @@ void Daemon::MeasureCubeOrientation(const control::PlanRequest& r) {
 void Daemon::set_cube_orientation_source(planning::CubeOrientationOptions::Source source) {
   const std::lock_guard<std::mutex> lock(refusal_mutex_);
   cube_orientation_.source = source;
-  cube_touch_.by_touch = source == planning::CubeOrientationOptions::Source::kTouch;
 }
 
 planning::TouchedOrientation Daemon::TouchCubeNow() const {
@@ -766,6 +763,7 @@ planning::TouchedOrientation Daemon::TouchCubeNow() const {
 Daemon::CubeOrientationReport Daemon::cube_orientation() const {
   const std::lock_guard<std::mutex> lock(refusal_mutex_);
   CubeOrientationReport report = cube_touch_;
+  report.by_touch = cube_orientation_.source == planning::CubeOrientationOptions::Source::kTouch;
   report.R_PO = HeldCubeOrientation();  // between plans (lockstep), or as of the last plan
   return report;
 }

@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "tactus/haptics/contact.h"
+
 namespace tactus::haptics {
 namespace {
 
@@ -23,11 +25,13 @@ constexpr double kMaxContactAngleRad = 35.0 * std::numbers::pi / 180.0;
 constexpr double kMaxLawMisfit = 0.02;
 
 // Unit direction on the tip sphere at arc offsets (a_u, a_v) from the tip:
-// latitude a_u / r towards z_F, longitude a_v / r towards y_F (contact.h).
+// the chart point (a_u / r, a_v / r) of contact.h on the unit sphere.
 Vector3 Direction(double a_u, double a_v, double r) {
-  const double u = a_u / r;
-  const double v = a_v / r;
-  return Vector3(std::cos(u) * std::cos(v), std::cos(u) * std::sin(v), std::sin(u));
+  return SpherePoint_F(Eigen::Vector2d(a_u, a_v) / r, 1.0);
+}
+
+bool BeyondThePads(const Vector3& n_F) {
+  return std::acos(std::clamp(n_F.x(), -1.0, 1.0)) > kMaxContactAngleRad;
 }
 
 using Samples = std::array<std::array<Vector3, kSamples>, kPadsPerFingertip>;
@@ -61,6 +65,12 @@ struct PadUse {
   std::array<bool, kPadsPerFingertip> live{}, loaded{};
   std::array<double, kPadsPerFingertip> below{};
   int live_pads = 0, loaded_pads = 0;
+
+  // Measured less modelled for live pad k: a loaded pad's force, and for an
+  // unloaded one only what the model puts above its threshold.
+  double Residual(const FingertipReading& reading, std::size_t k, double modelled) const {
+    return loaded[k] ? reading.force_n[k] - modelled : std::min(0.0, below[k] - modelled);
+  }
 };
 
 PadUse Use(const FingertipSensorConfig& sensor, const FingertipReading& reading) {
@@ -98,9 +108,7 @@ FlatContactFit LawFit(const FingertipSensorConfig& sensor, const FingertipReadin
       if (!use.live[k]) continue;
       double m = 0.0;
       for (const Vector3& ds : d[k]) m += std::max(0.0, h - r * (1.0 - n.dot(ds)));
-      m *= c * w;
-      e[static_cast<Eigen::Index>(k)] =
-          use.loaded[k] ? reading.force_n[k] - m : std::min(0.0, use.below[k] - m);
+      e[static_cast<Eigen::Index>(k)] = use.Residual(reading, k, m * (c * w));
     }
     return e;
   };
@@ -171,10 +179,9 @@ FlatContactFit LawFit(const FingertipSensorConfig& sensor, const FingertipReadin
   return fit;
 }
 
-FlatContactFit LinearFit(const FingertipSensorConfig& sensor, const FingertipReading& reading,
-                         double tip_radius_m, const Samples& d) {
+FlatContactFit LinearFit(const FingertipReading& reading, double tip_radius_m, const Samples& d,
+                         const PadUse& use) {
   FlatContactFit fit;
-  const PadUse use = Use(sensor, reading);
   const auto& live = use.live;
   const auto& loaded = use.loaded;
   const auto& below = use.below;
@@ -242,7 +249,7 @@ FlatContactFit LinearFit(const FingertipSensorConfig& sensor, const FingertipRea
   }
   fit.n_F = b / nb;
   fit.depth_m = tip_radius_m * (x[0] + nb) / nb;
-  if (std::acos(std::clamp(fit.n_F.x(), -1.0, 1.0)) > kMaxContactAngleRad) {
+  if (BeyondThePads(fit.n_F)) {  // FitFlatContact then tries the squeeze law
     fit.why = "the fitted contact lies beyond the pads";
     return fit;
   }
@@ -250,8 +257,7 @@ FlatContactFit LinearFit(const FingertipSensorConfig& sensor, const FingertipRea
   int n = 0;
   for (std::size_t k = 0; k < kPadsPerFingertip; ++k) {
     if (!live[k]) continue;
-    const double m = Modelled(d[k], x);
-    const double e = loaded[k] ? reading.force_n[k] - m : std::min(0.0, below[k] - m);
+    const double e = use.Residual(reading, k, Modelled(d[k], x));
     sq += e * e;
     ++n;
   }
@@ -279,12 +285,12 @@ FlatContactFit FitFlatContact(const FingertipSensorConfig& sensor, const Fingert
     return fit;
   }
   const Samples d = PadSamples(sensor, tip_radius_m);
-  fit = LinearFit(sensor, reading, tip_radius_m, d);
+  fit = LinearFit(reading, tip_radius_m, d, use);
   if (fit.ok || !(sensor.squeeze_at_reference_m > 0.0) || use.loaded_pads < 3) return fit;
   // Two pad columns (or fewer): the pressure's curvature, hence its scale,
   // is not seen; the tip's squeeze law gives it.
   FlatContactFit law = LawFit(sensor, reading, tip_radius_m, d, use);
-  if (law.ok && std::acos(std::clamp(law.n_F.x(), -1.0, 1.0)) > kMaxContactAngleRad) {
+  if (law.ok && BeyondThePads(law.n_F)) {
     law.ok = false;
     law.why = "the fitted contact lies beyond the pads";
   }

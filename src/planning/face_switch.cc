@@ -172,17 +172,12 @@ TouchedOrientation CubeOrientationFromTouch(const CubeGeometry& cube, const Matr
   // P, f_i its face's in O, is U diag(1, 1, det(U V)) Vᵀ for B = Σ m_i f_iᵀ = U S Vᵀ.
   Matrix3 B = Matrix3::Zero();
   std::vector<std::pair<Vector3, Vector3>> used;  // (m_i, f_i)
+  Pose prior = Pose::Identity();  // the face along a direction is the one "under" it
+  prior.linear() = R_prior;
   for (const TouchedFace& t : touches) {
     const Vector3 m = -t.n_P.normalized();
-    int best = 0;
-    double best_cos = -2.0;
-    for (int f = 1; f <= kCubeFaceCount; ++f) {
-      const double c = (R_prior * cube.face(f).normal_out_O).dot(m);
-      if (c > best_cos) {
-        best_cos = c;
-        best = f;
-      }
-    }
+    const int best = FaceUnderFinger(cube, prior, m);
+    const double best_cos = (R_prior * cube.face(best).normal_out_O).dot(m);
     if (best_cos < std::cos(options.max_face_angle_rad)) continue;  // an edge, or a bad fit
     if (t.finger >= 0 && t.finger < 4) out.face[U(t.finger)] = best;
     B += m * cube.face(best).normal_out_O.transpose();
