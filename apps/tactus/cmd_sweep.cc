@@ -61,6 +61,8 @@ void Print(const GlobalOptions& g, const app::SweepResult& r, bool quiet) {
   else
     std::cout << r.table;
   if (!quiet) log::kProgram.Logf(log::Level::kInfo, "sweep: wrote %s", r.file.c_str());
+  for (const std::string& c : r.rerun_commands)
+    log::kProgram.Logf(log::Level::kError, "sweep-merge: rerun: %s", c.c_str());
   if (r.interrupted) throw ExitStatus(130, "sweep interrupted; partial result in " + r.file);
   if (r.not_ran > 0)
     throw ExitStatus(

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -105,14 +106,33 @@ json RunEntry(std::uint64_t seed, const std::string& status, int exit_code, int 
   return e;
 }
 
+// p50, p90 and max by nearest rank (and the total, for wall time) of `values`.
+json Quantiles(const std::vector<double>& values, bool total) {
+  json q = {{"n", values.size()}};
+  if (values.empty()) return q;
+  q["p50"] = NearestRank(values, 0.5);
+  q["p90"] = NearestRank(values, 0.9);
+  q["max"] = *std::max_element(values.begin(), values.end());
+  if (total) {
+    double sum = 0.0;
+    for (const double v : values) sum += v;
+    q["total"] = sum;
+  }
+  return q;
+}
+
 json Aggregate(const json& runs) {
   int n = 0, ran = 0, successes = 0, drops = 0;
-  std::vector<double> abs_err;
+  std::vector<double> abs_err, wall, sim;
   std::map<std::string, int> outcomes, statuses, causes;
   for (const auto& r : runs) {
     ++n;
     ++statuses[r["status"].get<std::string>()];
-    if (r["status"] == "ran") ++ran;
+    if (r["status"] == "ran") {
+      ++ran;
+      if (r["wall_time_s"].is_number()) wall.push_back(r["wall_time_s"].get<double>());
+      if (r["sim_time_s"].is_number()) sim.push_back(r["sim_time_s"].get<double>());
+    }
     if (r["success"].get<bool>()) ++successes;
     if (r["outcome"].is_string()) ++outcomes[r["outcome"].get<std::string>()];
     if (r["dropped"].is_boolean() && r["dropped"].get<bool>()) {
@@ -141,7 +161,9 @@ json Aggregate(const json& runs) {
           {"success_wilson95", {w.low, w.high}},
           {"rotation_error", err},
           {"drops", drops},
-          {"drop_causes", causes}};
+          {"drop_causes", causes},
+          {"wall_time_s", Quantiles(wall, true)},
+          {"sim_time_s", Quantiles(sim, false)}};
 }
 
 std::string Fixed(const json& v, double scale, int decimals) {
@@ -189,6 +211,16 @@ std::string Table(const json& doc) {
   const int not_ran = n - a["ran"].get<int>();
   if (not_ran > 0) t << "; " << not_ran << " seed(s) did not run to a summary";
   t << '\n';
+  const json& w = a["wall_time_s"];
+  const json& st = a["sim_time_s"];
+  if (w["n"].get<int>() > 0)
+    t << "per run: wall median " << Fixed(w["p50"], 1.0, 1) << " s, p90 " << Fixed(w["p90"], 1.0, 1)
+      << " s, max " << Fixed(w["max"], 1.0, 1) << " s; sim median " << Fixed(st["p50"], 1.0, 1)
+      << " s, p90 " << Fixed(st["p90"], 1.0, 1) << " s, max " << Fixed(st["max"], 1.0, 1)
+      << " s\n";
+  for (const auto& r : doc.value("shards_to_rerun", json::array()))
+    t << "shard " << r["shard"].get<std::string>() << " " << r["reason"].get<std::string>()
+      << "; rerun: " << r["command"].get<std::string>() << '\n';
   return t.str();
 }
 
@@ -216,6 +248,59 @@ json Header(const SweepSpec& s) {
           {"seed_count", s.seeds.size()},
           {"child_args", s.child_args},
           {"timeout_s", s.timeout_s > 0.0 ? json(s.timeout_s) : json(nullptr)}};
+}
+
+std::string Number(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+// The command line that runs `shard` of `spec` again, as argv: recorded in each
+// shard file so that the merge can name it for a failed or missing shard.
+json RerunArgv(const SweepSpec& s, Shard shard) {
+  json argv = json::array({s.executable});
+  json options = json::array();
+  for (std::size_t i = 0; i < s.child_args.size(); ++i) {
+    if (s.child_args[i] == "--data-dir" && i + 1 < s.child_args.size()) {
+      argv.push_back("--data-dir");  // the CLI's global option: before the subcommand
+      argv.push_back(s.child_args[++i]);
+    } else {
+      options.push_back(s.child_args[i]);
+    }
+  }
+  for (const std::string& a :
+       {std::string("sweep"), s.scenario_file, std::string("--seeds"), s.seeds_text,
+        std::string("--shard"), std::to_string(shard.index) + "/" + std::to_string(shard.count),
+        std::string("--out"), fs::absolute(s.out_dir).string(), std::string("--jobs"),
+        std::to_string(s.jobs)})
+    argv.push_back(a);
+  if (s.timeout_s > 0.0) argv.insert(argv.end(), {"--timeout", Number(s.timeout_s)});
+  if (s.keep_csv) argv.push_back("--csv");
+  for (const auto& o : options) argv.push_back(o);
+  return argv;
+}
+
+// argv as one line for a POSIX shell: each word single-quoted unless plain.
+std::string ShellLine(const json& argv) {
+  std::string line;
+  for (const auto& a : argv) {
+    const std::string w = a.get<std::string>();
+    const bool plain = !w.empty() && std::all_of(w.begin(), w.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) ||
+             (c != '\0' && std::strchr("-_./=:,+@%", c) != nullptr);
+    });
+    if (!line.empty()) line += ' ';
+    if (plain) {
+      line += w;
+    } else {
+      line += '\'';
+      for (const char c : w) line += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      line += '\'';
+    }
+  }
+  return line;
 }
 
 std::string Eta(double seconds) {
@@ -414,8 +499,10 @@ SweepResult ChildPool::Write() const {
     runs.push_back(RunEntry(seeds_[k], slots_[k].status, slots_[k].exit_code, slots_[k].signal,
                             slots_[k].wall_s, dir_));
   json doc = {{"sweep", Header(spec)}};
-  if (spec.sharded)
+  if (spec.sharded) {
     doc["shard"] = {{"index", spec.shard.index}, {"count", spec.shard.count}, {"seeds", seeds_}};
+    doc["rerun_command"] = RerunArgv(spec, spec.shard);
+  }
   doc["runs"] = runs;
   doc["aggregate"] = Aggregate(runs);
   doc["interrupted"] = interrupted_;
@@ -566,12 +653,51 @@ SweepResult MergeSweeps(const std::vector<std::string>& dirs, const std::string&
     interrupted = interrupted || s.value("interrupted", false);
     wall = std::max(wall, s.value("wall_time_s", 0.0));
   }
-  for (int k = 1; k <= count; ++k)
-    if (seen[static_cast<std::size_t>(k)] == 0)
-      throw InvalidArgument("sweep-merge: shard " + std::to_string(k) + "/" +
-                            std::to_string(count) + " is missing");
-  // Runs in the order of the seed list, as the unsharded sweep writes them.
+  // A missing shard's seeds get a "missing" run each; a shard with a seed that did not run
+  // to a summary is named too, with the command that reruns it.
   const std::vector<std::uint64_t> seeds = ParseSeedList(header["seeds"].get<std::string>());
+  json rerun = json::array();
+  const json* argv0 = nullptr;
+  for (const json& s : shards)
+    if (s.contains("rerun_command")) argv0 = &s["rerun_command"];
+  auto command = [&](int k) {
+    if (argv0 == nullptr) return std::string("(the shard files name no command: rerun with --shard ") +
+                                  std::to_string(k) + "/" + std::to_string(count) + ")";
+    json argv = *argv0;
+    for (std::size_t i = 0; i + 1 < argv.size(); ++i)
+      if (argv[i] == "--shard") argv[i + 1] = std::to_string(k) + "/" + std::to_string(count);
+    return ShellLine(argv);
+  };
+  for (int k = 1; k <= count; ++k) {
+    const std::vector<std::uint64_t> own = ShardSeeds(seeds, {k, count});
+    if (seen[static_cast<std::size_t>(k)] == 0) {
+      for (const std::uint64_t seed : own) {
+        json e = RunEntry(seed, "missing", -1, 0, 0.0, out_dir);
+        e["success_detail"] = "shard " + std::to_string(k) + "/" + std::to_string(count) +
+                              " is missing";
+        e["log"] = nullptr;
+        e["wall_time_s"] = nullptr;
+        by_seed[seed] = e;
+      }
+      rerun.push_back({{"shard", std::to_string(k) + "/" + std::to_string(count)},
+                       {"reason", "missing"},
+                       {"seeds", own},
+                       {"command", command(k)}});
+      continue;
+    }
+    json failed = json::array();
+    for (const std::uint64_t seed : own) {
+      const auto it = by_seed.find(seed);
+      if (it != by_seed.end() && it->second["status"] != "ran") failed.push_back(seed);
+    }
+    if (!failed.empty())
+      rerun.push_back({{"shard", std::to_string(k) + "/" + std::to_string(count)},
+                       {"reason", "failed"},
+                       {"seeds", own},
+                       {"failed_seeds", failed},
+                       {"command", command(k)}});
+  }
+  // Runs in the order of the seed list, as the unsharded sweep writes them.
   json runs = json::array();
   for (const std::uint64_t seed : seeds) {
     const auto it = by_seed.find(seed);
@@ -583,8 +709,10 @@ SweepResult MergeSweeps(const std::vector<std::string>& dirs, const std::string&
   doc["aggregate"] = Aggregate(runs);
   doc["interrupted"] = interrupted;
   doc["wall_time_s"] = wall;  // the longest shard: they ran side by side
+  doc["shards_to_rerun"] = rerun;
   SweepResult r = Finish(doc, fs::path(out_dir) / "sweep.json");
   r.interrupted = interrupted;
+  for (const auto& e : rerun) r.rerun_commands.push_back(e["command"].get<std::string>());
   return r;
 }
 

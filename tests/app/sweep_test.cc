@@ -234,6 +234,8 @@ limits: {max_time_s: 40, settle_s: 0.1}
   }
   static json Comparable(json j) {
     j.erase("wall_time_s");
+    j["aggregate"].erase("wall_time_s");
+    j.erase("shards_to_rerun");  // merged only
     for (auto& r : j["runs"]) r.erase("wall_time_s");
     return j;
   }
@@ -290,6 +292,8 @@ TEST_F(SweepRunTest, ShardsMergedEqualTheUnshardedSweepAndEachSeedIsReproducible
   }
   EXPECT_FALSE(fs::exists(fs::path(dir) / "sweep.json"));
   const SweepResult merged = MergeSweeps({dir}, dir);
+  EXPECT_TRUE(merged.rerun_commands.empty());
+  EXPECT_EQ(ReadJson(fs::path(dir) / "sweep.json")["shards_to_rerun"], json::array());
   EXPECT_EQ(Comparable(ReadJson(fs::path(dir) / "sweep.json")),
             Comparable(ReadJson(fs::path(dir_) / "sweep.json")));
   // The same seed in another process gives the same summary (machine fields aside).
@@ -302,14 +306,39 @@ TEST_F(SweepRunTest, ShardsMergedEqualTheUnshardedSweepAndEachSeedIsReproducible
     }
     EXPECT_EQ(a, b) << seed;
   }
-  // A shard missing, or given twice, is refused.
+  // A shard given twice is refused; a missing one is merged as "missing" seeds and named
+  // with the command that reruns it, which reruns exactly that shard.
   const std::string lonely = testing_files::ProcessTempDir() + "sweep_lonely";
   fs::remove_all(lonely);
   fs::create_directories(lonely);
   fs::copy_file(fs::path(dir) / "shard-1-of-2.json", fs::path(lonely) / "shard-1-of-2.json");
-  EXPECT_THROW(MergeSweeps({lonely}, lonely), InvalidArgument);
   EXPECT_THROW(MergeSweeps({dir, lonely}, lonely), InvalidArgument);
-  EXPECT_EQ(RunCli("sweep-merge " + lonely + " --out " + lonely), 2);
+  const SweepResult partial = MergeSweeps({lonely}, lonely);
+  EXPECT_EQ(partial.runs, 3);
+  EXPECT_EQ(partial.not_ran, 1);
+  const json pj = ReadJson(fs::path(lonely) / "sweep.json");
+  ASSERT_EQ(pj["shards_to_rerun"].size(), 1u);
+  const json& missing = pj["shards_to_rerun"][0];
+  EXPECT_EQ(missing["shard"], "2/2");
+  EXPECT_EQ(missing["reason"], "missing");
+  EXPECT_EQ(missing["seeds"], json::array({3}));
+  EXPECT_EQ(pj["runs"][1]["seed"], 3);
+  EXPECT_EQ(pj["runs"][1]["status"], "missing");
+  EXPECT_EQ(pj["runs"][1]["success"], false);
+  ASSERT_EQ(partial.rerun_commands.size(), 1u);
+  const std::string cmd = partial.rerun_commands[0];
+  EXPECT_NE(cmd.find(" sweep "), std::string::npos) << cmd;
+  EXPECT_NE(cmd.find("--shard 2/2"), std::string::npos) << cmd;
+  EXPECT_NE(cmd.find("--seeds 2-3,7"), std::string::npos) << cmd;
+  EXPECT_EQ(RunCli("sweep-merge " + lonely + " --out " + lonely), 1);
+  // Run the named command (into the lonely directory) and merge again: nothing missing.
+  const std::string rerun = cmd.substr(0, cmd.find(" --out ")) + " --out " + lonely + " --quiet" +
+                            cmd.substr(cmd.find(" --jobs "));
+  ASSERT_EQ(std::system((rerun + " > /dev/null").c_str()), 0) << rerun;
+  const SweepResult whole = MergeSweeps({lonely}, lonely);
+  EXPECT_TRUE(whole.rerun_commands.empty());
+  EXPECT_EQ(Comparable(ReadJson(fs::path(lonely) / "sweep.json")),
+            Comparable(ReadJson(fs::path(dir_) / "sweep.json")));
 }
 
 TEST_F(SweepRunTest, ChildrenThatFailOrAreKilledAreRecordedNotDropped) {

@@ -73,6 +73,8 @@ struct SweepResult {
   int not_ran = 0;    ///< crashed, timed out, could not start, or interrupted
   int successes = 0;
   bool interrupted = false;
+  /// Merged only: the command that reruns each failed or missing shard.
+  std::vector<std::string> rerun_commands;
 };
 
 /// Runs the seeds of `spec` (its shard when sharded) and writes the result
@@ -80,8 +82,10 @@ struct SweepResult {
 SweepResult RunSweep(const SweepSpec& spec, const SweepOptions& options);
 
 /// Merges the shard files (`shard-*-of-*.json`) found in `dirs` into
-/// `out_dir/sweep.json`. @throws InvalidArgument when the shards do not belong
-/// to one sweep, a shard is missing or given twice.
+/// `out_dir/sweep.json`. A missing shard's seeds are recorded as `missing`, and
+/// every missing or failed shard is named in `shards_to_rerun` with the command
+/// that reruns it. @throws InvalidArgument when the shards do not belong to one
+/// sweep or a shard is given twice.
 SweepResult MergeSweeps(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace tactus::app
