@@ -1,0 +1,149 @@
+# Every published result of docs/results.md and the README comes from an entry
+# here: a scenario file, its seeds (default: the file's own `seed`) and its sweep
+# options. `make results [FAMILY=name]` runs what is stale into results/data/
+# and regenerates the docs' tables; `guard` is the seed CI reruns and compares
+# with the data (the test `results_guard`; docs/results-data.md).
+
+# How far a guard rerun may stray from the recorded figure before CI fails.
+# Lockstep runs are deterministic: on this machine a rerun is exact; the
+# tolerances allow for another CPU's libm.
+tolerances:
+  rotation_deg: 0.05      # achieved rotation, its error, the off-axis part
+  translation_in: 0.005   # any component of the object's translation
+  sim_time_s: 0.5
+
+families:
+  table6_1:
+    title: "Seed Table 6.1: single fixed-point motions"
+    entries:
+      - scenarios: config/scenarios/table6_1
+    guard:
+      - {entry: trial3_rotate_z_pcwf}
+
+  table6_4:
+    title: "Seed Table 6.4: open loop, reconfiguring between steps"
+    entries:
+      - scenarios: config/scenarios/table6_4
+    guard:
+      - {entry: row2_z45_step15}
+
+  table6_5:
+    title: "Seed Table 6.5: closed loop"
+    entries:
+      - scenarios: config/scenarios/table6_5
+    guard:
+      - {entry: row2_111_step15}
+
+  cube_table6_2:
+    title: "Seed Table 6.2: the cube"
+    entries:
+      - scenarios: config/scenarios/cube/table6_2
+    guard:
+      - {entry: trial4_rotate_z_compliant}
+
+  goal_runs:
+    title: "The goal runs, without calibration error"
+    entries:
+      - {scenario: config/scenarios/rotate_ball_z_360.yaml}
+      - {scenario: config/scenarios/rotate_ball_axis_180.yaml}
+      - {scenario: config/scenarios/rotate_ball_z_90.yaml}
+    guard:
+      - {entry: rotate_ball_z_90}
+
+  acquire:
+    title: "Acquire the ball and lift it"
+    entries:
+      - {scenario: config/scenarios/acquire_ball.yaml}
+    guard:
+      - {entry: acquire_ball}
+
+  objects:
+    title: "Heavier and softer balls: the weight and the compliance as inputs"
+    entries:
+      - {id: heavy_ball_told_seeds, scenario: config/scenarios/ci/rotate_heavy_ball_weight.yaml, seeds: 1-5}
+      - {id: soft_ball_measured_seeds, scenario: config/scenarios/ci/rotate_soft_ball_compliance.yaml, seeds: 1-5}
+    guard:
+      - {entry: heavy_ball_told_seeds, seed: 1}
+
+  calibration:
+    title: "Zero-offset calibration by touch"
+    entries:
+      - {scenario: config/scenarios/ci/calibrate_ball.yaml}
+    guard:
+      - {entry: calibrate_ball}
+
+  goal_calibrated:
+    title: "The goal runs with calibration error, calibrated by touch first"
+    entries:
+      - {id: z360_calibrated_report, scenario: config/scenarios/goal/rotate_ball_z_360_calibrated.yaml, seeds: 1001-1100}
+      - {id: axis180_calibrated_report, scenario: config/scenarios/goal/rotate_ball_axis_180_calibrated.yaml, seeds: 1001-1100}
+      - {id: z360_calibrated_tuning, scenario: config/scenarios/goal/rotate_ball_z_360_calibrated.yaml, seeds: 1-20}
+      - {id: axis180_calibrated_tuning, scenario: config/scenarios/goal/rotate_ball_axis_180_calibrated.yaml, seeds: 1-20}
+      - {id: z30_calibrated_short, scenario: config/scenarios/ci/rotate_ball_z_30_calibrated.yaml}
+    guard:
+      - {entry: z30_calibrated_short}
+
+  goal_uncalibrated:
+    title: "The goal runs with calibration error, not calibrated"
+    entries:
+      - {id: z360_report, scenario: config/scenarios/goal/rotate_ball_z_360.yaml, seeds: 1001-1100}
+      - {id: axis180_report, scenario: config/scenarios/goal/rotate_ball_axis_180.yaml, seeds: 1001-1100}
+      - {id: z90_closed_tuning, scenario: config/scenarios/goal/compare_z90_closed.yaml, seeds: 1-20}
+      - {id: z90_open_tuning, scenario: config/scenarios/goal/compare_z90_open.yaml, seeds: 1-20}
+    guard:
+      - {entry: z90_closed_tuning, seed: 1}
+
+  rolling:
+    title: "Rolling reconfiguration (the seed's method)"
+    entries:
+      - scenarios: config/scenarios/rolling
+      - {scenario: config/scenarios/ci/rotate_ball_z_10_rolling.yaml}
+      - {scenario: config/scenarios/ci/rotate_ball_z_10_rolling_pairs.yaml}
+      - {scenario: config/scenarios/ci/rotate_ball_three_fingers_rolling.yaml}
+      - {id: z45_rolling_seeds, scenario: config/scenarios/rolling/table6_4_row2_z45_step15.yaml, seeds: 1-10}
+      - {id: z10_rolling_offsets_seeds, scenario: config/scenarios/ci/rotate_ball_z_10_rolling.yaml, seeds: 1-10,
+         options: {zero_offset_deg: 0.5, pad_noise_sigma_v: 0.002}}
+    guard:
+      - {entry: rotate_ball_z_10_rolling_pairs}
+
+  cube:
+    title: "The cube past one step: faces, edges, face switches"
+    entries:
+      - {scenario: config/scenarios/ci/cube_faces_steps_without_regrasp.yaml}
+      - {id: faces_60_offsets_seeds, scenario: config/scenarios/ci/cube_faces_steps_without_regrasp.yaml, seeds: 1-10,
+         options: {zero_offset_deg: 0.5, pad_noise_sigma_v: 0.002}}
+      - {scenario: config/scenarios/ci/cube_faces_past_reach.yaml}
+      - {scenario: config/scenarios/ci/cube_rolling_faces.yaml}
+      - {id: rolling_faces_offsets_seeds, scenario: config/scenarios/ci/cube_rolling_faces.yaml, seeds: 1-10,
+         options: {zero_offset_deg: 0.5, pad_noise_sigma_v: 0.002}}
+      - {scenario: config/scenarios/ci/cube_rolling_faces_three_fingers.yaml}
+      - {id: edge_rolling_seeds, scenario: config/scenarios/ci/cube_edge_rolling.yaml, seeds: 1-10}
+      - {id: edge_rolling_30_seeds, scenario: config/scenarios/ci/cube_edge_rolling_30.yaml, seeds: 1-10}
+      - {scenario: config/scenarios/cube/face_switch_2_to_5.yaml}
+      - {scenario: config/scenarios/cube/face_switch_brackets_2_to_5.yaml}
+      - {id: face_switch_brackets_offsets_seeds, scenario: config/scenarios/cube/face_switch_brackets_2_to_5.yaml,
+         seeds: 1-10, options: {zero_offset_deg: 0.5, pad_noise_sigma_v: 0.002}}
+      - {scenario: config/scenarios/ci/cube_face_switch_2_to_5.yaml}
+    guard:
+      - {entry: edge_rolling_seeds, seed: 1}
+
+# The README's table of results: one row per entry, its figure rendered from the data.
+readme:
+  - {capability: "Acquire the ball and lift it (seed C.8)", entry: acquire/acquire_ball, show: lift, anchor: "#the-seeds-tables"}
+  - {capability: "One fixed-point rotation, seed Table 6.1", entry: table6_1/trial3_rotate_z_pcwf, show: seed_rotation, anchor: "#table-61"}
+  - {capability: "Open loop, seed Table 6.4", entry: table6_4/row1_z60_step10, show: seed_rotation, anchor: "#table-64"}
+  - {capability: "Closed loop, seed Table 6.5", entry: table6_5/row1_z_step10, show: seed_rotation, anchor: "#table-65"}
+  - {capability: "The cube, seed Table 6.2", entry: cube_table6_2/trial4_rotate_z_compliant, show: seed_rotation, anchor: "#table-62-the-cube"}
+  - {capability: "A full turn of the ball, then released", entry: goal_runs/rotate_ball_z_360, show: rotation, anchor: "#the-goal-runs"}
+  - {capability: "Half a turn about (−1, 1, 1)", entry: goal_runs/rotate_ball_axis_180, show: rotation, anchor: "#the-goal-runs"}
+  - {capability: "360° about z with ±0.5° zero offsets and pad noise, calibrated by touch first, report seeds", entry: goal_calibrated/z360_calibrated_report, show: sweep, anchor: "#calibrated-by-touch-first"}
+  - {capability: "180° about (−1, 1, 1), the same", entry: goal_calibrated/axis180_calibrated_report, show: sweep, anchor: "#calibrated-by-touch-first"}
+  - {capability: "Zero-offset calibration by touch", entry: calibration/calibrate_ball, show: calibration, anchor: "#calibrated-by-touch-first"}
+  - {capability: "Fingers rolled home by Lie brackets (the seed's method), seeds 1–10", entry: rolling/z45_rolling_seeds, show: sweep, anchor: "#rolling-reconfiguration"}
+  - {capability: "The cube on its faces past one step, seeds 1–10 with zero offsets", entry: cube/faces_60_offsets_seeds, show: sweep, anchor: "#the-cube-past-one-step"}
+  - {capability: "The cube on its edges, fingers rolled on the edges, seeds 1–10", entry: cube/edge_rolling_seeds, show: sweep, anchor: "#the-cube-past-one-step"}
+  - {capability: "The cube's orientation by touch, fingers rolled on the faces", entry: cube/cube_rolling_faces, show: rotation, anchor: "#the-cube-past-one-step"}
+  - {capability: "A finger over an edge onto the next face (seed 6.3.2)", entry: cube/face_switch_2_to_5, show: outcome, anchor: "#the-cube-past-one-step"}
+  - {capability: "The same between Lie brackets (seed Figs. 6.16–6.17)", entry: cube/face_switch_brackets_2_to_5, show: outcome, anchor: "#the-cube-past-one-step"}
+  - {capability: "A 3 kg ball, its weight an input of the slip controller (seed 6.4.2), seeds 1–5", entry: objects/heavy_ball_told_seeds, show: sweep, anchor: "#heavier-and-softer-balls"}
+  - {capability: "A soft ball (2000 N/m), its compliance measured (seed 6.4.2), seeds 1–5", entry: objects/soft_ball_measured_seeds, show: sweep, anchor: "#heavier-and-softer-balls"}

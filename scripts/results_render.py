@@ -1,0 +1,296 @@
+"""The docs side of scripts/results.py: rewrites the generated blocks of docs/results.md
+and README.md from results/data/ (docs/results-data.md).
+
+A generated block is
+
+    <!-- results: KIND ARG... -->
+    ...anything, replaced...
+    <!-- /results -->
+
+with KIND one of
+    seed_table FAMILY         one row per entry: the command, the seed's result, ours
+    sweeps FAMILY [ENTRY...]  one row per entry over its seeds: success, drops, errors
+    runs FAMILY [ENTRY...]    one row per single-seed entry: rotation, rolls, drops, times
+    calibration FAMILY ENTRY  the touch calibration's accuracy
+    families                  every family: entries, seeds, wall time, commits
+    readme                    the README's table of results (results/families.yaml `readme`)
+Every table says the commit its figures were measured at.
+"""
+import json
+import math
+import os
+import re
+import sys
+
+import seed_tables  # the command and the seed's result, read from the scenario file
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEG = 180.0 / math.pi
+INCH = 0.0254
+BLOCK = re.compile(r"(<!-- results: ([^>]*?) -->\n)(.*?)(<!-- /results -->)", re.S)
+
+
+def load(data_dir, family, eid):
+    path = os.path.join(data_dir, family, eid + ".json")
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except FileNotFoundError:
+        return None
+
+
+def commits(docs):
+    revs = []
+    for d in docs:
+        for r in (d or {}).get("runs", []):
+            rev = r.get("git_revision") or "unknown"
+            if rev not in revs:
+                revs.append(rev)
+    return revs
+
+
+def provenance(docs, family):
+    docs = [d for d in docs if d]
+    if not docs:
+        return f"*Not measured yet: `make results FAMILY={family}`.*"
+    revs = commits(docs)
+    m = docs[0]["measured"]
+    wall = sum(d["aggregate"]["wall_time_s"].get("total", 0) for d in docs)
+    dates = sorted({r.get("measured_on", "?") for d in docs for r in d["runs"]})
+    return (f"*Measured at {', '.join('`' + r[:12] + '`' for r in revs)} "
+            f"({m['build_type']}, {m['machine']['cores']} cores, {dates[0]}"
+            f"{'' if len(dates) == 1 else ' to ' + dates[-1]}); "
+            f"`make results FAMILY={family}`, {fmt_minutes(wall)} of run time.*")
+
+
+def fmt_minutes(s):
+    return f"{s:.0f} s" if s < 120 else f"{s / 60:.0f} min" if s < 7200 else f"{s / 3600:.1f} h"
+
+
+def deg(rad, digits=1):
+    return "—" if rad is None else f"{rad * DEG:.{digits}f}°"
+
+
+def single(doc):
+    return doc["runs"][0] if doc and doc.get("runs") else None
+
+
+def outcome_text(run):
+    o = run.get("object") or {}
+    text = run.get("outcome", "?") + (f" ({run['reason']})" if run.get("reason") else "")
+    if o.get("dropped") and run.get("outcome") == "completed":
+        text = "dropped (every step ran)"
+    return text
+
+
+def seed_table(family, data_dir, fams):
+    fam = fams[family]
+    rows = ["| scenario | command | seed | tactus | error to command | outcome | dropped | sim time |",
+            "|---|---|---|---|---|---|---|---|"]
+    docs = []
+    for eid, e in fam["entries"].items():
+        doc = load(data_dir, family, eid)
+        docs.append(doc)
+        path = os.path.join(ROOT, e["scenario"])
+        cmd = seed_tables.command(path)
+        if cmd["kind"] == "rotate":
+            c = (f"{cmd['angle_deg']:g}° about {cmd['axis']}, steps ≤ {cmd['step_deg']:g}°, "
+                 f"{cmd['model']}, {cmd['loop']} loop")
+        else:
+            c = f"translate {cmd['displacement_in']} in, {cmd['model']}"
+        run = single(doc)
+        if run is None:
+            rows.append(f"| `{os.path.basename(path)}` | {c} | {seed_tables.seed_result(path)} | "
+                        "not measured | | | | |")
+            continue
+        got, err = seed_tables.describe(cmd, run)
+        o = run.get("object") or {}
+        rows.append(f"| `{os.path.basename(path)}` | {c} | {seed_tables.seed_result(path)} | {got} | "
+                    f"{err} | {outcome_text(run)} | {'yes' if o.get('dropped') else 'no'} | "
+                    f"{run.get('sim_time_s', 0):.0f} s |")
+    return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
+
+
+def sweeps(family, data_dir, fams, ids):
+    fam = fams[family]
+    rows = ["| entry | scenario | seeds | success (criterion, held) | completed and held | dropped | "
+            "other faults | error (mean, s.d., range) | \\|error\\| median, p95 | sim time per run | "
+            "wall time per run |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
+    docs = []
+    for eid in ids or [i for i, e in fam["entries"].items() if len(e["seeds"]) > 1]:
+        e = fam["entries"][eid]
+        doc = load(data_dir, family, eid)
+        docs.append(doc)
+        opts = ", ".join(f"{k} {v:g}" for k, v in e["options"].items())
+        scen = f"`{os.path.relpath(e['scenario'], 'config/scenarios')}`" + (f" ({opts})" if opts else "")
+        if not doc:
+            rows.append(f"| {eid} | {scen} | {len(e['seeds'])} | not measured | | | | | | | |")
+            continue
+        a = doc["aggregate"]
+        n = a["seeds"]
+        part = "" if a["measured"] == n else f" (**{a['measured']} of {n} measured**)"
+        lo, hi = a["success_wilson95"]
+        err = a.get("error_deg")
+        e1 = (f"{err['mean']:+.2f}°, {err['sd']:.2f}°, {err['min']:+.2f}° … {err['max']:+.2f}°"
+              if err else "—")
+        e2 = f"{err['abs_median']:.2f}°, {err['abs_p95']:.2f}°" if err else "—"
+        st, wt = a["sim_time_s"], a["wall_time_s"]
+        rows.append(f"| {eid} | {scen} | {doc['seeds']}{part} | **{a['successes']}/{a['measured']}** "
+                    f"(Wilson {lo * 100:.0f}–{hi * 100:.0f} %) | {a['completed_held']}/{a['measured']} | "
+                    f"{a['dropped']} | {a['faulted']} | {e1} | {e2} | "
+                    f"{st.get('p50', 0):.0f} s (max {st.get('max', 0):.0f} s) | "
+                    f"{wt.get('p50', 0):.0f} s (max {wt.get('max', 0):.0f} s) |")
+    return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
+
+
+def runs(family, data_dir, fams, ids):
+    fam = fams[family]
+    rows = ["| entry | scenario | rotation | error to command | off the axis | reconfigurations "
+            "(rolled, regrasped, rolls refused) | outcome | dropped | sim time | wall time |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
+    docs = []
+    for eid in ids or [i for i, e in fam["entries"].items() if len(e["seeds"]) == 1]:
+        e = fam["entries"][eid]
+        doc = load(data_dir, family, eid)
+        docs.append(doc)
+        run = single(doc)
+        scen = f"`{os.path.relpath(e['scenario'], 'config/scenarios')}`"
+        if run is None:
+            rows.append(f"| {eid} | {scen} | not measured | | | | | | | |")
+            continue
+        o = run.get("object") or {}
+        rc = run.get("reconfigurations") or {}
+        err = o.get("rotation_error_rad")
+        rows.append(f"| {eid} | {scen} | {deg(o.get('rotation_about_axis_rad'), 2)} | "
+                    f"{'—' if err is None else f'{err * DEG:+.2f}°'} | {deg(o.get('off_axis_rotation_rad'), 2)} | "
+                    f"{rc.get('rolled', 0)}, {rc.get('regrasped', 0)}, {rc.get('rolls_refused', 0)} | "
+                    f"{outcome_text(run)} | {'yes' if o.get('dropped') else 'no'} | "
+                    f"{run.get('sim_time_s', 0):.0f} s | {run.get('wall_time_s', 0):.0f} s |")
+    return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
+
+
+def calibration(family, data_dir, fams, ids):
+    eid = ids[0]
+    doc = load(data_dir, family, eid)
+    run = single(doc)
+    if run is None or not run.get("calibration"):
+        return provenance([doc], family) + "\n"
+    c = run["calibration"]
+    mm = lambda xs: f"{min(xs) * 1e3:.2f}–{max(xs) * 1e3:.2f} mm"
+    rows = ["| touches | rms residual (nominal model) | finger-centre error (uncalibrated) | "
+            "grasp-shape error (uncalibrated) | joints 1–5 rms error (uncalibrated) | ball moved |",
+            "|---|---|---|---|---|---|",
+            f"| {c['touches']} | {c['rms_residual_m'] * 1e3:.3f} mm ({c['rms_residual_before_m'] * 1e3:.1f} mm) | "
+            f"{mm(c['fingertip_error_m'])} ({mm(c['fingertip_error_uncalibrated_m'])}) | "
+            f"{mm(c['grasp_shape_error_m'])} ({mm(c['grasp_shape_error_uncalibrated_m'])}) | "
+            f"{c['rms_error_j1_5_rad'] * DEG:.2f}° ({c['rms_uncalibrated_j1_5_rad'] * DEG:.2f}°) | "
+            f"{c['max_object_displacement_m'] * 1e3:.2f} mm |"]
+    return (f"`{fams[family]['entries'][eid]['scenario']}`, sim seed {run['seed']}:\n\n"
+            + "\n".join(rows) + "\n\n" + provenance([doc], family) + "\n")
+
+
+def families_table(data_dir, fams):
+    rows = ["| family | what | entries | runs recorded | run time recorded | measured at |",
+            "|---|---|---|---|---|---|"]
+    for name, fam in fams.items():
+        docs = [load(data_dir, name, eid) for eid in fam["entries"]]
+        want = sum(len(e["seeds"]) for e in fam["entries"].values())
+        have = sum(len(d["runs"]) for d in docs if d)
+        wall = sum(d["aggregate"]["wall_time_s"].get("total", 0) for d in docs if d)
+        revs = commits(docs)
+        rows.append(f"| `{name}` | {fam['title']} | {len(fam['entries'])} | {have} of {want} | "
+                    f"{fmt_minutes(wall)} | {', '.join('`' + r[:12] + '`' for r in revs) or '—'} |")
+    return "\n".join(rows) + "\n"
+
+
+def readme(data_dir, fams, spec):
+    rows = ["| capability | scenario file | measured result (commit) |", "|---|---|---|"]
+    for i, r in enumerate(spec):
+        family, eid = r["entry"].split("/")
+        e = fams[family]["entries"][eid]
+        doc = load(data_dir, family, eid)
+        link = f"[`{os.path.relpath(e['scenario'], 'config/scenarios')}`]({e['scenario']})"
+        text = readme_result(r["show"], doc, e)
+        rev = ", ".join(x[:7] for x in commits([doc])) or "not measured"
+        anchor = r.get("anchor", "")
+        rows.append(f"| {r['capability']} | {link} | {text} ([results](docs/results.md{anchor}), {rev}) |")
+    return "\n".join(rows) + "\n"
+
+
+def readme_result(show, doc, e):
+    if not doc or not doc.get("runs"):
+        return "not measured yet"
+    if show == "sweep":
+        a = doc["aggregate"]
+        lo, hi = a["success_wilson95"]
+        part = "" if a["measured"] == a["seeds"] else f" (**{a['measured']} of {a['seeds']} seeds measured so far**)"
+        return (f"{a['successes']}/{a['measured']} succeeded{part} (Wilson {lo * 100:.0f}–{hi * 100:.0f} %), "
+                f"{a['dropped']} dropped")
+    run = doc["runs"][0]
+    o = run.get("object") or {}
+    if show == "rotation":
+        got = o.get("rotation_about_axis_rad")
+        want = o.get("rotation_commanded_rad")
+        return (f"{deg(got)} of {deg(want, 0)}, {'dropped' if o.get('dropped') else 'not dropped'}, "
+                f"{run.get('outcome')}")
+    if show == "seed_rotation":
+        path = os.path.join(ROOT, e["scenario"])
+        return (f"{deg(o.get('rotation_about_axis_rad'))} of {deg(o.get('rotation_commanded_rad'), 0)}; "
+                f"the seed: {seed_tables.seed_result(path)}")
+    if show == "lift":
+        t = o.get("translation_m") or [0, 0, 0]
+        return (f"lifted {t[2]:.3f} m [{t[2] / INCH:.2f} in], "
+                f"{'dropped' if o.get('dropped') else 'not dropped'}")
+    if show == "outcome":
+        return (f"{run.get('outcome')}, {'dropped' if o.get('dropped') else 'not dropped'}, "
+                f"the object turned {deg(o.get('rotation_angle_rad'), 2)}")
+    if show == "calibration":
+        c = run["calibration"]
+        return (f"rms residual {c['rms_residual_m'] * 1e3:.3f} mm; finger-centre error "
+                f"{min(c['fingertip_error_m']) * 1e3:.2f}–{max(c['fingertip_error_m']) * 1e3:.2f} mm, "
+                f"uncalibrated {min(c['fingertip_error_uncalibrated_m']) * 1e3:.1f}–"
+                f"{max(c['fingertip_error_uncalibrated_m']) * 1e3:.1f} mm")
+    raise ValueError(f"readme: unknown show '{show}'")
+
+
+def render_block(args, data_dir, fams, spec):
+    kind, rest = args[0], args[1:]
+    if kind == "seed_table":
+        return seed_table(rest[0], data_dir, fams)
+    if kind == "sweeps":
+        return sweeps(rest[0], data_dir, fams, rest[1:])
+    if kind == "runs":
+        return runs(rest[0], data_dir, fams, rest[1:])
+    if kind == "calibration":
+        return calibration(rest[0], data_dir, fams, rest[1:])
+    if kind == "families":
+        return families_table(data_dir, fams)
+    if kind == "readme":
+        return readme(data_dir, fams, spec)
+    raise ValueError(f"unknown block kind '{kind}'")
+
+
+def render(families, data_dir, check=False, readme_spec=None, files=("docs/results.md", "README.md")):
+    changed = []
+    for rel in files:
+        path = os.path.join(ROOT, rel)
+        with open(path) as f:
+            text = f.read()
+
+        def sub(m):
+            args = m.group(2).split()
+            for a in args[1:2]:
+                if args[0] not in ("families", "readme") and a not in families:
+                    sys.exit(f"results: {rel}: block '{m.group(2)}': no family '{a}'")
+            return m.group(1) + render_block(args, data_dir, families, readme_spec or []) + m.group(4)
+
+        new = BLOCK.sub(sub, text)
+        if new != text:
+            changed.append(rel)
+            if not check:
+                with open(path, "w") as f:
+                    f.write(new)
+    verb = "would change" if check else "rewrote"
+    print(f"results: {verb} {', '.join(changed) if changed else 'nothing'}", file=sys.stderr)
+    return 1 if check and changed else 0
