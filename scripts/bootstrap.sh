@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages tactus needs to build and test. Idempotent:
 # installs only what is missing, and says what. Works as root (no sudo
-# needed) or through sudo. Usage: scripts/bootstrap.sh [--check]
+# needed) or through sudo. Usage: scripts/bootstrap.sh [--slurm] [--check]
+#   --slurm   also the single-node Slurm of the sweep test (ctest -L slurm);
+#             not needed to build or for the default test run.
 #   --check   only report what is missing; exit 1 if anything is.
 set -euo pipefail
 
@@ -39,8 +41,23 @@ PACKAGES=(
   "python3-matplotlib  the plots of scenario reports (scripts/tactus_report.py)"
 )
 
+# With --slurm only: a Slurm controller, node daemon and client, and munge
+# (its authentication), for tests/apps/slurm_sweep_test.sh, which runs
+# scripts/sweep_slurm.sh on a Slurm it starts itself (the packages' own
+# services are not used).
+SLURM_PACKAGES=(
+  "slurm-wlm           slurmctld, slurmd and sbatch/squeue/sinfo (the Slurm sweep test)"
+  "munge               Slurm's authentication (the Slurm sweep test)"
+)
+
 check_only=0
-[[ "${1:-}" == "--check" ]] && check_only=1
+for arg in "$@"; do
+  case "$arg" in
+    --check) check_only=1 ;;
+    --slurm) PACKAGES+=("${SLURM_PACKAGES[@]}") ;;
+    *) echo "usage: $0 [--slurm] [--check]" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for entry in "${PACKAGES[@]}"; do
