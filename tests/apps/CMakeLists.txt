@@ -33,3 +33,11 @@ if(TACTUS_TSAN)
   set_tests_properties(DaemonRealtimeUnderTsan PROPERTIES LABELS "tsan;e2e" SKIP_RETURN_CODE 77
                        TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+
+# scripts/sweep_slurm.sh on a single-node Slurm that the test starts in a
+# temporary directory: the merged sweep.json against a local sweep. Label slurm
+# only; it exits 77 (skipped) unless `scripts/bootstrap.sh --slurm` installed
+# Slurm and munge, so the default run passes without them.
+add_test(NAME SlurmSweep
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:tactus_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(SlurmSweep PROPERTIES LABELS "slurm" SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
