@@ -23,7 +23,8 @@
 # with 1 it fits on any node (one seed is one single-threaded child), and the
 # parallelism comes from the shards, which the scheduler spreads over the
 # cluster. A larger CPUS never starts on a partition whose nodes have fewer
-# cores. On resubmit, CPUS (when set) replaces the --jobs of the recorded command.
+# cores. On resubmit a job gets as many cores as the --jobs of its recorded
+# command, or CPUS (when set), which then replaces that --jobs.
 set -euo pipefail
 
 usage() {
