@@ -2,6 +2,8 @@
 #   make demo    bootstrap, build, and run the main job
 #   make check   bootstrap, build, and run the tests
 #   make tsan    the real-time daemon test on a ThreadSanitizer build of tactusd
+#   make results [FAMILY="f1 f2"]   rerun what is stale of the published results and
+#                render docs/results.md and the README from results/data (hours; resumable)
 # Both configure and build as needed; BUILD_DIR and JOBS may be overridden.
 
 BUILD_DIR ?= build
@@ -9,7 +11,7 @@ BUILD_TYPE ?= RelWithDebInfo
 JOBS ?= $(shell nproc)
 CTEST_ARGS ?=
 
-.PHONY: demo check tsan build configure bootstrap bench format tidy clean
+.PHONY: demo check tsan results slurm-test build configure bootstrap bench format tidy clean
 
 bootstrap:
 	@scripts/bootstrap.sh
@@ -39,6 +41,18 @@ tsan: build
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" > /dev/null
 	cmake --build $(TSAN_DIR) -j $(JOBS) --target tactusd
 	tests/apps/daemon_tsan_test.sh $(TSAN_DIR)/apps/tactusd/tactusd $(BUILD_DIR)/apps/tactus/tactus config
+
+# Every scenario a published figure comes from (results/families.yaml), the
+# stale (scenario, seed) runs only, JOBS at a time; then the docs from the data.
+FAMILY ?=
+results: build
+	scripts/results.py run $(foreach f,$(FAMILY),--family $(f)) --jobs $(JOBS)
+	scripts/results.py render
+
+# A sweep as a Slurm job array on a single-node Slurm the test starts itself.
+slurm-test: build
+	scripts/bootstrap.sh --slurm
+	ctest --test-dir $(BUILD_DIR) --output-on-failure -L slurm
 
 bench: build
 	@for b in $(BUILD_DIR)/tests/benchmarks/tactus_bench_*; do \

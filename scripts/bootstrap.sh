@@ -39,6 +39,7 @@ PACKAGES=(
   "iproute2            network namespaces for the UDP multicast end-to-end test"
   "rt-tests            cyclictest, for scripts/latency_vs_cyclictest.sh"
   "python3-matplotlib  the plots of scenario reports (scripts/tactus_report.py)"
+  "python3-yaml        results/families.yaml (scripts/results.py, make results)"
 )
 
 # With --slurm only: a Slurm controller, node daemon and client, and munge

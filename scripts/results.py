@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Reruns the scenarios every published figure comes from, and renders the docs from the data.
 
-    scripts/results.py run    [--family F ...] [--jobs N] [--shard i/n] [--force]
+    scripts/results.py run    [--family F ...] [--jobs N] [--shard i/n] [--force] [--guard-only]
     scripts/results.py render [--check]
     scripts/results.py guard  [--family F ...] [--jobs N] [--data DIR]
     scripts/results.py status [--family F ...]
@@ -21,6 +21,7 @@ families.yaml (the CI test `results_guard`). `status` lists what is stale.
 import argparse
 import concurrent.futures as cf
 import datetime
+import fcntl
 import hashlib
 import json
 import math
@@ -338,6 +339,19 @@ def quantiles(values, total=False):
     return q
 
 
+def record(data_dir, entry, run, meta):
+    """Adds one finished run to its entry's data file. Under a lock on the file, read
+    again first: several processes (shards of a job array) may write one entry."""
+    path = data_path(data_dir, entry)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path + ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        old = load_data(data_dir, entry) or {}
+        runs = {r["seed"]: r for r in old.get("runs", [])}
+        runs[run["seed"]] = run
+        write_data(data_dir, entry, runs, meta)
+
+
 def write_data(data_dir, entry, runs_by_seed, meta):
     runs = [runs_by_seed[s] for s in entry["seeds"] if s in runs_by_seed]
     doc = {"family": entry["family"], "id": entry["id"], "scenario": entry["scenario"],
@@ -373,13 +387,15 @@ def select(families, names):
     return {n: f for n, f in families.items() if not names or n in names}
 
 
-def stale_tasks(fams, data_dir, binary, inputs, force):
+def stale_tasks(fams, data_dir, binary, inputs, force, guard_only=False):
     tasks, fresh = [], 0
     for fam in fams.values():
         for entry in fam["entries"].values():
             old = load_data(data_dir, entry) or {}
             have = {r["seed"]: r for r in old.get("runs", [])}
             for seed in entry["seeds"]:
+                if guard_only and (entry["id"], seed) not in fam["guard"]:
+                    continue
                 key = run_key(binary, inputs, entry, seed)
                 if not force and have.get(seed, {}).get("key") == key:
                     fresh += 1
@@ -394,7 +410,7 @@ def cmd_run(args, families):
     if not os.access(tactus, os.X_OK):
         fail(f"{args.tactus} is not an executable (build first: make build)")
     binary, inputs = binary_hash(tactus), inputs_hash()
-    tasks, fresh = stale_tasks(fams, args.data, binary, inputs, args.force)
+    tasks, fresh = stale_tasks(fams, args.data, binary, inputs, args.force, args.guard_only)
     if args.shard:
         i, n = (int(x) for x in args.shard.split("/"))
         tasks = tasks[i - 1::n]
@@ -405,11 +421,6 @@ def cmd_run(args, families):
     meta_common = {"build_type": build_type(tactus), "machine": machine(), "binary_sha256": binary,
                    "inputs_sha256": inputs}
     lock = threading.Lock()
-    state = {}  # entry id -> (entry, runs by seed)
-    for entry, _, _ in tasks:
-        old = load_data(args.data, entry) or {}
-        state.setdefault((entry["family"], entry["id"]),
-                         (entry, {r["seed"]: r for r in old.get("runs", [])}))
     cache = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(tactus))), "results-runs")
     t0, done, failed = time.monotonic(), 0, 0
 
@@ -430,9 +441,7 @@ def cmd_run(args, families):
                 with lock:
                     done += 1
                     failed += run.get("outcome") in ("crashed", "error")
-                    _, runs = state[(entry["family"], entry["id"])]
-                    runs[seed] = run
-                    write_data(args.data, entry, runs, meta_common)
+                    record(args.data, entry, run, meta_common)
                     el = time.monotonic() - t0
                     eta = el / done * (len(tasks) - done)
                     obj = run.get("object") or {}
@@ -549,6 +558,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--shard", help="run only every n-th stale seed, starting at the i-th (i/n)")
     ap.add_argument("--force", action="store_true", help="rerun fresh seeds too")
+    ap.add_argument("--guard-only", action="store_true", help="run: only the guard seeds of each family")
     ap.add_argument("--families", default=os.path.join(ROOT, "results/families.yaml"))
     ap.add_argument("--data", default=os.path.join(ROOT, "results/data"))
     ap.add_argument("--check", action="store_true", help="render: exit 1 if the docs would change")

@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""Tests of scripts/results.py: the cache key, the data files, and that the CI
+guard fails on a changed result.
+
+    tests/results/results_test.py TACTUS_BINARY
+"""
+import copy
+import io
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import results  # noqa: E402
+
+TACTUS = None
+SCRIPT = os.path.join(ROOT, "scripts", "results.py")
+
+
+def fake_binary(path, revision, body=b"code"):
+    field = revision.encode().ljust(results.REVISION_WIDTH, b"\0")
+    note = results.BUILD_ID_NOTE + os.urandom(20)
+    with open(path, "wb") as f:
+        f.write(b"\x7fELF" + note + body + results.REVISION_MARKER + field + b"tail")
+
+
+class BinaryHashTest(unittest.TestCase):
+    def test_same_code_at_two_commits_hashes_the_same(self):
+        with tempfile.TemporaryDirectory() as d:
+            a, b, c = (os.path.join(d, n) for n in "abc")
+            fake_binary(a, "988384c7998d")
+            fake_binary(b, "0123456789ab-dirty")
+            fake_binary(c, "988384c7998d", body=b"Code")
+            self.assertEqual(results.binary_hash(a), results.binary_hash(b))
+            self.assertNotEqual(results.binary_hash(a), results.binary_hash(c))
+
+    def test_the_real_binary_has_its_revision_field(self):
+        h = results.binary_hash(TACTUS)
+        self.assertEqual(len(h), 64)
+
+    def test_a_key_changes_with_seed_options_and_inputs(self):
+        e = {"scenario": "config/scenarios/acquire_ball.yaml", "options": {}}
+        k = results.run_key("b", "i", e, 1)
+        self.assertNotEqual(k, results.run_key("b", "i", e, 2))
+        self.assertNotEqual(k, results.run_key("b", "j", e, 1))
+        self.assertNotEqual(k, results.run_key("c", "i", e, 1))
+        self.assertNotEqual(k, results.run_key("b", "i", {**e, "options": {"zero_offset_deg": 0.5}}, 1))
+
+
+class FamiliesTest(unittest.TestCase):
+    def test_the_shipped_families_load_and_every_family_has_a_guard(self):
+        fams, tol = results.load_families(os.path.join(ROOT, "results/families.yaml"))
+        self.assertIn("table6_1", fams)
+        for name, fam in fams.items():
+            self.assertTrue(fam["guard"], name)
+        self.assertGreater(tol["rotation_deg"], 0)
+
+    def test_bad_files_are_refused_with_the_field(self):
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml", dir=ROOT, delete=False) as f:
+            f.write("families:\n  x:\n    entries:\n      - {scenario: no/such.yaml}\n")
+        try:
+            p = subprocess.run([sys.executable, SCRIPT, "status", "--families", f.name],
+                               capture_output=True, text=True)
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("families.x.entries[0]", p.stderr)
+            self.assertIn("no/such.yaml", p.stderr)
+        finally:
+            os.unlink(f.name)
+
+    def test_aggregate_counts_and_quantiles(self):
+        run = lambda s, err, dropped=False, outcome="completed": {
+            "seed": s, "outcome": outcome, "wall_time_s": s, "sim_time_s": 10.0 * s,
+            "success": {"passed": outcome == "completed" and not dropped and abs(err) < 5},
+            "object": {"rotation_error_rad": math.radians(err), "dropped": dropped}}
+        a = results.aggregate([run(1, 1.0), run(2, -2.0), run(3, 7.0, dropped=True),
+                               run(4, 0.5, outcome="failed")], 5)
+        self.assertEqual((a["seeds"], a["measured"], a["successes"]), (5, 4, 2))
+        self.assertEqual((a["dropped"], a["completed_held"], a["faulted"]), (1, 2, 1))
+        self.assertAlmostEqual(a["error_deg"]["max"], 7.0)
+        self.assertAlmostEqual(a["error_deg"]["abs_median"], 1.0)
+        self.assertEqual(a["wall_time_s"]["total"], 10)
+
+
+class GuardTest(unittest.TestCase):
+    """The guard itself: the recorded data passes, a changed figure fails."""
+
+    def guard(self, data):
+        return subprocess.run([sys.executable, SCRIPT, "guard", "--family", "table6_1",
+                               "--tactus", TACTUS, "--data", data, "--jobs", "1"],
+                              capture_output=True, text=True)
+
+    def test_recorded_data_passes_and_a_changed_result_fails(self):
+        with tempfile.TemporaryDirectory() as d:
+            data = os.path.join(d, "data")
+            shutil.copytree(os.path.join(ROOT, "results/data"), data)
+            p = self.guard(data)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("as recorded", p.stderr)
+            path = os.path.join(data, "table6_1", "trial3_rotate_z_pcwf.json")
+            with open(path) as f:
+                doc = json.load(f)
+            for change, words in ((("object", "rotation_about_axis_rad"), "rotation_about_axis_rad"),
+                                  (("object", "dropped"), "dropped"),
+                                  (("outcome",), "outcome")):
+                bad = copy.deepcopy(doc)
+                run = bad["runs"][0]
+                if change == ("object", "rotation_about_axis_rad"):
+                    run["object"]["rotation_about_axis_rad"] += math.radians(0.1)
+                elif change == ("object", "dropped"):
+                    run["object"]["dropped"] = not run["object"]["dropped"]
+                else:
+                    run["outcome"] = "failed"
+                with open(path, "w") as f:
+                    json.dump(bad, f)
+                p = self.guard(data)
+                self.assertEqual(p.returncode, 1, p.stderr)
+                self.assertIn("CHANGED", p.stderr)
+                self.assertIn(words, p.stderr)
+            # Within the tolerance is not a change.
+            ok = copy.deepcopy(doc)
+            ok["runs"][0]["object"]["rotation_about_axis_rad"] += math.radians(0.01)
+            with open(path, "w") as f:
+                json.dump(ok, f)
+            self.assertEqual(self.guard(data).returncode, 0)
+
+    def test_a_missing_record_is_an_error_that_names_the_command(self):
+        with tempfile.TemporaryDirectory() as d:
+            p = self.guard(d)
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("make results FAMILY=table6_1", p.stderr)
+
+
+class RenderTest(unittest.TestCase):
+    def test_the_docs_are_rendered_from_the_data(self):
+        p = subprocess.run([sys.executable, SCRIPT, "render", "--check"], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, "docs/results.md or README.md differ from results/data: "
+                         "run scripts/results.py render\n" + p.stderr)
+
+
+if __name__ == "__main__":
+    TACTUS = os.path.abspath(sys.argv.pop(1))
+    unittest.main()
