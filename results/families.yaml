@@ -12,6 +12,10 @@ tolerances:
   translation_in: 0.005   # any component of the object's translation
   sim_time_s: 0.5
 
+# An entry's `patch` is merged into its scenario file (mappings key by key, lists
+# such as `steps` replaced) to make a variant; top-level keys starting with x-
+# may hold YAML anchors for such patches and are not read otherwise.
+
 families:
   table6_1:
     title: "Seed Table 6.1: single fixed-point motions"
@@ -57,11 +61,45 @@ families:
     guard:
       - {entry: acquire_ball}
 
+  # 90 deg about z in 30-degree steps with regrasps (rotate_ball_z_90.yaml), the
+  # ball's mass or stiffness changed in the simulator by a patch, the controller
+  # told or not (decisions 57, 58).
   objects:
     title: "Heavier and softer balls: the weight and the compliance as inputs"
     entries:
-      - {id: heavy_ball_told_seeds, scenario: config/scenarios/ci/rotate_heavy_ball_weight.yaml, seeds: 1-5}
-      - {id: soft_ball_measured_seeds, scenario: config/scenarios/ci/rotate_soft_ball_compliance.yaml, seeds: 1-5}
+      - {id: mass_0.3_bench, title: "0.3 kg (the bench's), told nothing", scenario: config/scenarios/rotate_ball_z_90.yaml, seeds: 1-5}
+      - {id: mass_1_not_told, title: "1 kg, told nothing (the seed's controller)", scenario: config/scenarios/rotate_ball_z_90.yaml, seeds: 1-5,
+         patch: {sim: {object_mass_kg: 1}}}
+      - {id: mass_2_not_told, title: "2 kg, told nothing", scenario: config/scenarios/rotate_ball_z_90.yaml, seeds: 1-5,
+         patch: {sim: {object_mass_kg: 2}}}
+      - {id: mass_3_not_told, title: "3 kg, told nothing", scenario: config/scenarios/rotate_ball_z_90.yaml, seeds: 1-5,
+         patch: {sim: {object_mass_kg: 3}}}
+      - {id: heavy_ball_told_seeds, title: "3 kg, told the mass", scenario: config/scenarios/ci/rotate_heavy_ball_weight.yaml, seeds: 1-5}
+      - {id: mass_4_told, title: "4 kg, told the mass", scenario: config/scenarios/ci/rotate_heavy_ball_weight.yaml, seeds: 1-5,
+         patch: {sim: {object_mass_kg: 4}, steps: [enable, {set-parameter: {name: object_mass_kg, value: 4}},
+           {acquire: {timeout_s: 30}}, {rotate: {axis: [0, 0, 1], angle_deg: 90, max_step_deg: 30, finger_model: CF, timeout_s: 400}},
+           {wait: {duration_s: 0.5}}, {release: {timeout_s: 30}}, {wait: {duration_s: 0.5}}]}}
+      - {id: mass_5_told, title: "5 kg, told the mass", scenario: config/scenarios/ci/rotate_heavy_ball_weight.yaml, seeds: 1-5,
+         patch: {sim: {object_mass_kg: 5}, steps: [enable, {set-parameter: {name: object_mass_kg, value: 5}},
+           {acquire: {timeout_s: 30}}, {rotate: {axis: [0, 0, 1], angle_deg: 90, max_step_deg: 30, finger_model: CF, timeout_s: 400}},
+           {wait: {duration_s: 0.5}}, {release: {timeout_s: 30}}, {wait: {duration_s: 0.5}}]}}
+      - {id: soft_5000_measured, title: "5000 N/m, compliance measured", scenario: config/scenarios/ci/rotate_soft_ball_compliance.yaml, seeds: 1-5,
+         patch: {sim: {object_stiffness_n_m: 5000}}}
+      - {id: soft_ball_measured_seeds, title: "2000 N/m, compliance measured", scenario: config/scenarios/ci/rotate_soft_ball_compliance.yaml, seeds: 1-5}
+      - {id: soft_1000_measured, title: "1000 N/m, compliance measured", scenario: config/scenarios/ci/rotate_soft_ball_compliance.yaml, seeds: 1-5,
+         patch: {sim: {object_stiffness_n_m: 1000}}}
+      - {id: soft_500_measured, title: "500 N/m, compliance measured", scenario: config/scenarios/ci/rotate_soft_ball_compliance.yaml, seeds: 1-5,
+         patch: {sim: {object_stiffness_n_m: 500}}}
+      - {id: soft_5000_told, title: "5000 N/m, told 4 mm/V (the seed's controller)", scenario: config/scenarios/ci/rotate_soft_ball_compliance.yaml, seeds: 1-5,
+         patch: {sim: {object_stiffness_n_m: 5000}, steps: &not_measured [enable, {set-parameter: {name: measure_compliance, value: 0}},
+           {acquire: {timeout_s: 30}}, {rotate: {axis: [0, 0, 1], angle_deg: 90, max_step_deg: 30, finger_model: CF, timeout_s: 400}},
+           {wait: {duration_s: 0.5}}, {release: {timeout_s: 30}}, {wait: {duration_s: 0.5}}]}}
+      - {id: soft_2000_told, title: "2000 N/m, told 4 mm/V", scenario: config/scenarios/ci/rotate_soft_ball_compliance.yaml, seeds: 1-5,
+         patch: {steps: *not_measured}}
+      - {id: soft_1000_told, title: "1000 N/m, told 4 mm/V", scenario: config/scenarios/ci/rotate_soft_ball_compliance.yaml, seeds: 1-5,
+         patch: {sim: {object_stiffness_n_m: 1000}, steps: *not_measured}}
+      - {id: soft_2000_measured_offsets, title: "2000 N/m, measured, ±0.5° zero offsets (not calibrated), 2 mV pad noise",
+         scenario: config/scenarios/ci/rotate_soft_ball_compliance.yaml, seeds: 1-10, options: {zero_offset_deg: 0.5, pad_noise_sigma_v: 0.002}}
     guard:
       - {entry: heavy_ball_told_seeds, seed: 1}
 
@@ -124,6 +162,42 @@ families:
       - {id: face_switch_brackets_offsets_seeds, scenario: config/scenarios/cube/face_switch_brackets_2_to_5.yaml,
          seeds: 1-10, options: {zero_offset_deg: 0.5, pad_noise_sigma_v: 0.002}}
       - {scenario: config/scenarios/ci/cube_face_switch_2_to_5.yaml}
+      # Regrasping on the faces (decision 59): 60 deg about z in 30-degree steps.
+      - {id: faces_60_5000, title: "faces, 60° in 30° steps, a 5000 N/m cube", scenario: config/scenarios/ci/cube_faces_steps_without_regrasp.yaml,
+         patch: {sim: {object_stiffness_n_m: 5000}}}
+      - {id: faces_60_1000, title: "faces, 60° in 30° steps, a 1000 N/m cube", scenario: config/scenarios/ci/cube_faces_steps_without_regrasp.yaml,
+         patch: {sim: {object_stiffness_n_m: 1000}}}
+      - {id: faces_60_rigid, title: "faces, 60° in 30° steps, rigid tips", scenario: config/scenarios/ci/cube_faces_steps_without_regrasp.yaml,
+         patch: {sim: {finger_type: rigid}}}
+      - {id: faces_90, title: "faces, 90° in 30° steps", scenario: config/scenarios/ci/cube_faces_steps_without_regrasp.yaml,
+         patch: {limits: {max_time_s: 200}, steps: [enable, {acquire: {timeout_s: 30}},
+           {rotate: {axis: [0, 0, 1], angle_deg: 90, max_step_deg: 30, finger_model: PCwF, timeout_s: 150}}, {wait: {duration_s: 1.0}}]}}
+      # The orientation by touch against dead reckoning (decision 63).
+      - {id: rolling_faces_dead_reckoning, title: "rolled on the faces, dead reckoning", scenario: config/scenarios/ci/cube_rolling_faces.yaml,
+         patch: {cube_orientation: dead_reckoning}}
+      - {id: rolling_faces_dead_reckoning_offsets_seeds, title: "rolled on the faces, dead reckoning, ±0.5° zero offsets, 2 mV",
+         scenario: config/scenarios/ci/cube_rolling_faces.yaml, seeds: 1-10, patch: {cube_orientation: dead_reckoning},
+         options: {zero_offset_deg: 0.5, pad_noise_sigma_v: 0.002}}
+      # On the edges (decision 56): rolling each finger on its edge against regrasping.
+      - {id: edge_10_rolling_seeds, title: "edges, 10° in 5° steps, rolling", scenario: config/scenarios/ci/cube_edge_rolling.yaml, seeds: 1-10,
+         patch: {steps: [enable, {set-parameter: {name: reconfigure, value: rolling}}, {acquire: {timeout_s: 30}},
+           {rotate: {axis: [0, 0, 1], angle_deg: 10, max_step_deg: 5, finger_model: PCwF, timeout_s: 800}}, {wait: {duration_s: 1.0}}]}}
+      - {id: edge_10_regrasp_seeds, title: "edges, 10° in 5° steps, regrasping", scenario: config/scenarios/ci/cube_edge_rolling.yaml, seeds: 1-10,
+         patch: {steps: [enable, {set-parameter: {name: reconfigure, value: regrasp}}, {acquire: {timeout_s: 30}},
+           {rotate: {axis: [0, 0, 1], angle_deg: 10, max_step_deg: 5, finger_model: PCwF, timeout_s: 800}}, {wait: {duration_s: 1.0}}]}}
+      - {id: edge_20_regrasp_seeds, title: "edges, 20° in 10° steps, regrasping", scenario: config/scenarios/ci/cube_edge_rolling.yaml, seeds: 1-10,
+         patch: {steps: [enable, {set-parameter: {name: reconfigure, value: regrasp}}, {acquire: {timeout_s: 30}},
+           {rotate: {axis: [0, 0, 1], angle_deg: 20, max_step_deg: 10, finger_model: PCwF, timeout_s: 800}}, {wait: {duration_s: 1.0}}]}}
+      - {id: edge_40_rolling_seeds, title: "edges, 40° in 10° steps, rolling", scenario: config/scenarios/ci/cube_edge_rolling.yaml, seeds: 1-10,
+         patch: {steps: [enable, {set-parameter: {name: reconfigure, value: rolling}}, {acquire: {timeout_s: 30}},
+           {rotate: {axis: [0, 0, 1], angle_deg: 40, max_step_deg: 10, finger_model: PCwF, timeout_s: 800}}, {wait: {duration_s: 1.0}}]}}
+      - {id: edge_45_rolling_seeds, title: "edges, 45° in 15° steps, rolling", scenario: config/scenarios/ci/cube_edge_rolling.yaml, seeds: 1-10,
+         patch: {steps: [enable, {set-parameter: {name: reconfigure, value: rolling}}, {acquire: {timeout_s: 30}},
+           {rotate: {axis: [0, 0, 1], angle_deg: 45, max_step_deg: 15, finger_model: PCwF, timeout_s: 800}}, {wait: {duration_s: 1.0}}]}}
+      - {id: trial6_edges_rolling_seeds, title: "Table 6.2 trial 6 on the edges, 45° about x in 22.5° steps, rolling",
+         scenario: config/scenarios/rolling/table6_2_trial6_rotate_x_edge.yaml, seeds: 1-10}
+      - {id: trial6_edges_regrasp_seeds, title: "Table 6.2 trial 6 on the edges, regrasping",
+         scenario: config/scenarios/cube/table6_2/trial6_rotate_x_compliant_edge.yaml, seeds: 1-10}
     guard:
       - {entry: edge_rolling_seeds, seed: 1}
 

@@ -12,7 +12,7 @@ its key (the tactus binary's hash with the build's revision field blanked, the
 hash of every input file, the scenario, the options and the seed) differs from
 the one recorded -- `--jobs` at a time, and writes `results/data/FAMILY/ENTRY.json`
 after every finished seed, so it can be stopped and resumed. `--shard i/n` runs
-only every n-th stale seed (a job array on a cluster; docs/results-data.md).
+only the i-th of every n runs, fresh or not (a job array; docs/results-data.md).
 `render` rewrites the generated blocks of docs/results.md and README.md from the
 data (`--check`: exit 1 if that would change them). `guard` reruns each family's
 `guard` seeds and compares their figures with the data within the tolerances of
@@ -20,6 +20,7 @@ families.yaml (the CI test `results_guard`). `status` lists what is stale.
 """
 import argparse
 import concurrent.futures as cf
+import copy
 import datetime
 import fcntl
 import hashlib
@@ -28,6 +29,7 @@ import math
 import os
 import platform
 import re
+import signal
 import subprocess
 import sys
 import tempfile
@@ -91,7 +93,7 @@ def load_families(path):
                 fail(f"{gw}: seed {seed} is not one of entry '{e['id']}''s seeds")
             guard.append((e["id"], seed))
         families[name] = {"title": fam.get("title", name), "entries": entries, "guard": guard}
-    unknown = set(doc) - {"tolerances", "families", "readme"}
+    unknown = {k for k in doc if not str(k).startswith("x-")} - {"tolerances", "families", "readme"}
     if unknown:
         fail(f"{rel}: unknown key(s) {sorted(unknown)}")
     readme = doc.get("readme", [])
@@ -113,12 +115,15 @@ OPTION_FLAGS = {"zero_offset_deg": "--zero-offset-deg", "pad_noise_sigma_v": "--
 def expand_entry(e, where):
     if not isinstance(e, dict):
         fail(f"{where}: expected a mapping")
-    unknown = set(e) - {"id", "scenario", "scenarios", "seeds", "options", "title"}
+    unknown = set(e) - {"id", "scenario", "scenarios", "seeds", "options", "title", "patch"}
     if unknown:
         fail(f"{where}: unknown key(s) {sorted(unknown)}")
     if ("scenario" in e) == ("scenarios" in e):
         fail(f"{where}: give exactly one of 'scenario' (a file) or 'scenarios' (a folder)")
     options = e.get("options", {}) or {}
+    patch = e.get("patch")
+    if patch is not None and (not isinstance(patch, dict) or "scenarios" in e):
+        fail(f"{where}.patch: expected a mapping, on an entry with one 'scenario'")
     for k, v in options.items():
         if k not in OPTION_FLAGS or not isinstance(v, (int, float)):
             fail(f"{where}.options.{k}: unknown or not a number (known: {', '.join(OPTION_FLAGS)})")
@@ -138,7 +143,7 @@ def expand_entry(e, where):
         seeds = parse_seeds(e["seeds"], where) if "seeds" in e else [scenario_seed(full)]
         eid = e["id"] if "scenario" in e and "id" in e else os.path.splitext(os.path.basename(p))[0]
         out.append({"id": eid, "scenario": p, "seeds": seeds, "options": dict(options),
-                    "title": e.get("title", "")})
+                    "title": e.get("title", ""), "patch": patch})
     return out
 
 
@@ -208,10 +213,12 @@ def file_hash(path):
 
 
 def run_key(binary, inputs, entry, seed):
-    text = json.dumps({"binary": binary, "inputs": inputs,
-                       "scenario": entry["scenario"],
-                       "scenario_sha256": file_hash(os.path.join(ROOT, entry["scenario"])),
-                       "options": entry["options"], "seed": seed}, sort_keys=True)
+    fields = {"binary": binary, "inputs": inputs, "scenario": entry["scenario"],
+              "scenario_sha256": file_hash(os.path.join(ROOT, entry["scenario"])),
+              "options": entry["options"], "seed": seed}
+    if entry.get("patch") is not None:
+        fields["patch"] = entry["patch"]
+    text = json.dumps(fields, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 
 
@@ -229,8 +236,37 @@ def figures(summary):
     return f
 
 
+def merged(base, patch):
+    """`base` with `patch` merged in: mappings key by key, anything else replaced."""
+    if not isinstance(base, dict) or not isinstance(patch, dict):
+        return copy.deepcopy(patch)
+    out = dict(base)
+    for k, v in patch.items():
+        out[k] = merged(base.get(k), v) if k in base else copy.deepcopy(v)
+    return out
+
+
+def scenario_file(entry, out_dir):
+    """The file a run reads: the entry's scenario, or a variant of it with the entry's
+    `patch` merged in, written into `out_dir` (its daemon_config made absolute)."""
+    path = os.path.join(ROOT, entry["scenario"])
+    if entry.get("patch") is None:
+        return path
+    with open(path) as f:
+        doc = yaml.safe_load(f)
+    doc = merged(doc, entry["patch"])
+    if "daemon_config" in doc and not os.path.isabs(doc["daemon_config"]):
+        doc["daemon_config"] = os.path.normpath(os.path.join(os.path.dirname(path), doc["daemon_config"]))
+    variant = os.path.join(out_dir, "scenario.yaml")
+    with open(variant, "w") as f:
+        f.write(f"# {entry['scenario']} with results/families.yaml's patch of {entry['family']}/{entry['id']}\n")
+        yaml.safe_dump(doc, f, sort_keys=False)
+    return variant
+
+
 def run_one(tactus, entry, seed, out_dir):
-    cmd = [tactus, "scenario", os.path.join(ROOT, entry["scenario"]), "--seed", str(seed),
+    os.makedirs(out_dir, exist_ok=True)
+    cmd = [tactus, "scenario", scenario_file(entry, out_dir), "--seed", str(seed),
            "--json", "--out", out_dir, "--no-csv", "--quiet"]
     for k, v in sorted(entry["options"].items()):
         cmd += [OPTION_FLAGS[k], repr(float(v))]
@@ -384,17 +420,23 @@ def select(families, names):
     for n in names:
         if n not in families:
             fail(f"no family '{n}' in results/families.yaml (have: {', '.join(families)})")
-    return {n: f for n, f in families.items() if not names or n in names}
+    return {n: families[n] for n in names} if names else dict(families)  # in the order given
 
 
-def stale_tasks(fams, data_dir, binary, inputs, force, guard_only=False):
-    tasks, fresh = [], 0
+def stale_tasks(fams, data_dir, binary, inputs, force, guard_only=False, shard=None):
+    """The (entry, seed, key) runs to do. With shard (i, n): the k-th run of the whole
+    list (fresh or not, in families.yaml order) belongs to shard k mod n + 1, so the
+    shards of a job array split the same list whenever each starts."""
+    tasks, fresh, k = [], 0, -1
     for fam in fams.values():
         for entry in fam["entries"].values():
             old = load_data(data_dir, entry) or {}
             have = {r["seed"]: r for r in old.get("runs", [])}
             for seed in entry["seeds"]:
                 if guard_only and (entry["id"], seed) not in fam["guard"]:
+                    continue
+                k += 1
+                if shard and k % shard[1] != shard[0] - 1:
                     continue
                 key = run_key(binary, inputs, entry, seed)
                 if not force and have.get(seed, {}).get("key") == key:
@@ -410,10 +452,8 @@ def cmd_run(args, families):
     if not os.access(tactus, os.X_OK):
         fail(f"{args.tactus} is not an executable (build first: make build)")
     binary, inputs = binary_hash(tactus), inputs_hash()
-    tasks, fresh = stale_tasks(fams, args.data, binary, inputs, args.force, args.guard_only)
-    if args.shard:
-        i, n = (int(x) for x in args.shard.split("/"))
-        tasks = tasks[i - 1::n]
+    shard = tuple(int(x) for x in args.shard.split("/")) if args.shard else None
+    tasks, fresh = stale_tasks(fams, args.data, binary, inputs, args.force, args.guard_only, shard)
     print(f"results: {len(tasks)} run(s) to do, {fresh} fresh, families {', '.join(fams)}; "
           f"{args.jobs} at once", file=sys.stderr)
     if not tasks:
@@ -472,7 +512,7 @@ def cmd_status(args, families):
             keys = [run_key(binary, inputs, entry, s) for s in entry["seeds"]] if binary else []
             fresh = sum(1 for s, k in zip(entry["seeds"], keys) if have.get(s, {}).get("key") == k)
             wall = sum(r.get("wall_time_s", 0) for r in have.values())
-            print(f"{name}/{entry['id']}: {len(have)}/{len(entry['seeds'])} seeds recorded, "
+            print(f"{name}/{entry['id']}: {len(have)}/{len(entry['seeds'])} seeds recorded, "  # noqa
                   f"{fresh} fresh for this binary and inputs; {wall / 60:.1f} min of wall time recorded")
     return 0
 
@@ -551,12 +591,13 @@ def cmd_guard(args, families, tolerances):
 
 
 def main():
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `status | head` ends quietly
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("command", choices=["run", "render", "guard", "status"])
     ap.add_argument("--family", action="append", default=[], help="only this family (repeatable)")
     ap.add_argument("--tactus", default=os.path.join(ROOT, "build/apps/tactus/tactus"))
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
-    ap.add_argument("--shard", help="run only every n-th stale seed, starting at the i-th (i/n)")
+    ap.add_argument("--shard", help="run: only the i-th of every n runs of the list, the stale ones of them (i/n)")
     ap.add_argument("--force", action="store_true", help="rerun fresh seeds too")
     ap.add_argument("--guard-only", action="store_true", help="run: only the guard seeds of each family")
     ap.add_argument("--families", default=os.path.join(ROOT, "results/families.yaml"))

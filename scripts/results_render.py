@@ -14,7 +14,13 @@ with KIND one of
     calibration FAMILY ENTRY  the touch calibration's accuracy
     families                  every family: entries, seeds, wall time, commits
     readme                    the README's table of results (results/families.yaml `readme`)
-Every table says the commit its figures were measured at.
+Every table says the commit its figures were measured at. A number in prose is
+
+    <!-- r: KIND FAMILY/ENTRY -->360.5°<!-- /r -->
+
+with KIND rot, err, off_axis, sim (a single-seed entry's rotation, its error,
+the off-axis part, its sim time) or successes, wilson, mean, sd, range,
+abs_median, abs_p95, dropped (an entry's aggregate over its seeds).
 """
 import json
 import math
@@ -28,6 +34,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEG = 180.0 / math.pi
 INCH = 0.0254
 BLOCK = re.compile(r"(<!-- results: ([^>]*?) -->\n)(.*?)(<!-- /results -->)", re.S)
+INLINE = re.compile(r"(<!-- r: ([^>]*?) -->)(.*?)(<!-- /r -->)")
 
 
 def load(data_dir, family, eid):
@@ -69,6 +76,29 @@ def fmt_minutes(s):
 
 def deg(rad, digits=1):
     return "—" if rad is None else f"{rad * DEG:.{digits}f}°"
+
+
+def label(eid, e):
+    return e.get("title") or eid
+
+
+def scenario_cell(e):
+    cell = f"`{os.path.relpath(e['scenario'], 'config/scenarios')}`"
+    notes = [f"{k} {v:g}" for k, v in e["options"].items()]
+    notes += [f"{k} {v}" for k, v in flatten(e.get("patch") or {}).items() if k != "steps"]
+    if "steps" in (e.get("patch") or {}):
+        notes.append("steps of the patch")
+    return cell + (f" ({', '.join(notes)})" if notes else "")
+
+
+def flatten(d, prefix=""):
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            out.update(flatten(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = v
+    return out
 
 
 def single(doc):
@@ -122,10 +152,9 @@ def sweeps(family, data_dir, fams, ids):
         e = fam["entries"][eid]
         doc = load(data_dir, family, eid)
         docs.append(doc)
-        opts = ", ".join(f"{k} {v:g}" for k, v in e["options"].items())
-        scen = f"`{os.path.relpath(e['scenario'], 'config/scenarios')}`" + (f" ({opts})" if opts else "")
+        scen = scenario_cell(e)
         if not doc:
-            rows.append(f"| {eid} | {scen} | {len(e['seeds'])} | not measured | | | | | | | |")
+            rows.append(f"| {label(eid, e)} | {scen} | {len(e['seeds'])} | not measured | | | | | | | |")
             continue
         a = doc["aggregate"]
         n = a["seeds"]
@@ -136,7 +165,7 @@ def sweeps(family, data_dir, fams, ids):
               if err else "—")
         e2 = f"{err['abs_median']:.2f}°, {err['abs_p95']:.2f}°" if err else "—"
         st, wt = a["sim_time_s"], a["wall_time_s"]
-        rows.append(f"| {eid} | {scen} | {doc['seeds']}{part} | **{a['successes']}/{a['measured']}** "
+        rows.append(f"| {label(eid, e)} | {scen} | {doc['seeds']}{part} | **{a['successes']}/{a['measured']}** "
                     f"(Wilson {lo * 100:.0f}–{hi * 100:.0f} %) | {a['completed_held']}/{a['measured']} | "
                     f"{a['dropped']} | {a['faulted']} | {e1} | {e2} | "
                     f"{st.get('p50', 0):.0f} s (max {st.get('max', 0):.0f} s) | "
@@ -155,14 +184,14 @@ def runs(family, data_dir, fams, ids):
         doc = load(data_dir, family, eid)
         docs.append(doc)
         run = single(doc)
-        scen = f"`{os.path.relpath(e['scenario'], 'config/scenarios')}`"
+        scen = scenario_cell(e)
         if run is None:
-            rows.append(f"| {eid} | {scen} | not measured | | | | | | | |")
+            rows.append(f"| {label(eid, e)} | {scen} | not measured | | | | | | | |")
             continue
         o = run.get("object") or {}
         rc = run.get("reconfigurations") or {}
         err = o.get("rotation_error_rad")
-        rows.append(f"| {eid} | {scen} | {deg(o.get('rotation_about_axis_rad'), 2)} | "
+        rows.append(f"| {label(eid, e)} | {scen} | {deg(o.get('rotation_about_axis_rad'), 2)} | "
                     f"{'—' if err is None else f'{err * DEG:+.2f}°'} | {deg(o.get('off_axis_rotation_rad'), 2)} | "
                     f"{rc.get('rolled', 0)}, {rc.get('regrasped', 0)}, {rc.get('rolls_refused', 0)} | "
                     f"{outcome_text(run)} | {'yes' if o.get('dropped') else 'no'} | "
@@ -271,6 +300,40 @@ def render_block(args, data_dir, fams, spec):
     raise ValueError(f"unknown block kind '{kind}'")
 
 
+def inline_value(args, data_dir, fams):
+    kind, ref = args
+    family, eid = ref.split("/")
+    if family not in fams or eid not in fams[family]["entries"]:
+        raise ValueError(f"no entry '{ref}'")
+    doc = load(data_dir, family, eid)
+    if not doc or not doc.get("runs"):
+        return "(not measured)"
+    a, run = doc["aggregate"], doc["runs"][0]
+    o = run.get("object") or {}
+    err = a.get("error_deg") or {}
+    if kind == "rot":
+        return deg(o.get("rotation_about_axis_rad"))
+    if kind == "err":
+        e = o.get("rotation_error_rad")
+        return "—" if e is None else f"{e * DEG:+.1f}°"
+    if kind == "off_axis":
+        return deg(o.get("off_axis_rotation_rad"))
+    if kind == "sim":
+        return f"{run.get('sim_time_s', 0):.0f} s"
+    if kind == "successes":
+        return f"{a['successes']}/{a['measured']}"
+    if kind == "wilson":
+        lo, hi = a["success_wilson95"]
+        return f"{lo * 100:.0f}–{hi * 100:.0f} %"
+    if kind == "dropped":
+        return f"{a['dropped']}"
+    if kind in ("mean", "sd", "abs_median", "abs_p95"):
+        return f"{err[kind]:+.2f}°" if kind == "mean" else f"{err[kind]:.2f}°"
+    if kind == "range":
+        return f"{err['min']:+.2f}° … {err['max']:+.2f}°"
+    raise ValueError(f"unknown value kind '{kind}'")
+
+
 def render(families, data_dir, check=False, readme_spec=None, files=("docs/results.md", "README.md")):
     changed = []
     for rel in files:
@@ -285,7 +348,13 @@ def render(families, data_dir, check=False, readme_spec=None, files=("docs/resul
                     sys.exit(f"results: {rel}: block '{m.group(2)}': no family '{a}'")
             return m.group(1) + render_block(args, data_dir, families, readme_spec or []) + m.group(4)
 
-        new = BLOCK.sub(sub, text)
+        def sub_inline(m):
+            try:
+                return m.group(1) + inline_value(m.group(2).split(), data_dir, families) + m.group(4)
+            except (ValueError, KeyError) as e:
+                sys.exit(f"results: {rel}: '{m.group(1)}': {e}")
+
+        new = INLINE.sub(sub_inline, BLOCK.sub(sub, text))
         if new != text:
             changed.append(rel)
             if not check:

@@ -87,6 +87,33 @@ class FamiliesTest(unittest.TestCase):
         self.assertEqual(a["wall_time_s"]["total"], 10)
 
 
+class VariantAndShardTest(unittest.TestCase):
+    def test_a_patch_makes_a_variant_that_still_finds_its_config(self):
+        self.assertEqual(results.merged({"a": 1, "sim": {"x": 1, "y": 2}, "steps": [1, 2]},
+                                        {"sim": {"y": 3}, "steps": [9]}),
+                         {"a": 1, "sim": {"x": 1, "y": 3}, "steps": [9]})
+        entry = {"family": "f", "id": "e", "scenario": "config/scenarios/rotate_ball_z_90.yaml",
+                 "patch": {"sim": {"object_mass_kg": 2}}, "options": {}}
+        with tempfile.TemporaryDirectory() as d:
+            path = results.scenario_file(entry, d)
+            with open(path) as f:
+                doc = results.yaml.safe_load(f)
+            self.assertEqual(doc["sim"]["object_mass_kg"], 2)
+            self.assertTrue(os.path.isfile(doc["daemon_config"]), doc["daemon_config"])
+        k = results.run_key("b", "i", entry, 1)
+        self.assertNotEqual(k, results.run_key("b", "i", {**entry, "patch": {"sim": {"object_mass_kg": 3}}}, 1))
+
+    def test_shards_split_the_runs_whatever_is_fresh(self):
+        fams, _ = results.load_families(os.path.join(ROOT, "results/families.yaml"))
+        fams = results.select(fams, ["table6_1", "table6_4", "objects"])
+        with tempfile.TemporaryDirectory() as d:
+            every, _ = results.stale_tasks(fams, d, "b", "i", False)
+            parts = [results.stale_tasks(fams, d, "b", "i", False, shard=(i, 3))[0] for i in (1, 2, 3)]
+        ids = lambda ts: [(e["family"], e["id"], s) for e, s, _ in ts]
+        self.assertEqual(sorted(sum((ids(p) for p in parts), [])), sorted(ids(every)))
+        self.assertLessEqual(max(map(len, parts)) - min(map(len, parts)), 1)
+
+
 class GuardTest(unittest.TestCase):
     """The guard itself: the recorded data passes, a changed figure fails."""
 
