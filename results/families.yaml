@@ -58,6 +58,7 @@ families:
     title: "Acquire the ball and lift it"
     entries:
       - {scenario: config/scenarios/acquire_ball.yaml}
+      - {id: perturbed_seeds, scenario: config/scenarios/acquire_ball_perturbed.yaml, seeds: 1-6}
     guard:
       - {entry: acquire_ball}
 
@@ -128,6 +129,7 @@ families:
       - {id: axis180_report, scenario: config/scenarios/goal/rotate_ball_axis_180.yaml, seeds: 1001-1100}
       - {id: z90_closed_tuning, scenario: config/scenarios/goal/compare_z90_closed.yaml, seeds: 1-20}
       - {id: z90_open_tuning, scenario: config/scenarios/goal/compare_z90_open.yaml, seeds: 1-20}
+      - {id: z30_goal_tuning, scenario: config/scenarios/rotate_ball_z_goal.yaml, seeds: 1-20}
     guard:
       - {entry: z90_closed_tuning, seed: 1}
 

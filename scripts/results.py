@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Reruns the scenarios every published figure comes from, and renders the docs from the data.
 
-    scripts/results.py run    [--family F ...] [--jobs N] [--shard i/n] [--force] [--guard-only]
+    scripts/results.py run    [--family F ...] [--entry F/E ...] [--jobs N] [--shard i/n] [--force] [--guard-only]
     scripts/results.py render [--check]
     scripts/results.py guard  [--family F ...] [--jobs N] [--data DIR]
     scripts/results.py status [--family F ...]
@@ -332,7 +332,8 @@ def aggregate(runs, total):
     deg = 180.0 / math.pi
     ran = [r for r in runs if "object" in r]
     succ = sum(1 for r in runs if (r.get("success") or {}).get("passed"))
-    errs = [r["object"]["rotation_error_rad"] * deg for r in ran
+    held = [r for r in ran if r.get("outcome") == "completed" and not r["object"].get("dropped")]
+    errs = [r["object"]["rotation_error_rad"] * deg for r in held  # of the runs that completed, held
             if r["object"].get("rotation_error_rad") is not None]
     a = {"seeds": total, "measured": len(runs), "successes": succ,
          "success_wilson95": list(wilson(succ, len(runs))),  # over the seeds measured
@@ -423,7 +424,7 @@ def select(families, names):
     return {n: families[n] for n in names} if names else dict(families)  # in the order given
 
 
-def stale_tasks(fams, data_dir, binary, inputs, force, guard_only=False, shard=None):
+def stale_tasks(fams, data_dir, binary, inputs, force, guard_only=False, shard=None, only=()):
     """The (entry, seed, key) runs to do. With shard (i, n): the k-th run of the whole
     list (fresh or not, in families.yaml order) belongs to shard k mod n + 1, so the
     shards of a job array split the same list whenever each starts."""
@@ -434,6 +435,8 @@ def stale_tasks(fams, data_dir, binary, inputs, force, guard_only=False, shard=N
             have = {r["seed"]: r for r in old.get("runs", [])}
             for seed in entry["seeds"]:
                 if guard_only and (entry["id"], seed) not in fam["guard"]:
+                    continue
+                if only and f"{entry['family']}/{entry['id']}" not in only:
                     continue
                 k += 1
                 if shard and k % shard[1] != shard[0] - 1:
@@ -453,7 +456,14 @@ def cmd_run(args, families):
         fail(f"{args.tactus} is not an executable (build first: make build)")
     binary, inputs = binary_hash(tactus), inputs_hash()
     shard = tuple(int(x) for x in args.shard.split("/")) if args.shard else None
-    tasks, fresh = stale_tasks(fams, args.data, binary, inputs, args.force, args.guard_only, shard)
+    for ref in args.entry:
+        fam, _, eid = ref.partition("/")
+        if fam not in families or eid not in families[fam]["entries"]:
+            fail(f"--entry '{ref}': not FAMILY/ENTRY of results/families.yaml")
+    if args.entry:
+        fams = select(families, sorted({r.split("/")[0] for r in args.entry}))
+    tasks, fresh = stale_tasks(fams, args.data, binary, inputs, args.force, args.guard_only, shard,
+                               set(args.entry))
     print(f"results: {len(tasks)} run(s) to do, {fresh} fresh, families {', '.join(fams)}; "
           f"{args.jobs} at once", file=sys.stderr)
     if not tasks:
@@ -595,6 +605,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("command", choices=["run", "render", "guard", "status"])
     ap.add_argument("--family", action="append", default=[], help="only this family (repeatable)")
+    ap.add_argument("--entry", action="append", default=[], help="run: only this FAMILY/ENTRY (repeatable)")
     ap.add_argument("--tactus", default=os.path.join(ROOT, "build/apps/tactus/tactus"))
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--shard", help="run: only the i-th of every n runs of the list, the stale ones of them (i/n)")

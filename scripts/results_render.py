@@ -38,12 +38,18 @@ INLINE = re.compile(r"(<!-- r: ([^>]*?) -->)(.*?)(<!-- /r -->)")
 
 
 def load(data_dir, family, eid):
+    """An entry's data, its aggregate recomputed from its runs."""
+    import results  # scripts/results.py, which imports this module only when rendering
     path = os.path.join(data_dir, family, eid + ".json")
     try:
         with open(path) as f:
-            return json.load(f)
+            doc = json.load(f)
     except FileNotFoundError:
         return None
+    if not doc.get("runs"):
+        return None
+    doc["aggregate"] = results.aggregate(doc["runs"], len(results.parse_seeds(doc["seeds"], path)))
+    return doc
 
 
 def commits(docs):
@@ -141,62 +147,70 @@ def seed_table(family, data_dir, fams):
     return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
 
 
-def sweeps(family, data_dir, fams, ids):
+def entry_table(family, data_dir, fams, ids, header, pick, row):
+    """One row per entry (`ids`, or those `pick` selects), by `row(e, doc)`, with the
+    provenance line; an entry without data says so."""
     fam = fams[family]
-    rows = ["| entry | scenario | seeds | success (criterion, held) | completed and held | dropped | "
-            "other faults | error (mean, s.d., range) | \\|error\\| median, p95 | sim time per run | "
-            "wall time per run |",
-            "|---|---|---|---|---|---|---|---|---|---|---|"]
+    rows = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     docs = []
-    for eid in ids or [i for i, e in fam["entries"].items() if len(e["seeds"]) > 1]:
+    for eid in ids or [i for i, e in fam["entries"].items() if pick(e)]:
         e = fam["entries"][eid]
         doc = load(data_dir, family, eid)
         docs.append(doc)
-        scen = scenario_cell(e)
-        if not doc:
-            rows.append(f"| {label(eid, e)} | {scen} | {len(e['seeds'])} | not measured | | | | | | | |")
-            continue
-        a = doc["aggregate"]
-        n = a["seeds"]
-        part = "" if a["measured"] == n else f" (**{a['measured']} of {n} measured**)"
-        lo, hi = a["success_wilson95"]
-        err = a.get("error_deg")
-        e1 = (f"{err['mean']:+.2f}°, {err['sd']:.2f}°, {err['min']:+.2f}° … {err['max']:+.2f}°"
-              if err else "—")
-        e2 = f"{err['abs_median']:.2f}°, {err['abs_p95']:.2f}°" if err else "—"
-        st, wt = a["sim_time_s"], a["wall_time_s"]
-        rows.append(f"| {label(eid, e)} | {scen} | {doc['seeds']}{part} | **{a['successes']}/{a['measured']}** "
-                    f"(Wilson {lo * 100:.0f}–{hi * 100:.0f} %) | {a['completed_held']}/{a['measured']} | "
-                    f"{a['dropped']} | {a['faulted']} | {e1} | {e2} | "
-                    f"{st.get('p50', 0):.0f} s (max {st.get('max', 0):.0f} s) | "
-                    f"{wt.get('p50', 0):.0f} s (max {wt.get('max', 0):.0f} s) |")
+        cells = row(e, doc) if doc else ([str(len(e["seeds"]))] if len(e["seeds"]) > 1 else []) + ["not measured"]
+        cells = [label(eid, e), scenario_cell(e)] + cells
+        rows.append("| " + " | ".join(cells + [""] * (len(header) - len(cells))) + " |")
     return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
+
+
+SWEEP_HEADER = ["entry", "scenario", "seeds", "success: completed, held, within the scenario's limit",
+                "completed and held",
+                "dropped", "other faults", "error of the completed, held runs (mean, s.d., range)",
+                "their \\|error\\| median, p95",
+                "sim time per run", "wall time per run"]
+
+
+def sweep_row(e, doc):
+    a = doc["aggregate"]
+    n = a["seeds"]
+    part = "" if a["measured"] == n else f" (**{a['measured']} of {n} measured**)"
+    lo, hi = a["success_wilson95"]
+    err = a.get("error_deg")
+    e1 = f"{err['mean']:+.2f}°, {err['sd']:.2f}°, {err['min']:+.2f}° … {err['max']:+.2f}°" if err else "—"
+    e2 = f"{err['abs_median']:.2f}°, {err['abs_p95']:.2f}°" if err else "—"
+    st, wt = a["sim_time_s"], a["wall_time_s"]
+    crit = (doc["runs"][0].get("success") or {}).get("criterion") or {}
+    within = f" within {crit['max_error_rad'] * DEG:.0f}°" if crit.get("max_error_rad") else ""
+    return [f"{doc['seeds']}{part}",
+            f"**{a['successes']}/{a['measured']}**{within} (Wilson {lo * 100:.0f}–{hi * 100:.0f} %)",
+            f"{a['completed_held']}/{a['measured']}", str(a["dropped"]), str(a["faulted"]), e1, e2,
+            f"{st.get('p50', 0):.0f} s (max {st.get('max', 0):.0f} s)",
+            f"{wt.get('p50', 0):.0f} s (max {wt.get('max', 0):.0f} s)"]
+
+
+RUN_HEADER = ["entry", "scenario", "rotation", "error to command", "off the axis",
+              "reconfigurations (rolled, regrasped, rolls refused)", "outcome", "dropped", "sim time",
+              "wall time"]
+
+
+def run_row(e, doc):
+    run = single(doc)
+    o = run.get("object") or {}
+    rc = run.get("reconfigurations") or {}
+    err = o.get("rotation_error_rad")
+    return [deg(o.get("rotation_about_axis_rad"), 2), "—" if err is None else f"{err * DEG:+.2f}°",
+            deg(o.get("off_axis_rotation_rad"), 2),
+            f"{rc.get('rolled', 0)}, {rc.get('regrasped', 0)}, {rc.get('rolls_refused', 0)}",
+            outcome_text(run), "yes" if o.get("dropped") else "no",
+            f"{run.get('sim_time_s', 0):.0f} s", f"{run.get('wall_time_s', 0):.0f} s"]
+
+
+def sweeps(family, data_dir, fams, ids):
+    return entry_table(family, data_dir, fams, ids, SWEEP_HEADER, lambda e: len(e["seeds"]) > 1, sweep_row)
 
 
 def runs(family, data_dir, fams, ids):
-    fam = fams[family]
-    rows = ["| entry | scenario | rotation | error to command | off the axis | reconfigurations "
-            "(rolled, regrasped, rolls refused) | outcome | dropped | sim time | wall time |",
-            "|---|---|---|---|---|---|---|---|---|---|"]
-    docs = []
-    for eid in ids or [i for i, e in fam["entries"].items() if len(e["seeds"]) == 1]:
-        e = fam["entries"][eid]
-        doc = load(data_dir, family, eid)
-        docs.append(doc)
-        run = single(doc)
-        scen = scenario_cell(e)
-        if run is None:
-            rows.append(f"| {label(eid, e)} | {scen} | not measured | | | | | | | |")
-            continue
-        o = run.get("object") or {}
-        rc = run.get("reconfigurations") or {}
-        err = o.get("rotation_error_rad")
-        rows.append(f"| {label(eid, e)} | {scen} | {deg(o.get('rotation_about_axis_rad'), 2)} | "
-                    f"{'—' if err is None else f'{err * DEG:+.2f}°'} | {deg(o.get('off_axis_rotation_rad'), 2)} | "
-                    f"{rc.get('rolled', 0)}, {rc.get('regrasped', 0)}, {rc.get('rolls_refused', 0)} | "
-                    f"{outcome_text(run)} | {'yes' if o.get('dropped') else 'no'} | "
-                    f"{run.get('sim_time_s', 0):.0f} s | {run.get('wall_time_s', 0):.0f} s |")
-    return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
+    return entry_table(family, data_dir, fams, ids, RUN_HEADER, lambda e: len(e["seeds"]) == 1, run_row)
 
 
 def calibration(family, data_dir, fams, ids):
@@ -334,7 +348,7 @@ def inline_value(args, data_dir, fams):
     raise ValueError(f"unknown value kind '{kind}'")
 
 
-def render(families, data_dir, check=False, readme_spec=None, files=("docs/results.md", "README.md")):
+def render(families, data_dir, check=False, readme_spec=None, files=("docs/results.md", "README.md", "docs/scenarios.md")):
     changed = []
     for rel in files:
         path = os.path.join(ROOT, rel)

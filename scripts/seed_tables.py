@@ -1,5 +1,8 @@
 #!/usr/bin/env python3
-"""Runs the seed-table scenarios and prints docs/results.md's tables.
+"""Runs the seed-table scenarios and prints their tables, uncached: a quick look.
+docs/results.md's tables are rendered from recorded runs by `make results`
+(scripts/results.py, docs/results-data.md), which reads the command and the
+seed's result from the scenario files through this module.
 
     scripts/seed_tables.py [--tactus build/apps/tactus/tactus] [--jobs 2] [--out DIR]
                            [DIR_OR_YAML ...]   (default: config/scenarios/table6_*)

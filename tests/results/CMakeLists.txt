@@ -12,5 +12,5 @@ set_tests_properties(results_test PROPERTIES LABELS "results" TIMEOUT 300)
 # compared with results/data within the tolerances of results/families.yaml.
 add_test(NAME results_guard
   COMMAND ${TACTUS_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/results.py guard
-          --tactus $<TARGET_FILE:tactus_cli> --jobs 2)
+          --tactus $<TARGET_FILE:tactus_cli> --jobs 1)
 set_tests_properties(results_guard PROPERTIES LABELS "results" TIMEOUT 900)

@@ -82,7 +82,10 @@ class FamiliesTest(unittest.TestCase):
                                run(4, 0.5, outcome="failed")], 5)
         self.assertEqual((a["seeds"], a["measured"], a["successes"]), (5, 4, 2))
         self.assertEqual((a["dropped"], a["completed_held"], a["faulted"]), (1, 2, 1))
-        self.assertAlmostEqual(a["error_deg"]["max"], 7.0)
+        # Errors over the runs that completed and held the ball: seeds 1 and 2.
+        self.assertEqual(a["error_deg"]["n"], 2)
+        self.assertAlmostEqual(a["error_deg"]["max"], 1.0)
+        self.assertAlmostEqual(a["error_deg"]["min"], -2.0)
         self.assertAlmostEqual(a["error_deg"]["abs_median"], 1.0)
         self.assertEqual(a["wall_time_s"]["total"], 10)
 
