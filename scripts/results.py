@@ -231,6 +231,9 @@ def figures(summary):
             "reconfigurations", "compliance", "max_pad_force_n", "max_finger_normal_force_n",
             "sim_time_s", "final_state", "faults")
     f = {k: summary.get(k) for k in keep if k in summary}
+    if isinstance(f.get("calibration"), dict):  # its per-joint matrices are not published
+        f["calibration"] = {k: v for k, v in f["calibration"].items()
+                            if not (isinstance(v, list) and v and isinstance(v[0], list))}
     f["steps"] = [{"name": s.get("name"), "result": s.get("result")} for s in summary.get("steps", [])]
     f["git_revision"] = summary.get("provenance", {}).get("git_revision")
     return f
