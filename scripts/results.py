@@ -33,7 +33,6 @@ import signal
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 
 import yaml
@@ -53,7 +52,8 @@ def fail(msg):
 
 
 def load_families(path):
-    """families.yaml, validated; entries expanded (globs) and given defaults."""
+    """families.yaml, validated: (families with their entries expanded and given
+    defaults, the guard's tolerances, the README's rows)."""
     rel = os.path.relpath(path, ROOT)
     try:
         with open(path) as f:
@@ -103,11 +103,8 @@ def load_families(path):
             fail(f"{rel}: readme[{i}].entry: '{r.get('entry')}' is not FAMILY/ENTRY of a family here")
         if r.get("show") not in ("sweep", "rotation", "seed_rotation", "calibration", "outcome", "lift") or not r.get("capability"):
             fail(f"{rel}: readme[{i}]: needs 'capability' and 'show' (sweep, rotation, seed_rotation, calibration, outcome, lift)")
-    families_readme[:] = readme
-    return families, tolerances
+    return families, tolerances, readme
 
-
-families_readme = []  # results/families.yaml `readme`, filled by load_families
 
 OPTION_FLAGS = {"zero_offset_deg": "--zero-offset-deg", "pad_noise_sigma_v": "--pad-noise-sigma-v"}
 
@@ -292,6 +289,11 @@ def data_path(data_dir, entry):
     return os.path.join(data_dir, entry["family"], entry["id"] + ".json")
 
 
+def recorded(data_dir, entry):
+    """An entry's recorded runs by seed ({} before its first)."""
+    return {r["seed"]: r for r in (load_data(data_dir, entry) or {}).get("runs", [])}
+
+
 def load_data(data_dir, entry):
     try:
         with open(data_path(data_dir, entry)) as f:
@@ -320,8 +322,13 @@ def machine():
     return {"cpu": cpu, "cores": os.cpu_count(), "os": osname}
 
 
+def build_dir(tactus):
+    """The build tree of a tactus binary (BUILD/apps/tactus/tactus)."""
+    return os.path.dirname(os.path.dirname(os.path.dirname(tactus)))
+
+
 def build_type(tactus):
-    cache = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(tactus))), "CMakeCache.txt")
+    cache = os.path.join(build_dir(tactus), "CMakeCache.txt")
     try:
         with open(cache) as f:
             m = re.search(r"^CMAKE_BUILD_TYPE:STRING=(.*)$", f.read(), re.M)
@@ -342,7 +349,7 @@ def aggregate(runs, total):
          "success_wilson95": list(wilson(succ, len(runs))),  # over the seeds measured
          "completed": sum(1 for r in ran if r.get("outcome") == "completed"),
          "dropped": sum(1 for r in ran if r["object"].get("dropped")),
-         "completed_held": sum(1 for r in ran if r.get("outcome") == "completed" and not r["object"].get("dropped")),
+         "completed_held": len(held),
          "faulted": sum(1 for r in ran if r.get("outcome") != "completed" and not r["object"].get("dropped")),
          "wall_time_s": quantiles([r["wall_time_s"] for r in runs], total=True),
          "sim_time_s": quantiles([r["sim_time_s"] for r in ran if r.get("sim_time_s") is not None])}
@@ -386,8 +393,7 @@ def record(data_dir, entry, run, meta):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path + ".lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        old = load_data(data_dir, entry) or {}
-        runs = {r["seed"]: r for r in old.get("runs", [])}
+        runs = recorded(data_dir, entry)
         runs[run["seed"]] = run
         write_data(data_dir, entry, runs, meta)
 
@@ -434,8 +440,7 @@ def stale_tasks(fams, data_dir, binary, inputs, force, guard_only=False, shard=N
     tasks, fresh, k = [], 0, -1
     for fam in fams.values():
         for entry in fam["entries"].values():
-            old = load_data(data_dir, entry) or {}
-            have = {r["seed"]: r for r in old.get("runs", [])}
+            have = recorded(data_dir, entry)
             for seed in entry["seeds"]:
                 if guard_only and (entry["id"], seed) not in fam["guard"]:
                     continue
@@ -458,14 +463,13 @@ def cmd_run(args, families):
     if not os.access(tactus, os.X_OK):
         fail(f"{args.tactus} is not an executable (build first: make build)")
     binary, inputs = binary_hash(tactus), inputs_hash()
-    shard = tuple(int(x) for x in args.shard.split("/")) if args.shard else None
     for ref in args.entry:
         fam, _, eid = ref.partition("/")
         if fam not in families or eid not in families[fam]["entries"]:
             fail(f"--entry '{ref}': not FAMILY/ENTRY of results/families.yaml")
     if args.entry:
         fams = select(families, sorted({r.split("/")[0] for r in args.entry}))
-    tasks, fresh = stale_tasks(fams, args.data, binary, inputs, args.force, args.guard_only, shard,
+    tasks, fresh = stale_tasks(fams, args.data, binary, inputs, args.force, args.guard_only, args.shard,
                                set(args.entry))
     print(f"results: {len(tasks)} run(s) to do, {fresh} fresh, families {', '.join(fams)}; "
           f"{args.jobs} at once", file=sys.stderr)
@@ -473,15 +477,12 @@ def cmd_run(args, families):
         return 0
     meta_common = {"build_type": build_type(tactus), "machine": machine(), "binary_sha256": binary,
                    "inputs_sha256": inputs}
-    lock = threading.Lock()
-    cache = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(tactus))), "results-runs")
+    cache = os.path.join(build_dir(tactus), "results-runs")
     t0, done, failed = time.monotonic(), 0, 0
 
     def work(task):
         entry, seed, key = task
-        out = os.path.join(cache, entry["family"], entry["id"], f"seed-{seed}")
-        os.makedirs(out, exist_ok=True)
-        run = run_one(tactus, entry, seed, out)
+        run = run_one(tactus, entry, seed, os.path.join(cache, entry["family"], entry["id"], f"seed-{seed}"))
         run["key"] = key
         run["measured_on"] = datetime.date.today().isoformat()
         return entry, seed, run
@@ -490,19 +491,16 @@ def cmd_run(args, families):
         futs = [ex.submit(work, t) for t in tasks]
         try:
             for fut in cf.as_completed(futs):
-                entry, seed, run = fut.result()
-                with lock:
-                    done += 1
-                    failed += run.get("outcome") in ("crashed", "error")
-                    record(args.data, entry, run, meta_common)
-                    el = time.monotonic() - t0
-                    eta = el / done * (len(tasks) - done)
-                    obj = run.get("object") or {}
-                    rot = obj.get("rotation_about_axis_rad")
-                    print(f"[{done}/{len(tasks)}] {entry['family']}/{entry['id']} seed {seed}: "
-                          f"{run.get('outcome')}"
-                          f"{'' if rot is None else f', {math.degrees(rot):.2f} deg'} "
-                          f"in {run['wall_time_s']:.0f} s; ETA {eta / 60:.1f} min", file=sys.stderr)
+                entry, seed, run = fut.result()  # recorded here, by this thread alone
+                done += 1
+                failed += run.get("outcome") in ("crashed", "error")
+                record(args.data, entry, run, meta_common)
+                eta = (time.monotonic() - t0) / done * (len(tasks) - done)
+                rot = (run.get("object") or {}).get("rotation_about_axis_rad")
+                print(f"[{done}/{len(tasks)}] {entry['family']}/{entry['id']} seed {seed}: "
+                      f"{run.get('outcome')}"
+                      f"{'' if rot is None else f', {math.degrees(rot):.2f} deg'} "
+                      f"in {run['wall_time_s']:.0f} s; ETA {eta / 60:.1f} min", file=sys.stderr)
         except KeyboardInterrupt:
             for f in futs:
                 f.cancel()
@@ -520,8 +518,7 @@ def cmd_status(args, families):
     inputs = inputs_hash()
     for name, fam in fams.items():
         for entry in fam["entries"].values():
-            old = load_data(args.data, entry) or {}
-            have = {r["seed"]: r for r in old.get("runs", [])}
+            have = recorded(args.data, entry)
             keys = [run_key(binary, inputs, entry, s) for s in entry["seeds"]] if binary else []
             fresh = sum(1 for s, k in zip(entry["seeds"], keys) if have.get(s, {}).get("key") == k)
             wall = sum(r.get("wall_time_s", 0) for r in have.values())
@@ -575,7 +572,7 @@ def cmd_guard(args, families, tolerances):
             fail(f"family '{name}' has no guard seed (results/families.yaml)")
         for eid, seed in fam["guard"]:
             entry = fam["entries"][eid]
-            rec = {r["seed"]: r for r in (load_data(args.data, entry) or {}).get("runs", [])}.get(seed)
+            rec = recorded(args.data, entry).get(seed)
             if rec is None:
                 fail(f"{name}/{eid} seed {seed}: no recorded result in {data_path(args.data, entry)} "
                      f"(make results FAMILY={name})")
@@ -620,13 +617,12 @@ def main():
     a = ap.parse_args()
     if a.jobs < 1:
         fail("--jobs must be >= 1")
-    if a.shard and not re.fullmatch(r"(\d+)/(\d+)", a.shard):
-        fail(f"--shard '{a.shard}': expected i/n")
     if a.shard:
-        i, n = (int(x) for x in a.shard.split("/"))
-        if not 1 <= i <= n:
-            fail(f"--shard '{a.shard}': expected 1 <= i <= n")
-    families, tolerances = load_families(a.families)
+        m = re.fullmatch(r"(\d+)/(\d+)", a.shard)
+        if not m or not 1 <= int(m.group(1)) <= int(m.group(2)):
+            fail(f"--shard '{a.shard}': expected i/n with 1 <= i <= n")
+        a.shard = (int(m.group(1)), int(m.group(2)))
+    families, tolerances, readme = load_families(a.families)
     if a.command == "run":
         return cmd_run(a, families)
     if a.command == "status":
@@ -634,7 +630,7 @@ def main():
     if a.command == "guard":
         return cmd_guard(a, families, tolerances)
     import results_render  # the docs side: scripts/results_render.py
-    return results_render.render(families, a.data, check=a.check, readme_spec=families_readme)
+    return results_render.render(families, a.data, check=a.check, readme_spec=readme)
 
 
 if __name__ == "__main__":

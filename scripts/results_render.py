@@ -107,6 +107,12 @@ def flatten(d, prefix=""):
     return out
 
 
+def wilson_text(a):
+    """An aggregate's Wilson 95 % interval, in per cent."""
+    lo, hi = a["success_wilson95"]
+    return f"{lo * 100:.0f}–{hi * 100:.0f} %"
+
+
 def single(doc):
     return doc["runs"][0] if doc and doc.get("runs") else None
 
@@ -174,7 +180,6 @@ def sweep_row(e, doc):
     a = doc["aggregate"]
     n = a["seeds"]
     part = "" if a["measured"] == n else f" (**{a['measured']} of {n} measured**)"
-    lo, hi = a["success_wilson95"]
     err = a.get("error_deg")
     e1 = f"{err['mean']:+.2f}°, {err['sd']:.2f}°, {err['min']:+.2f}° … {err['max']:+.2f}°" if err else "—"
     e2 = f"{err['abs_median']:.2f}°, {err['abs_p95']:.2f}°" if err else "—"
@@ -182,7 +187,7 @@ def sweep_row(e, doc):
     crit = (doc["runs"][0].get("success") or {}).get("criterion") or {}
     within = f" within {crit['max_error_rad'] * DEG:.0f}°" if crit.get("max_error_rad") else ""
     return [f"{doc['seeds']}{part}",
-            f"**{a['successes']}/{a['measured']}**{within} (Wilson {lo * 100:.0f}–{hi * 100:.0f} %)",
+            f"**{a['successes']}/{a['measured']}**{within} (Wilson {wilson_text(a)})",
             f"{a['completed_held']}/{a['measured']}", str(a["dropped"]), str(a["faulted"]), e1, e2,
             f"{st.get('p50', 0):.0f} s (max {st.get('max', 0):.0f} s)",
             f"{wt.get('p50', 0):.0f} s (max {wt.get('max', 0):.0f} s)"]
@@ -266,9 +271,8 @@ def readme_result(show, doc, e):
         return "not measured yet"
     if show == "sweep":
         a = doc["aggregate"]
-        lo, hi = a["success_wilson95"]
         part = "" if a["measured"] == a["seeds"] else f" (**{a['measured']} of {a['seeds']} seeds measured so far**)"
-        return (f"{a['successes']}/{a['measured']} succeeded{part} (Wilson {lo * 100:.0f}–{hi * 100:.0f} %), "
+        return (f"{a['successes']}/{a['measured']} succeeded{part} (Wilson {wilson_text(a)}), "
                 f"{a['dropped']} dropped")
     run = doc["runs"][0]
     o = run.get("object") or {}
@@ -337,8 +341,7 @@ def inline_value(args, data_dir, fams):
     if kind == "successes":
         return f"{a['successes']}/{a['measured']}"
     if kind == "wilson":
-        lo, hi = a["success_wilson95"]
-        return f"{lo * 100:.0f}–{hi * 100:.0f} %"
+        return wilson_text(a)
     if kind == "dropped":
         return f"{a['dropped']}"
     if kind in ("mean", "sd", "abs_median", "abs_p95"):

@@ -55,7 +55,7 @@ class BinaryHashTest(unittest.TestCase):
 
 class FamiliesTest(unittest.TestCase):
     def test_the_shipped_families_load_and_every_family_has_a_guard(self):
-        fams, tol = results.load_families(os.path.join(ROOT, "results/families.yaml"))
+        fams, tol, _ = results.load_families(os.path.join(ROOT, "results/families.yaml"))
         self.assertIn("table6_1", fams)
         for name, fam in fams.items():
             self.assertTrue(fam["guard"], name)
@@ -107,7 +107,7 @@ class VariantAndShardTest(unittest.TestCase):
         self.assertNotEqual(k, results.run_key("b", "i", {**entry, "patch": {"sim": {"object_mass_kg": 3}}}, 1))
 
     def test_shards_split_the_runs_whatever_is_fresh(self):
-        fams, _ = results.load_families(os.path.join(ROOT, "results/families.yaml"))
+        fams, _, _ = results.load_families(os.path.join(ROOT, "results/families.yaml"))
         fams = results.select(fams, ["table6_1", "table6_4", "objects"])
         with tempfile.TemporaryDirectory() as d:
             every, _ = results.stale_tasks(fams, d, "b", "i", False)
