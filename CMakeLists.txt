@@ -15,12 +15,23 @@ option(TACTUS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(TACTUS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TACTUS_TSAN "Build with ThreadSanitizer (tests/apps/daemon_tsan_test.sh)" OFF)
 
+# Binaries that do not depend on where the tree was cloned or built: the debug
+# info and __FILE__ name sources relative to the source and build trees (run gdb
+# from the source tree, or `directory` it). The same sources and compiler then give
+# the same tactus binary in any clone, so results/ data measured in one clone is
+# fresh in another (docs/results-data.md).
+add_compile_options(-ffile-prefix-map=${CMAKE_SOURCE_DIR}/=)
+if(NOT CMAKE_BINARY_DIR MATCHES "^${CMAKE_SOURCE_DIR}/")
+  add_compile_options(-ffile-prefix-map=${CMAKE_BINARY_DIR}/=build/)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(TactusHelpers)
 
 # Where the installed (or in-tree) models and config live; apps use this as
-# the default search root so that `tactus` works from any directory.
+# the default search root so that `tactus` works from any directory (the source
+# tree is compiled in relative to each executable: tactus_add_app).
 set(TACTUS_SOURCE_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(TACTUS_INSTALL_DATA_DIR ${CMAKE_INSTALL_FULL_DATADIR}/tactus)
 

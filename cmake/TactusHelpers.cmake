@@ -107,7 +107,8 @@ endfunction()
 
 # tactus_add_app(<target> [OUTPUT <name>] SOURCES ... DEPS ...)
 # An installed program: warnings, the data roots its DataPath looks in
-# (config::DataPath), and the executable's name when it differs from the target's.
+# (config::DataPath; the source tree relative to the executable), and the
+# executable's name when it differs from the target's.
 function(tactus_add_app target)
   cmake_parse_arguments(ARG "" "OUTPUT" "SOURCES;DEPS" ${ARGN})
   add_executable(${target} ${ARG_SOURCES})
@@ -115,8 +116,14 @@ function(tactus_add_app target)
     set_target_properties(${target} PROPERTIES OUTPUT_NAME ${ARG_OUTPUT})
   endif()
   target_link_libraries(${target} PRIVATE ${ARG_DEPS})
+  # The source tree as a path relative to the executable's directory, so that the
+  # binary does not carry where it was built (results/ hashes it: docs/results-data.md).
+  file(RELATIVE_PATH source_from_exe ${CMAKE_CURRENT_BINARY_DIR} ${TACTUS_SOURCE_DATA_DIR})
+  if(source_from_exe STREQUAL "")
+    set(source_from_exe ".")
+  endif()
   target_compile_definitions(${target} PRIVATE
-    TACTUS_SOURCE_DATA_DIR="${TACTUS_SOURCE_DATA_DIR}"
+    TACTUS_SOURCE_DATA_DIR="${source_from_exe}"
     TACTUS_INSTALL_DATA_DIR="${TACTUS_INSTALL_DATA_DIR}")
   tactus_set_warnings(${target})
   install(TARGETS ${target} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,13 +7,13 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <thread>
 
 #include "commands.h"
 #include "tactus/app/scenario.h"
 #include "tactus/app/sweep.h"
 #include "tactus/core/error.h"
+#include "tactus/core/number_text.h"
 #include "tactus/core/log.h"
 
 namespace tactus::cli {
@@ -46,13 +46,6 @@ std::string SelfExecutable() {
   const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) throw Error("cannot find the tactus binary (/proc/self/exe): " + ec.message());
   return p.string();
-}
-
-std::string Number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
 }
 
 void Print(const GlobalOptions& g, const app::SweepResult& r, bool quiet) {
@@ -95,10 +88,10 @@ void RunSweepCommand(const GlobalOptions& g, const SweepArgs& a) {
   spec.keep_csv = a.csv;
   if (a.zero_offset_deg)
     spec.child_args.insert(spec.child_args.end(),
-                           {"--zero-offset-deg", Number(*a.zero_offset_deg)});
+                           {"--zero-offset-deg", ExactNumberText(*a.zero_offset_deg)});
   if (a.pad_noise_sigma_v)
     spec.child_args.insert(spec.child_args.end(),
-                           {"--pad-noise-sigma-v", Number(*a.pad_noise_sigma_v)});
+                           {"--pad-noise-sigma-v", ExactNumberText(*a.pad_noise_sigma_v)});
   if (!g.data_dir.empty())
     spec.child_args.insert(spec.child_args.end(), {"--data-dir", g.data_dir});
 

@@ -25,6 +25,7 @@
 
 #include "tactus/app/scenario.h"
 #include "tactus/core/error.h"
+#include "tactus/core/number_text.h"
 
 extern char** environ;
 
@@ -250,13 +251,6 @@ json Header(const SweepSpec& s) {
           {"timeout_s", s.timeout_s > 0.0 ? json(s.timeout_s) : json(nullptr)}};
 }
 
-std::string Number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
 // The command line that runs `shard` of `spec` again, as argv: recorded in each
 // shard file so that the merge can name it for a failed or missing shard.
 json RerunArgv(const SweepSpec& s, Shard shard) {
@@ -276,7 +270,7 @@ json RerunArgv(const SweepSpec& s, Shard shard) {
         std::string("--out"), fs::absolute(s.out_dir).string(), std::string("--jobs"),
         std::to_string(s.jobs)})
     argv.push_back(a);
-  if (s.timeout_s > 0.0) argv.insert(argv.end(), {"--timeout", Number(s.timeout_s)});
+  if (s.timeout_s > 0.0) argv.insert(argv.end(), {"--timeout", ExactNumberText(s.timeout_s)});
   if (s.keep_csv) argv.push_back("--csv");
   for (const auto& o : options) argv.push_back(o);
   return argv;
@@ -660,29 +654,27 @@ SweepResult MergeSweeps(const std::vector<std::string>& dirs, const std::string&
   const json* argv0 = nullptr;
   for (const json& s : shards)
     if (s.contains("rerun_command")) argv0 = &s["rerun_command"];
-  auto command = [&](int k) {
-    if (argv0 == nullptr) return std::string("(the shard files name no command: rerun with --shard ") +
-                                  std::to_string(k) + "/" + std::to_string(count) + ")";
+  auto command = [&](const std::string& label) {
+    if (argv0 == nullptr)
+      return "(the shard files name no command: rerun with --shard " + label + ")";
     json argv = *argv0;
     for (std::size_t i = 0; i + 1 < argv.size(); ++i)
-      if (argv[i] == "--shard") argv[i + 1] = std::to_string(k) + "/" + std::to_string(count);
+      if (argv[i] == "--shard") argv[i + 1] = label;
     return ShellLine(argv);
   };
   for (int k = 1; k <= count; ++k) {
     const std::vector<std::uint64_t> own = ShardSeeds(seeds, {k, count});
+    const std::string label = std::to_string(k) + "/" + std::to_string(count);
     if (seen[static_cast<std::size_t>(k)] == 0) {
       for (const std::uint64_t seed : own) {
         json e = RunEntry(seed, "missing", -1, 0, 0.0, out_dir);
-        e["success_detail"] = "shard " + std::to_string(k) + "/" + std::to_string(count) +
-                              " is missing";
+        e["success_detail"] = "shard " + label + " is missing";
         e["log"] = nullptr;
         e["wall_time_s"] = nullptr;
         by_seed[seed] = e;
       }
-      rerun.push_back({{"shard", std::to_string(k) + "/" + std::to_string(count)},
-                       {"reason", "missing"},
-                       {"seeds", own},
-                       {"command", command(k)}});
+      rerun.push_back(
+          {{"shard", label}, {"reason", "missing"}, {"seeds", own}, {"command", command(label)}});
       continue;
     }
     json failed = json::array();
@@ -691,11 +683,11 @@ SweepResult MergeSweeps(const std::vector<std::string>& dirs, const std::string&
       if (it != by_seed.end() && it->second["status"] != "ran") failed.push_back(seed);
     }
     if (!failed.empty())
-      rerun.push_back({{"shard", std::to_string(k) + "/" + std::to_string(count)},
+      rerun.push_back({{"shard", label},
                        {"reason", "failed"},
                        {"seeds", own},
                        {"failed_seeds", failed},
-                       {"command", command(k)}});
+                       {"command", command(label)}});
   }
   // Runs in the order of the seed list, as the unsharded sweep writes them.
   json runs = json::array();

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <sstream>
 
 #include <Eigen/Geometry>
 
 #include "tactus/core/error.h"
+#include "tactus/core/number_text.h"
 
 namespace tactus::planning {
 namespace {
@@ -16,13 +16,6 @@ namespace {
 using contact::ContactVector;
 
 constexpr double kHalfPi = std::numbers::pi / 2;
-
-std::string Str(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
 
 CubeFace MakeFace(int id, const char* name, double a, const Vector3& x_o, const Vector3& y_o) {
   CubeFace f;
@@ -62,7 +55,7 @@ ContactVector<double> Rk4Step(const DriftlessSystem& plane, const Segment& s,
 
 CubeGeometry::CubeGeometry(double half_width_m) : a_(half_width_m) {
   if (!std::isfinite(a_) || a_ <= 0.0)
-    throw InvalidArgument("cube: half_width_m = " + Str(a_) + " must be finite and > 0");
+    throw InvalidArgument("cube: half_width_m = " + ExactNumberText(a_) + " must be finite and > 0");
   const Vector3 X = Vector3::UnitX(), Y = Vector3::UnitY(), Z = Vector3::UnitZ();
   // The net of cube.h folded onto the cube: x_o is "up" in the net, y_o "right".
   faces_ = {MakeFace(1, "-y", a_, Z, X),  MakeFace(2, "+x", a_, Z, Y),
@@ -189,14 +182,14 @@ void CubeGeometry::Check(const CubeState& s, const std::string& what) const {
   static const char* kNames[5] = {"u_f", "v_f", "x_o", "y_o", "psi"};
   for (int k = 0; k < 5; ++k)
     if (!std::isfinite(s.x[k]))
-      throw InvalidArgument(what + ": " + kNames[k] + " = " + Str(s.x[k]) + " is not finite");
+      throw InvalidArgument(what + ": " + kNames[k] + " = " + ExactNumberText(s.x[k]) + " is not finite");
   if (!(std::abs(s.x[0]) < kHalfPi))
-    throw InvalidArgument(what + ": u_f = " + Str(s.x[0]) +
+    throw InvalidArgument(what + ": u_f = " + ExactNumberText(s.x[0]) +
                           " outside the fingertip chart |u_f| < pi/2");
   for (int k = 2; k < 4; ++k)
     if (std::abs(s.x[k]) > a_ * (1.0 + 1e-12))
-      throw InvalidArgument(what + ": " + kNames[k] + " = " + Str(s.x[k]) + " is off face " +
-                            std::to_string(s.face) + " (|" + kNames[k] + "| <= " + Str(a_) + ")");
+      throw InvalidArgument(what + ": " + kNames[k] + " = " + ExactNumberText(s.x[k]) + " is off face " +
+                            std::to_string(s.face) + " (|" + kNames[k] + "| <= " + ExactNumberText(a_) + ")");
 }
 
 CubeExecution ExecuteOnCube(const CubeGeometry& cube, const DriftlessSystem& plane,
@@ -204,9 +197,9 @@ CubeExecution ExecuteOnCube(const CubeGeometry& cube, const DriftlessSystem& pla
                             double step_s, const CubeOptions& options) {
   if (plane.state_dim() != 5 || plane.num_inputs() != 2)
     throw InvalidArgument("cube: the rolling system must be sphere-on-plane (5 states, 2 inputs)");
-  if (!(step_s > 0.0)) throw InvalidArgument("cube: step " + Str(step_s) + " must be > 0");
+  if (!(step_s > 0.0)) throw InvalidArgument("cube: step " + ExactNumberText(step_s) + " must be > 0");
   if (!(options.pivot_rate_rad_per_s > 0.0) || !std::isfinite(options.pivot_rate_rad_per_s))
-    throw InvalidArgument("cube: pivot_rate_rad_per_s = " + Str(options.pivot_rate_rad_per_s) +
+    throw InvalidArgument("cube: pivot_rate_rad_per_s = " + ExactNumberText(options.pivot_rate_rad_per_s) +
                           " must be finite and > 0");
   cube.Check(x0, "cube start state");
   const double a = cube.half_width();
@@ -244,7 +237,7 @@ CubeExecution ExecuteOnCube(const CubeGeometry& cube, const DriftlessSystem& pla
         crossed = true;
       }
       if (!(std::abs(y[0]) < kHalfPi))
-        throw Error("cube: the fingertip contact left its chart (u_f = " + Str(y[0]) +
+        throw Error("cube: the fingertip contact left its chart (u_f = " + ExactNumberText(y[0]) +
                     ") on face " + std::to_string(s.face));
       remaining -= used;
       t += used;
@@ -331,9 +324,9 @@ CubeSteeringResult SteerOnCube(const CubeGeometry& cube, const DriftlessSystem& 
                                const SteeringOptions& steering, const IterativeOptions& iterative,
                                const CubeOptions& options) {
   if (!(iterative.tolerance > 0.0))
-    throw InvalidArgument("cube steering: tolerance " + Str(iterative.tolerance) + " must be > 0");
+    throw InvalidArgument("cube steering: tolerance " + ExactNumberText(iterative.tolerance) + " must be > 0");
   if (!(iterative.critical_distance > 0.0))
-    throw InvalidArgument("cube steering: critical distance " + Str(iterative.critical_distance) +
+    throw InvalidArgument("cube steering: critical distance " + ExactNumberText(iterative.critical_distance) +
                           " must be > 0");
   if (iterative.max_iterations < 1)
     throw InvalidArgument("cube steering: max_iterations " +

@@ -8,7 +8,9 @@
 
 namespace tactus::config {
 
-/// `relative` (e.g. "config/tactusd.yaml") under the first of those roots.
+/// `relative` (e.g. "config/tactusd.yaml") under the first of those roots. A relative
+/// `source_root` is taken from the running executable's directory (how the apps are
+/// built: cmake/TactusHelpers.cmake), an absolute one as it is.
 std::string DataPath(const std::string& relative, const std::string& source_root,
                      const std::string& install_root);
 
