@@ -8,7 +8,7 @@
 
 What runs is `results/families.yaml`: families of entries, each a scenario file,
 its seeds and its sweep options. `run` runs every (entry, seed) that is stale --
-its key (the tactus binary's hash with the build's revision field blanked, the
+its key (the hash of what the tactus binary loads, its revision field blanked, the
 hash of every input file, the scenario, the options and the seed) differs from
 the one recorded -- `--jobs` at a time, and writes `results/data/FAMILY/ENTRY.json`
 after every finished seed, so it can be stopped and resumed. `--shard i/n` runs
@@ -30,6 +30,7 @@ import os
 import platform
 import re
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
@@ -41,7 +42,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 INCH = 0.0254
 REVISION_MARKER = b"@tactus-revision@"
 REVISION_WIDTH = 64  # cmake/BuildInfo.cmake
-BUILD_ID_NOTE = b"\x04\x00\x00\x00\x14\x00\x00\x00\x03\x00\x00\x00GNU\x00"  # NT_GNU_BUILD_ID, 20 bytes
+SHF_ALLOC, SHT_NOBITS = 0x2, 8  # ELF section flag and type (.bss has no bytes in the file)
 
 
 def fail(msg):
@@ -166,9 +167,27 @@ def scenario_seed(path):
 # ---------------------------------------------------------------- hashes
 
 
+def elf_sections(data):
+    """(name, flags, type, addr, bytes) of each section of a little-endian ELF64 file."""
+    if data[:4] != b"\x7fELF" or data[4] != 2 or data[5] != 1:
+        raise ValueError("not a little-endian 64-bit ELF file")
+    shoff, = struct.unpack_from("<Q", data, 0x28)
+    shentsize, shnum, shstrndx = struct.unpack_from("<HHH", data, 0x3A)
+    heads = [struct.unpack_from("<IIQQQQ", data, shoff + k * shentsize) for k in range(shnum)]
+    names = heads[shstrndx][4]
+    out = []
+    for name, typ, flags, addr, off, size in heads:
+        end = data.index(b"\0", names + name)
+        body = b"" if typ == SHT_NOBITS else bytes(data[off:off + size])
+        out.append((data[names + name:end].decode(), flags, typ, addr, size, body))
+    return out
+
+
 def binary_hash(path):
-    """SHA-256 of the binary with its revision field and GNU build id blanked: the
-    same sources built at two commits hash the same."""
+    """SHA-256 of what the binary loads: its allocated sections (name, address, size,
+    contents), with the revision field blanked and without the GNU build id. The same
+    sources built at two commits, or in two clones, hash the same; the debug info
+    (which names the build's paths, and differs with ccache's history) is left out."""
     with open(path, "rb") as f:
         data = bytearray(f.read())
     i = data.find(REVISION_MARKER)
@@ -178,11 +197,17 @@ def binary_hash(path):
         start = i + len(REVISION_MARKER)
         data[start:start + REVISION_WIDTH] = bytes(REVISION_WIDTH)
         i = data.find(REVISION_MARKER, start)
-    i = data.find(BUILD_ID_NOTE)
-    if i >= 0:
-        start = i + len(BUILD_ID_NOTE)
-        data[start:start + 20] = bytes(20)
-    return hashlib.sha256(data).hexdigest()
+    try:
+        sections = elf_sections(data)
+    except (ValueError, struct.error, IndexError) as e:
+        fail(f"{path}: cannot read its ELF sections ({e})")
+    h = hashlib.sha256()
+    for name, flags, typ, addr, size, body in sections:
+        if not flags & SHF_ALLOC or name == ".note.gnu.build-id":
+            continue
+        h.update(f"{name}\0{typ}\0{addr}\0{size}\0".encode())
+        h.update(body)
+    return h.hexdigest()
 
 
 def inputs_hash():

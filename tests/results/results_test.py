@@ -11,6 +11,7 @@ import math
 import os
 import shutil
 import subprocess
+import struct
 import sys
 import tempfile
 import unittest
@@ -23,11 +24,27 @@ TACTUS = None
 SCRIPT = os.path.join(ROOT, "scripts", "results.py")
 
 
-def fake_binary(path, revision, body=b"code"):
+def fake_binary(path, revision, code=b"code", debug=b"/work/a/src/x.cc"):
+    """A minimal ELF64 file: .text and .rodata (with the revision field) and a build id
+    are allocated, .debug_str and the section names are not."""
     field = revision.encode().ljust(results.REVISION_WIDTH, b"\0")
-    note = results.BUILD_ID_NOTE + os.urandom(20)
+    sections = [(".text", 1, 0x6, code), (".rodata", 1, 0x2, results.REVISION_MARKER + field),
+                (".note.gnu.build-id", 7, 0x2, os.urandom(36)), (".debug_str", 1, 0x0, debug)]
+    names = b"\0" + b"".join(n.encode() + b"\0" for n, *_ in sections) + b".shstrtab\0"
+    body, heads, name_off, off = b"", [bytes(64)], 1, 64
+    for n, typ, flags, data in sections:
+        heads.append(struct.pack("<IIQQQQIIQQ", name_off, typ, flags, 0x1000 + off, off, len(data), 0, 0, 1, 0))
+        name_off += len(n) + 1
+        body += data
+        off += len(data)
+    heads.append(struct.pack("<IIQQQQIIQQ", name_off, 3, 0, 0, off, len(names), 0, 0, 1, 0))
+    shoff = off + len(names)
+    header = bytearray(64)
+    header[:6] = b"\x7fELF\x02\x01"
+    struct.pack_into("<Q", header, 0x28, shoff)
+    struct.pack_into("<HHH", header, 0x3A, 64, len(heads), len(heads) - 1)
     with open(path, "wb") as f:
-        f.write(b"\x7fELF" + note + body + results.REVISION_MARKER + field + b"tail")
+        f.write(bytes(header) + body + names + b"".join(heads))
 
 
 class BinaryHashTest(unittest.TestCase):
@@ -36,9 +53,26 @@ class BinaryHashTest(unittest.TestCase):
             a, b, c = (os.path.join(d, n) for n in "abc")
             fake_binary(a, "988384c7998d")
             fake_binary(b, "0123456789ab-dirty")
-            fake_binary(c, "988384c7998d", body=b"Code")
+            fake_binary(c, "988384c7998d", code=b"Code")
             self.assertEqual(results.binary_hash(a), results.binary_hash(b))
             self.assertNotEqual(results.binary_hash(a), results.binary_hash(c))
+
+    def test_where_it_was_built_does_not_change_the_hash(self):
+        with tempfile.TemporaryDirectory() as d:
+            a, b = os.path.join(d, "a"), os.path.join(d, "b")
+            fake_binary(a, "988384c7998d", debug=b"/work/main/src/x.cc")
+            fake_binary(b, "988384c7998d", debug=b"../src/x.cc and more")
+            self.assertEqual(results.binary_hash(a), results.binary_hash(b))
+
+    def test_a_file_that_is_not_elf_is_refused_by_name(self):
+        with tempfile.TemporaryDirectory() as d:
+            p = os.path.join(d, "tactus")
+            with open(p, "wb") as f:
+                f.write(b"#!/bin/sh\n" + results.REVISION_MARKER + bytes(results.REVISION_WIDTH))
+            with self.assertRaises(SystemExit) as e:
+                results.binary_hash(p)
+            self.assertIn(p, str(e.exception))
+            self.assertIn("ELF", str(e.exception))
 
     def test_the_real_binary_has_its_revision_field(self):
         h = results.binary_hash(TACTUS)
