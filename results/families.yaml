@@ -51,6 +51,7 @@ families:
       - {scenario: config/scenarios/rotate_ball_z_360.yaml}
       - {scenario: config/scenarios/rotate_ball_axis_180.yaml}
       - {scenario: config/scenarios/rotate_ball_z_90.yaml}
+      - {scenario: config/scenarios/rotate_ball_z.yaml}
     guard:
       - {entry: rotate_ball_z_90}
 
@@ -164,6 +165,7 @@ families:
       - {id: face_switch_brackets_offsets_seeds, scenario: config/scenarios/cube/face_switch_brackets_2_to_5.yaml,
          seeds: 1-10, options: {zero_offset_deg: 0.5, pad_noise_sigma_v: 0.002}}
       - {scenario: config/scenarios/ci/cube_face_switch_2_to_5.yaml}
+      - {scenario: config/scenarios/ci/cube_face_switch_short_approach.yaml}
       # Regrasping on the faces (decision 59): 60 deg about z in 30-degree steps.
       - {id: faces_60_5000, title: "faces, 60° in 30° steps, a 5000 N/m cube", scenario: config/scenarios/ci/cube_faces_steps_without_regrasp.yaml,
          patch: {sim: {object_stiffness_n_m: 5000}}}
@@ -202,6 +204,86 @@ families:
          scenario: config/scenarios/cube/table6_2/trial6_rotate_x_compliant_edge.yaml, seeds: 1-10}
     guard:
       - {entry: edge_rolling_seeds, seed: 1}
+
+  # Knob studies: the seed's choices against ours, one setting changed from the
+  # shipped configuration (a scenario `patch`, or a `config_patch` merged into a
+  # copy of config/). docs/results.md "Studies".
+  studies:
+    title: "Studies: one setting changed, the seed's choice against ours"
+    entries:
+      # The seed's fixed-point plan (manipulation.yaml sampling.fixed_point_no_rolling: false,
+      # the least-norm orientation that rolls the object along; decision 40).
+      - {id: t61_trial1_seed_plan, title: "Table 6.1 trial 1 (5 in along y), the seed's plan", scenario: config/scenarios/table6_1/trial1_translate_y.yaml,
+         config_patch: &seed_plan {manipulation.yaml: {sampling: {fixed_point_no_rolling: false}}}}
+      - {id: t61_trial2_seed_plan, title: "Table 6.1 trial 2 (6 in along (1, 0, 1)), the seed's plan", scenario: config/scenarios/table6_1/trial2_translate_xz.yaml, config_patch: *seed_plan}
+      - {id: t61_trial3_seed_plan, title: "Table 6.1 trial 3 (45° about z, PCwF), the seed's plan", scenario: config/scenarios/table6_1/trial3_rotate_z_pcwf.yaml, config_patch: *seed_plan}
+      - {id: t61_trial4_seed_plan, title: "Table 6.1 trial 4 (45° about x, SF), the seed's plan", scenario: config/scenarios/table6_1/trial4_rotate_x_sf.yaml, config_patch: *seed_plan}
+      - {id: t61_trial5_seed_plan, title: "Table 6.1 trial 5 (45° about x, CF), the seed's plan", scenario: config/scenarios/table6_1/trial5_rotate_x_cf.yaml, config_patch: *seed_plan}
+      - {id: t61_trial6_seed_plan, title: "Table 6.1 trial 6 (45° about (1, 1, 1), PCwF), the seed's plan", scenario: config/scenarios/table6_1/trial6_rotate_111_pcwf.yaml, config_patch: *seed_plan}
+      - {id: t62_trial2_seed_plan, title: "Table 6.2 trial 2 (the cube, 45° about z, rigid tips), the seed's plan", scenario: config/scenarios/cube/table6_2/trial2_rotate_z_rigid.yaml, config_patch: *seed_plan}
+      - {id: t62_trial4_seed_plan, title: "Table 6.2 trial 4 (the cube, 45° about z, compliant tips), the seed's plan", scenario: config/scenarios/cube/table6_2/trial4_rotate_z_compliant.yaml, config_patch: *seed_plan}
+      # How good must a calibration be: the controller told a fraction of the true zero
+      # offsets (sim.oracle_zero_offset_fraction, a test-only knob), 360 deg about z, seeds 1-2.
+      - {id: oracle_0, title: "none of the offsets known (not calibrated)", scenario: config/scenarios/goal/rotate_ball_z_360.yaml, seeds: 1-2}
+      - {id: oracle_0.5, title: "half of the offsets known", scenario: config/scenarios/goal/rotate_ball_z_360.yaml, seeds: 1-2,
+         patch: {sim: {oracle_zero_offset_fraction: 0.5}}}
+      - {id: oracle_0.75, title: "three quarters known", scenario: config/scenarios/goal/rotate_ball_z_360.yaml, seeds: 1-2,
+         patch: {sim: {oracle_zero_offset_fraction: 0.75}}}
+      - {id: oracle_1, title: "all known", scenario: config/scenarios/goal/rotate_ball_z_360.yaml, seeds: 1-2,
+         patch: {sim: {oracle_zero_offset_fraction: 1}}}
+      - {id: oracle_calibrate, title: "calibrated by touch", scenario: config/scenarios/goal/rotate_ball_z_360_calibrated.yaml, seeds: 1-2}
+      # The slip controller's depth input on the ball (fuzzy/slip_ball_depth.yaml, decision 52)
+      # against the shipped station-x input (fuzzy/slip_ball_object.yaml).
+      - {id: translate_rotate_station, title: "1 in along x, then 30° about z: station x (shipped)", scenario: config/scenarios/ci/translate_then_rotate_ball.yaml}
+      - {id: translate_rotate_depth, title: "the same: depth", scenario: config/scenarios/ci/translate_then_rotate_ball.yaml,
+         config_patch: &depth {tactusd.yaml: {acquire: {controller: fuzzy/slip_ball_depth.yaml}}}}
+      - {id: z360_slip_check_station, title: "360° calibrated, the seed's slip check after every step: station x", scenario: config/scenarios/goal/rotate_ball_z_360_calibrated.yaml,
+         seeds: 1-10, config_patch: {tactusd.yaml: {manipulate: {slip_check_after_step: true}}}}
+      - {id: z360_slip_check_depth, title: "the same: depth", scenario: config/scenarios/goal/rotate_ball_z_360_calibrated.yaml,
+         seeds: 1-10, config_patch: {tactusd.yaml: {acquire: {controller: fuzzy/slip_ball_depth.yaml}, manipulate: {slip_check_after_step: true}}}}
+      - {id: z360_calibrated_depth, title: "360° calibrated, defaults: depth", scenario: config/scenarios/goal/rotate_ball_z_360_calibrated.yaml, seeds: 1-7, config_patch: *depth}
+      - {id: axis180_calibrated_depth, title: "180° about (−1, 1, 1) calibrated, defaults: depth", scenario: config/scenarios/goal/rotate_ball_axis_180_calibrated.yaml, seeds: 1-10, config_patch: *depth}
+      # The cube rolled home on its faces (ci/cube_rolling_faces.yaml, decision 54), one thing changed.
+      - {id: rolling_faces_finger_return_0, title: "the finger's own coordinates left where a straight roll puts them (finger_return: 0)", scenario: config/scenarios/ci/cube_rolling_faces.yaml,
+         config_patch: {manipulation.yaml: {reconfiguration: {finger_return: 0}}}}
+      - {id: rolling_faces_rigid, title: "rigid tips", scenario: config/scenarios/ci/cube_rolling_faces.yaml, patch: {sim: {finger_type: rigid}}}
+      - {id: rolling_faces_exact_stepper, title: "ODE's exact stepper", scenario: config/scenarios/ci/cube_rolling_faces.yaml, patch: {sim: {ode_stepper: exact}}}
+      - {id: rolling_faces_exact_dead_reckoning, title: "ODE's exact stepper, dead reckoning", scenario: config/scenarios/ci/cube_rolling_faces.yaml,
+         patch: {sim: {ode_stepper: exact}, cube_orientation: dead_reckoning}}
+      - {id: rolling_faces_opposite_pair, title: "the opposite pair rolled together", scenario: config/scenarios/ci/cube_rolling_faces.yaml,
+         patch: {steps: [enable, {set-parameter: {name: reconfigure, value: rolling}}, {set-parameter: {name: roll_together, value: opposite_pair}},
+           {acquire: {timeout_s: 30}}, {rotate: {axis: [0, 0, 1], angle_deg: 10, max_step_deg: 5, finger_model: PCwF, timeout_s: 1400}}, {wait: {duration_s: 1.0}}]}}
+      - {id: rolling_faces_20_step10, title: "20° in 10° steps", scenario: config/scenarios/ci/cube_rolling_faces.yaml,
+         patch: {steps: [enable, {set-parameter: {name: reconfigure, value: rolling}}, {acquire: {timeout_s: 30}},
+           {rotate: {axis: [0, 0, 1], angle_deg: 20, max_step_deg: 10, finger_model: PCwF, timeout_s: 1400}}, {wait: {duration_s: 1.0}}]}}
+      # Face switches (decision 64): the plain switch over seeds with calibration error,
+      # the 0.1 in brackets of CI, and the brackets under the bench's default QuickStep.
+      - {id: face_switch_offsets_seeds, title: "the plain switch, ±0.5° zero offsets, 2 mV", scenario: config/scenarios/cube/face_switch_2_to_5.yaml,
+         seeds: 1-10, options: {zero_offset_deg: 0.5, pad_noise_sigma_v: 0.002}}
+      - {id: face_switch_offsets_every_measurement, title: "the same, every touch measurement taken (min_correction_deg: 0)", scenario: config/scenarios/cube/face_switch_2_to_5.yaml,
+         seeds: 1-10, options: {zero_offset_deg: 0.5, pad_noise_sigma_v: 0.002}, config_patch: {manipulation.yaml: {cube_orientation: {min_correction_deg: 0}}}}
+      - {id: face_switch_offsets_dead_reckoning, title: "the same, dead reckoning", scenario: config/scenarios/cube/face_switch_2_to_5.yaml,
+         seeds: 1-10, options: {zero_offset_deg: 0.5, pad_noise_sigma_v: 0.002}, patch: {cube_orientation: dead_reckoning}}
+      - {scenario: config/scenarios/ci/cube_face_switch_brackets.yaml}
+      - {id: face_switch_brackets_quickstep, title: "0.25 in brackets under QuickStep (the bench's default stepper)", scenario: config/scenarios/cube/face_switch_brackets_2_to_5.yaml,
+         patch: {sim: {ode_stepper: quick}}}
+      # Rolling on the edges without the slip controller's closing after each roll (decision 56).
+      - {id: edge_30_open_loop_seeds, title: "edges, 30° in 10° steps, rolls not closed under the slip controller", scenario: config/scenarios/ci/cube_edge_rolling_30.yaml,
+         seeds: 1-10, patch: {steps: [enable, {set-parameter: {name: reconfigure, value: rolling}}, {acquire: {timeout_s: 30}},
+           {rotate: {axis: [0, 0, 1], angle_deg: 30, max_step_deg: 10, finger_model: PCwF, closed_loop: false, timeout_s: 800}}, {wait: {duration_s: 1.0}}]}}
+      # Regrasp settings tuned on seeds 1-20 (the goal's 360 deg about z, not calibrated).
+      - {id: z360_tuning_shipped, title: "360°, not calibrated, shipped settings", scenario: config/scenarios/goal/rotate_ball_z_360.yaml, seeds: 1-20}
+      - {id: z360_tuning_no_squeeze, title: "the same, no extra squeeze of the perpendicular pair (regrasp_squeeze_in: 0)", scenario: config/scenarios/goal/rotate_ball_z_360.yaml,
+         seeds: 1-20, config_patch: {tactusd.yaml: {manipulate: {regrasp_squeeze_in: 0}}}}
+      - {id: z360_tuning_squeeze_1.5mm, title: "the same, 1.5 mm of extra squeeze", scenario: config/scenarios/goal/rotate_ball_z_360.yaml,
+         seeds: 1-20, config_patch: {tactusd.yaml: {manipulate: {regrasp_squeeze_in: 0.06}}}}
+      - {id: z360_tuning_slip_check, title: "the same, the seed's slip check after every step", scenario: config/scenarios/goal/rotate_ball_z_360.yaml,
+         seeds: 1-20, config_patch: {tactusd.yaml: {manipulate: {slip_check_after_step: true}}}}
+      # Rolling on the edges by SUPCI instead of the straight roll (decision 56).
+      - {id: edge_20_supci, title: "edges, 20° in 10° steps, rolled by SUPCI", scenario: config/scenarios/ci/cube_edge_rolling.yaml,
+         config_patch: {manipulation.yaml: {reconfiguration: {edge_planner: supci}}}}
+    guard:
+      - {entry: t61_trial3_seed_plan}
 
 # The README's table of results: one row per entry, its figure rendered from the data.
 readme:

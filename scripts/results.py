@@ -29,6 +29,7 @@ import math
 import os
 import platform
 import re
+import shutil
 import signal
 import struct
 import subprocess
@@ -113,7 +114,7 @@ OPTION_FLAGS = {"zero_offset_deg": "--zero-offset-deg", "pad_noise_sigma_v": "--
 def expand_entry(e, where):
     if not isinstance(e, dict):
         fail(f"{where}: expected a mapping")
-    unknown = set(e) - {"id", "scenario", "scenarios", "seeds", "options", "title", "patch"}
+    unknown = set(e) - {"id", "scenario", "scenarios", "seeds", "options", "title", "patch", "config_patch"}
     if unknown:
         fail(f"{where}: unknown key(s) {sorted(unknown)}")
     if ("scenario" in e) == ("scenarios" in e):
@@ -122,6 +123,13 @@ def expand_entry(e, where):
     patch = e.get("patch")
     if patch is not None and (not isinstance(patch, dict) or "scenarios" in e):
         fail(f"{where}.patch: expected a mapping, on an entry with one 'scenario'")
+    config_patch = e.get("config_patch")
+    if config_patch is not None:
+        if not isinstance(config_patch, dict) or "scenarios" in e:
+            fail(f"{where}.config_patch: expected a mapping of config files to patches, on an entry with one 'scenario'")
+        for name, v in config_patch.items():
+            if not isinstance(v, dict) or not os.path.isfile(os.path.join(ROOT, "config", str(name))):
+                fail(f"{where}.config_patch.{name}: expected a file under config/ and a mapping to merge into it")
     for k, v in options.items():
         if k not in OPTION_FLAGS or not isinstance(v, (int, float)):
             fail(f"{where}.options.{k}: unknown or not a number (known: {', '.join(OPTION_FLAGS)})")
@@ -141,7 +149,7 @@ def expand_entry(e, where):
         seeds = parse_seeds(e["seeds"], where) if "seeds" in e else [scenario_seed(full)]
         eid = e["id"] if "scenario" in e and "id" in e else os.path.splitext(os.path.basename(p))[0]
         out.append({"id": eid, "scenario": p, "seeds": seeds, "options": dict(options),
-                    "title": e.get("title", ""), "patch": patch})
+                    "title": e.get("title", ""), "patch": patch, "config_patch": config_patch})
     return out
 
 
@@ -238,8 +246,9 @@ def run_key(binary, inputs, entry, seed):
     fields = {"binary": binary, "inputs": inputs, "scenario": entry["scenario"],
               "scenario_sha256": file_hash(os.path.join(ROOT, entry["scenario"])),
               "options": entry["options"], "seed": seed}
-    if entry.get("patch") is not None:
-        fields["patch"] = entry["patch"]
+    for k in ("patch", "config_patch"):
+        if entry.get(k) is not None:
+            fields[k] = entry[k]
     text = json.dumps(fields, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 
@@ -271,20 +280,48 @@ def merged(base, patch):
     return out
 
 
+def patched_config(entry, out_dir):
+    """A copy of config/ (without its scenarios) in `out_dir` with the entry's
+    `config_patch` merged into the files it names, models/ linked beside it so that
+    the copy's relative paths hold; returns the copy's root."""
+    root = os.path.join(out_dir, "config")
+    if os.path.isdir(root):
+        shutil.rmtree(root)
+    shutil.copytree(os.path.join(ROOT, "config"), root, ignore=lambda d, names:
+                    ["scenarios"] if os.path.abspath(d) == os.path.join(ROOT, "config") else [])
+    models = os.path.join(out_dir, "models")
+    if not os.path.lexists(models):
+        os.symlink(os.path.join(ROOT, "models"), models)
+    for name, patch in entry["config_patch"].items():
+        path = os.path.join(root, name)
+        with open(path) as f:
+            doc = yaml.safe_load(f)
+        with open(path, "w") as f:
+            f.write(f"# config/{name} with results/families.yaml's config_patch of {entry['family']}/{entry['id']}\n")
+            yaml.safe_dump(merged(doc, patch), f, sort_keys=False)
+    return root
+
+
 def scenario_file(entry, out_dir):
     """The file a run reads: the entry's scenario, or a variant of it with the entry's
-    `patch` merged in, written into `out_dir` (its daemon_config made absolute)."""
+    `patch` merged in, written into `out_dir` (its daemon_config made absolute, and
+    pointed at a patched copy of config/ when the entry has a `config_patch`)."""
     path = os.path.join(ROOT, entry["scenario"])
-    if entry.get("patch") is None:
+    if entry.get("patch") is None and entry.get("config_patch") is None:
         return path
     with open(path) as f:
         doc = yaml.safe_load(f)
-    doc = merged(doc, entry["patch"])
+    doc = merged(doc, entry.get("patch") or {})
     if "daemon_config" in doc and not os.path.isabs(doc["daemon_config"]):
         doc["daemon_config"] = os.path.normpath(os.path.join(os.path.dirname(path), doc["daemon_config"]))
+    if entry.get("config_patch") is not None:
+        daemon = os.path.relpath(doc.get("daemon_config", ""), os.path.join(ROOT, "config"))
+        if daemon.startswith(".."):
+            fail(f"{entry['family']}/{entry['id']}: config_patch needs the scenario's daemon_config under config/")
+        doc["daemon_config"] = os.path.join(patched_config(entry, out_dir), daemon)
     variant = os.path.join(out_dir, "scenario.yaml")
     with open(variant, "w") as f:
-        f.write(f"# {entry['scenario']} with results/families.yaml's patch of {entry['family']}/{entry['id']}\n")
+        f.write(f"# {entry['scenario']} with results/families.yaml's patches of {entry['family']}/{entry['id']}\n")
         yaml.safe_dump(doc, f, sort_keys=False)
     return variant
 

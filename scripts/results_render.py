@@ -8,7 +8,9 @@ A generated block is
     <!-- /results -->
 
 with KIND one of
-    seed_table FAMILY         one row per entry: the command, the seed's result, ours
+    seed_table FAMILY [ENTRY...]  one row per entry: the command, the seed's result, ours
+    seeds FAMILY ENTRY...     one row per (entry, seed): rotation, error, outcome, times
+    face_switches FAMILY ENTRY...  switches completed, each bracket's contact motion
     sweeps FAMILY [ENTRY...]  one row per entry over its seeds: success, drops, errors
     runs FAMILY [ENTRY...]    one row per single-seed entry: rotation, rolls, drops, times
     calibration FAMILY ENTRY  the touch calibration's accuracy
@@ -18,9 +20,14 @@ Every table says the commit its figures were measured at. A number in prose is
 
     <!-- r: KIND FAMILY/ENTRY -->360.5°<!-- /r -->
 
-with KIND rot, err, off_axis, sim (a single-seed entry's rotation, its error,
-the off-axis part, its sim time) or successes, wilson, mean, sd, range,
-abs_median, abs_p95, dropped (an entry's aggregate over its seeds).
+with KIND, for a single-seed entry: rot, rot2 (the rotation about the axis to one
+or two decimals), err, off_axis, sim (sim time), turned (the object's whole
+turn), moved_m (its whole translation), offset_in (where it ended against where
+the supervisor expects it), lifted, pad_force, tip_force (the largest),
+belief_err (the orientation belief's error), compliance (measured), touches and
+ball_moved (the calibration's); for an entry's seeds: successes, wilson, dropped,
+mean, sd, range, abs_median, abs_p95 (of the error), rot_range, compliance_range.
+Every page of docs/ and the README is rendered.
 """
 import json
 import math
@@ -91,10 +98,16 @@ def label(eid, e):
 def scenario_cell(e):
     cell = f"`{os.path.relpath(e['scenario'], 'config/scenarios')}`"
     notes = [f"{k} {v:g}" for k, v in e["options"].items()]
-    notes += [f"{k} {v}" for k, v in flatten(e.get("patch") or {}).items() if k != "steps"]
+    notes += [f"{k} {yaml_text(v)}" for k, v in flatten(e.get("patch") or {}).items() if k != "steps"]
     if "steps" in (e.get("patch") or {}):
         notes.append("steps of the patch")
+    for name, patch in (e.get("config_patch") or {}).items():
+        notes += [f"{name} {k}: {yaml_text(v)}" for k, v in flatten(patch).items()]
     return cell + (f" ({', '.join(notes)})" if notes else "")
+
+
+def yaml_text(v):
+    return "true" if v is True else "false" if v is False else f"{v:g}" if isinstance(v, float) else str(v)
 
 
 def flatten(d, prefix=""):
@@ -125,15 +138,21 @@ def outcome_text(run):
     return text
 
 
-def seed_table(family, data_dir, fams):
+def seed_table(family, data_dir, fams, ids=()):
+    """One row per entry (all of the family's, or `ids`): the command, the seed's
+    result and ours; an entry with a title or patches is named by them."""
     fam = fams[family]
     rows = ["| scenario | command | seed | tactus | error to command | outcome | dropped | sim time |",
             "|---|---|---|---|---|---|---|---|"]
     docs = []
-    for eid, e in fam["entries"].items():
+    for eid in ids or fam["entries"]:
+        e = fam["entries"][eid]
         doc = load(data_dir, family, eid)
         docs.append(doc)
         path = os.path.join(ROOT, e["scenario"])
+        name = f"`{os.path.basename(path)}`"
+        if e.get("patch") or e.get("config_patch"):
+            name = scenario_cell(e).replace(f"`{os.path.relpath(e['scenario'], 'config/scenarios')}`", name, 1)
         cmd = seed_tables.command(path)
         if cmd["kind"] == "rotate":
             c = (f"{cmd['angle_deg']:g}° about {cmd['axis']}, steps ≤ {cmd['step_deg']:g}°, "
@@ -142,12 +161,11 @@ def seed_table(family, data_dir, fams):
             c = f"translate {cmd['displacement_in']} in, {cmd['model']}"
         run = single(doc)
         if run is None:
-            rows.append(f"| `{os.path.basename(path)}` | {c} | {seed_tables.seed_result(path)} | "
-                        "not measured | | | | |")
+            rows.append(f"| {name} | {c} | {seed_tables.seed_result(path)} | not measured | | | | |")
             continue
         got, err = seed_tables.describe(cmd, run)
         o = run.get("object") or {}
-        rows.append(f"| `{os.path.basename(path)}` | {c} | {seed_tables.seed_result(path)} | {got} | "
+        rows.append(f"| {name} | {c} | {seed_tables.seed_result(path)} | {got} | "
                     f"{err} | {outcome_text(run)} | {'yes' if o.get('dropped') else 'no'} | "
                     f"{run.get('sim_time_s', 0):.0f} s |")
     return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
@@ -216,6 +234,80 @@ def sweeps(family, data_dir, fams, ids):
 
 def runs(family, data_dir, fams, ids):
     return entry_table(family, data_dir, fams, ids, RUN_HEADER, lambda e: len(e["seeds"]) == 1, run_row)
+
+
+def seed_rows(family, data_dir, fams, ids):
+    """One row per (entry, seed): what each run did, for entries of a few seeds."""
+    fam = fams[family]
+    rows = ["| entry | scenario | seed | rotation | error to command | outcome | dropped | sim time |",
+            "|---|---|---|---|---|---|---|---|"]
+    docs = []
+    for eid in ids:
+        e = fam["entries"][eid]
+        doc = load(data_dir, family, eid)
+        docs.append(doc)
+        if doc is None:
+            rows.append(f"| {label(eid, e)} | {scenario_cell(e)} | — | not measured | | | | |")
+            continue
+        for run in doc["runs"]:
+            o = run.get("object") or {}
+            err = o.get("rotation_error_rad")
+            rows.append(f"| {label(eid, e)} | {scenario_cell(e)} | {run['seed']} | "
+                        f"{deg(o.get('rotation_about_axis_rad'), 2)} | "
+                        f"{'—' if err is None else f'{err * DEG:+.2f}°'} | {outcome_text(run)} | "
+                        f"{'yes' if o.get('dropped') else 'no'} | {run.get('sim_time_s', 0):.0f} s |")
+    return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
+
+
+def mm_span(xs):
+    """Millimetres of a list of metres: the value, or the range and median."""
+    xs = sorted(x * 1e3 for x in xs)
+    if len(xs) == 1:
+        return f"{xs[0]:+.2f} mm"
+    mid = xs[len(xs) // 2] if len(xs) % 2 else (xs[len(xs) // 2 - 1] + xs[len(xs) // 2]) / 2
+    return f"{xs[0]:+.2f} … {xs[-1]:+.2f} mm (median {mid:+.2f})"
+
+
+def face_switches(family, data_dir, fams, ids):
+    """Per entry: how many switches ended on their face, and each bracket's contact
+    motion on the cube (ground truth) along the edge and off it, against the command."""
+    fam = fams[family]
+    rows = ["| entry | scenario | seeds | switches completed, finger on the new face | bracket | commanded | "
+            "contact moved along the edge | off it, at most | cube turned |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    docs = []
+    for eid in ids:
+        e = fam["entries"][eid]
+        doc = load(data_dir, family, eid)
+        docs.append(doc)
+        head = f"| {label(eid, e)} | {scenario_cell(e)} |"
+        if doc is None:
+            rows.append(head + " — | not measured | | | | | |")
+            continue
+        runs = doc["runs"]
+        sw = [((r.get("object") or {}).get("face_switches") or [None])[0] for r in runs]
+        done = sum(1 for x in sw if x and x.get("completed") and x.get("final_face") == x.get("to_face"))
+        turned = [abs((r.get("object") or {}).get("rotation_angle_rad") or 0.0) * DEG for r in runs]
+        turn = f"{turned[0]:.2f}°" if len(turned) == 1 else f"{min(turned):.2f}°–{max(turned):.2f}°"
+        count = f"{done}/{len(runs)}"
+        faces = []
+        for x in sw:
+            for b in (x or {}).get("brackets") or []:
+                if b["face"] not in faces:
+                    faces.append(b["face"])
+        if not faces:
+            rows.append(head + f" {doc['seeds']} | {count} | none | | | | {turn} |")
+        for k, face in enumerate(faces):
+            bs = [b for x in sw for b in (x or {}).get("brackets") or [] if b["face"] == face]
+            along = [b["along_edge_m"] for b in bs if b.get("along_edge_m") is not None]
+            off = [abs(b["off_edge_m"]) for b in bs if b.get("off_edge_m") is not None]
+            lost = len(bs) - len(along)
+            cells = [f"face {face}", mm_span([bs[0]["commanded_m"]]),
+                     (mm_span(along) if along else "—") + (f"; {lost} lost the face" if lost else ""),
+                     f"{max(off) * 1e3:.1f} mm" if off else "—"]
+            first = [f" {doc['seeds']}", count] if k == 0 else ["", ""]
+            rows.append((head if k == 0 else "| | |") + " | ".join(first + cells) + " | " + (turn if k == 0 else "") + " |")
+    return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
 
 
 def calibration(family, data_dir, fams, ids):
@@ -304,7 +396,11 @@ def readme_result(show, doc, e):
 def render_block(args, data_dir, fams, spec):
     kind, rest = args[0], args[1:]
     if kind == "seed_table":
-        return seed_table(rest[0], data_dir, fams)
+        return seed_table(rest[0], data_dir, fams, rest[1:])
+    if kind == "seeds":
+        return seed_rows(rest[0], data_dir, fams, rest[1:])
+    if kind == "face_switches":
+        return face_switches(rest[0], data_dir, fams, rest[1:])
     if kind == "sweeps":
         return sweeps(rest[0], data_dir, fams, rest[1:])
     if kind == "runs":
@@ -331,6 +427,49 @@ def inline_value(args, data_dir, fams):
     err = a.get("error_deg") or {}
     if kind == "rot":
         return deg(o.get("rotation_about_axis_rad"))
+    if kind == "rot2":
+        return deg(o.get("rotation_about_axis_rad"), 2)
+    if kind == "turned":  # the object's whole rotation, when none was commanded
+        return deg(o.get("rotation_angle_rad"), 2)
+    if kind == "rot_range":  # the rotation about the axis over the entry's seeds
+        rots = [(r.get("object") or {}).get("rotation_about_axis_rad") for r in doc["runs"]]
+        rots = [x * DEG for x in rots if x is not None]
+        return f"{min(rots):.2f}°–{max(rots):.2f}°" if rots else "—"
+    if kind == "pad_force":
+        return f"{run.get('max_pad_force_n', 0):.1f} N"
+    if kind == "tip_force":
+        return f"{run.get('max_finger_normal_force_n', 0):.0f} N"
+    if kind == "belief_err":
+        b = (o.get("orientation_estimate") or {}).get("belief_error_rad")
+        return "—" if b is None else deg(b, 2)
+    if kind == "compliance":
+        c = (run.get("compliance") or {}).get("measured_m_per_v")
+        return "—" if c is None else f"{c * 1e3:.1f} mm/V"
+    if kind == "offset_in":  # where the object ended against where the supervisor expects it
+        f, c = o.get("final_position_m"), o.get("expected_centre_m")
+        if not f or not c:
+            return "—"
+        return "(" + ", ".join(f"{(a - b) / INCH:.2f}" for a, b in zip(f, c)) + ") in"
+    if kind == "moved_m":  # the object's whole translation
+        t = o.get("translation_norm_m")
+        return "—" if t is None else f"{t:.3f} m"
+    if kind == "ball_moved":  # how far the calibration's touches moved the ball
+        c = run.get("calibration") or {}
+        d = c.get("max_object_displacement_m")
+        return "—" if d is None else f"{d * 1e3:.2f} mm"
+    if kind == "touches":
+        return str((run.get("calibration") or {}).get("touches", "—"))
+    if kind == "compliance_range":  # the measured compliance over the entry's seeds
+        cs = [(r.get("compliance") or {}) for r in doc["runs"]]
+        got = [c["measured_m_per_v"] * 1e3 for c in cs if c.get("measured") and c.get("measured_m_per_v")]
+        if not got:
+            return "—"
+        left = len(cs) - len(got)
+        return (f"{min(got):.1f}–{max(got):.1f} mm/V"
+                + (f" ({left} of {len(cs)} runs with too few samples, which keep the told value)" if left else ""))
+    if kind == "lifted":
+        h = o.get("lifted_height_m")
+        return "—" if h is None else f"{h / INCH:.2f} in"
     if kind == "err":
         e = o.get("rotation_error_rad")
         return "—" if e is None else f"{e * DEG:+.1f}°"
@@ -351,9 +490,15 @@ def inline_value(args, data_dir, fams):
     raise ValueError(f"unknown value kind '{kind}'")
 
 
-def render(families, data_dir, check=False, readme_spec=None, files=("docs/results.md", "README.md", "docs/scenarios.md")):
+def doc_files():
+    """Every page a generated value may be in: the README and docs/*.md."""
+    docs = sorted(f for f in os.listdir(os.path.join(ROOT, "docs")) if f.endswith(".md"))
+    return ["README.md"] + [os.path.join("docs", f) for f in docs]
+
+
+def render(families, data_dir, check=False, readme_spec=None, files=None):
     changed = []
-    for rel in files:
+    for rel in files or doc_files():
         path = os.path.join(ROOT, rel)
         with open(path) as f:
             text = f.read()

@@ -140,6 +140,34 @@ class VariantAndShardTest(unittest.TestCase):
         k = results.run_key("b", "i", entry, 1)
         self.assertNotEqual(k, results.run_key("b", "i", {**entry, "patch": {"sim": {"object_mass_kg": 3}}}, 1))
 
+    def test_a_config_patch_runs_on_a_patched_copy_of_config(self):
+        entry = {"family": "f", "id": "e", "scenario": "config/scenarios/table6_1/trial3_rotate_z_pcwf.yaml",
+                 "patch": None, "options": {},
+                 "config_patch": {"manipulation.yaml": {"sampling": {"fixed_point_no_rolling": False}}}}
+        with tempfile.TemporaryDirectory() as d:
+            with open(results.scenario_file(entry, d)) as f:
+                doc = results.yaml.safe_load(f)
+            daemon = doc["daemon_config"]
+            self.assertTrue(daemon.startswith(d) and os.path.isfile(daemon), daemon)
+            root = os.path.dirname(daemon)
+            with open(os.path.join(root, "manipulation.yaml")) as f:
+                m = results.yaml.safe_load(f)
+            self.assertIs(m["sampling"]["fixed_point_no_rolling"], False)
+            self.assertIn("hold_theta6", m["sampling"])  # the rest of the file kept
+            self.assertFalse(os.path.exists(os.path.join(root, "scenarios")))
+            # The copy's relative paths (testbed.yaml's ../models/...) still hold.
+            self.assertTrue(os.path.isfile(os.path.join(root, "..", "models", "puma560.urdf")))
+            with open(os.path.join(ROOT, "config", "manipulation.yaml")) as f:
+                self.assertIs(results.yaml.safe_load(f)["sampling"]["fixed_point_no_rolling"], True)
+        k = results.run_key("b", "i", entry, 1)
+        self.assertNotEqual(k, results.run_key("b", "i", {**entry, "config_patch": None}, 1))
+
+    def test_a_config_patch_must_name_a_file_of_config(self):
+        with self.assertRaises(SystemExit) as e:
+            results.expand_entry({"scenario": "config/scenarios/acquire_ball.yaml",
+                                  "config_patch": {"no_such.yaml": {"a": 1}}}, "families.x.entries[0]")
+        self.assertIn("families.x.entries[0].config_patch.no_such.yaml", str(e.exception))
+
     def test_shards_split_the_runs_whatever_is_fresh(self):
         fams, _, _ = results.load_families(os.path.join(ROOT, "results/families.yaml"))
         fams = results.select(fams, ["table6_1", "table6_4", "objects"])
@@ -203,7 +231,7 @@ class GuardTest(unittest.TestCase):
 class RenderTest(unittest.TestCase):
     def test_the_docs_are_rendered_from_the_data(self):
         p = subprocess.run([sys.executable, SCRIPT, "render", "--check"], capture_output=True, text=True)
-        self.assertEqual(p.returncode, 0, "docs/results.md or README.md differ from results/data: "
+        self.assertEqual(p.returncode, 0, "docs/ or README.md differ from results/data: "
                          "run scripts/results.py render\n" + p.stderr)
 
 
