@@ -46,8 +46,8 @@ tsan: build
 # stale (scenario, seed) runs only, JOBS at a time; then the docs from the data.
 FAMILY ?=
 results: build
-	scripts/results.py run $(foreach f,$(FAMILY),--family $(f)) --jobs $(JOBS)
-	scripts/results.py render
+	python3 scripts/results.py run $(foreach f,$(FAMILY),--family $(f)) --jobs $(JOBS)
+	python3 scripts/results.py render
 
 # A sweep as a Slurm job array on a single-node Slurm the test starts itself.
 slurm-test: build
