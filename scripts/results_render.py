@@ -42,6 +42,7 @@ DEG = 180.0 / math.pi
 INCH = 0.0254
 BLOCK = re.compile(r"(<!-- results: ([^>]*?) -->\n)(.*?)(<!-- /results -->)", re.S)
 INLINE = re.compile(r"(<!-- r: ([^>]*?) -->)(.*?)(<!-- /r -->)")
+FENCE = re.compile(r"(^```.*?^```[^\n]*$)", re.M | re.S)
 
 
 def load(data_dir, family, eid):
@@ -516,7 +517,9 @@ def render(families, data_dir, check=False, readme_spec=None, files=None):
             except (ValueError, KeyError) as e:
                 sys.exit(f"results: {rel}: '{m.group(1)}': {e}")
 
-        new = INLINE.sub(sub_inline, BLOCK.sub(sub, text))
+        # Markers inside fenced code (an example in the docs) are left alone.
+        parts = FENCE.split(text)
+        new = "".join(p if k % 2 else INLINE.sub(sub_inline, BLOCK.sub(sub, p)) for k, p in enumerate(parts))
         if new != text:
             changed.append(rel)
             if not check:

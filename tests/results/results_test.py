@@ -4,6 +4,7 @@ guard fails on a changed result.
 
     tests/results/results_test.py TACTUS_BINARY
 """
+import contextlib
 import copy
 import io
 import json
@@ -233,6 +234,27 @@ class RenderTest(unittest.TestCase):
         p = subprocess.run([sys.executable, SCRIPT, "render", "--check"], capture_output=True, text=True)
         self.assertEqual(p.returncode, 0, "docs/ or README.md differ from results/data: "
                          "run scripts/results.py render\n" + p.stderr)
+
+    def test_markers_in_fenced_code_are_left_alone_and_the_others_rendered(self):
+        import results_render
+        fams, _, _ = results.load_families(os.path.join(ROOT, "results/families.yaml"))
+        text = ("a <!-- r: sim acquire/acquire_ball -->?<!-- /r --> b\n"
+                "```\n<!-- results: KIND FAMILY -->\n...\n<!-- /results -->\n"
+                "<!-- r: sim NO/SUCH -->x<!-- /r -->\n```\n")
+        with tempfile.NamedTemporaryFile("w", suffix=".md", dir=ROOT, delete=False) as f:
+            f.write(text)
+        try:
+            rel = os.path.relpath(f.name, ROOT)
+            with contextlib.redirect_stderr(io.StringIO()):
+                results_render.render(fams, os.path.join(ROOT, "results/data"), files=[rel])
+            with open(f.name) as g:
+                out = g.read()
+        finally:
+            os.unlink(f.name)
+        first, rest = out.split("\n", 1)
+        self.assertNotIn("?<!--", first)
+        self.assertRegex(first, r"-->\d+ s<!-- /r -->")
+        self.assertEqual(rest, text.split("\n", 1)[1])
 
 
 if __name__ == "__main__":
