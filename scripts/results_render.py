@@ -237,16 +237,21 @@ def runs(family, data_dir, fams, ids):
     return entry_table(family, data_dir, fams, ids, RUN_HEADER, lambda e: len(e["seeds"]) == 1, run_row)
 
 
+def entries_with_data(family, data_dir, fams, ids):
+    """(id, entry, its data or None) for each of `ids`."""
+    return [(eid, fams[family]["entries"][eid], load(data_dir, family, eid)) for eid in ids]
+
+
+def table_with_provenance(rows, items, family):
+    return "\n".join(rows) + "\n\n" + provenance([doc for _, _, doc in items], family) + "\n"
+
+
 def seed_rows(family, data_dir, fams, ids):
     """One row per (entry, seed): what each run did, for entries of a few seeds."""
-    fam = fams[family]
     rows = ["| entry | scenario | seed | rotation | error to command | outcome | dropped | sim time |",
             "|---|---|---|---|---|---|---|---|"]
-    docs = []
-    for eid in ids:
-        e = fam["entries"][eid]
-        doc = load(data_dir, family, eid)
-        docs.append(doc)
+    items = entries_with_data(family, data_dir, fams, ids)
+    for eid, e, doc in items:
         if doc is None:
             rows.append(f"| {label(eid, e)} | {scenario_cell(e)} | — | not measured | | | | |")
             continue
@@ -257,7 +262,7 @@ def seed_rows(family, data_dir, fams, ids):
                         f"{deg(o.get('rotation_about_axis_rad'), 2)} | "
                         f"{'—' if err is None else f'{err * DEG:+.2f}°'} | {outcome_text(run)} | "
                         f"{'yes' if o.get('dropped') else 'no'} | {run.get('sim_time_s', 0):.0f} s |")
-    return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
+    return table_with_provenance(rows, items, family)
 
 
 def mm_span(xs):
@@ -272,15 +277,11 @@ def mm_span(xs):
 def face_switches(family, data_dir, fams, ids):
     """Per entry: how many switches ended on their face, and each bracket's contact
     motion on the cube (ground truth) along the edge and off it, against the command."""
-    fam = fams[family]
     rows = ["| entry | scenario | seeds | switches completed, finger on the new face | bracket | commanded | "
             "contact moved along the edge | off it, at most | cube turned |",
             "|---|---|---|---|---|---|---|---|---|"]
-    docs = []
-    for eid in ids:
-        e = fam["entries"][eid]
-        doc = load(data_dir, family, eid)
-        docs.append(doc)
+    items = entries_with_data(family, data_dir, fams, ids)
+    for eid, e, doc in items:
         head = f"| {label(eid, e)} | {scenario_cell(e)} |"
         if doc is None:
             rows.append(head + " — | not measured | | | | | |")
@@ -308,7 +309,7 @@ def face_switches(family, data_dir, fams, ids):
                      f"{max(off) * 1e3:.1f} mm" if off else "—"]
             first = [f" {doc['seeds']}", count] if k == 0 else ["", ""]
             rows.append((head if k == 0 else "| | |") + " | ".join(first + cells) + " | " + (turn if k == 0 else "") + " |")
-    return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
+    return table_with_provenance(rows, items, family)
 
 
 def calibration(family, data_dir, fams, ids):
