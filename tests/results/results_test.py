@@ -229,6 +229,37 @@ class GuardTest(unittest.TestCase):
             self.assertIn("make results FAMILY=table6_1", p.stderr)
 
 
+class SweepCrossCheckTest(unittest.TestCase):
+    def test_the_sweep_figures_equal_tactus_sweeps_over_the_same_runs(self):
+        """results.py computes an entry's figures itself (it runs each seed on its own,
+        to cache it); they must be tactus sweep's: successes, the Wilson interval, the
+        |error| median and p95 (nearest rank) and the sim-time quantiles."""
+        scenario = os.path.join(ROOT, "config/scenarios/table6_1/trial3_rotate_z_pcwf.yaml")
+        with tempfile.TemporaryDirectory() as d:
+            subprocess.run([TACTUS, "sweep", scenario, "--seeds", "1-4", "--jobs", "2",
+                            "--zero-offset-deg", "0.5", "--out", d, "--quiet"], check=True,
+                           capture_output=True, cwd=ROOT)
+            with open(os.path.join(d, "sweep.json")) as f:
+                sweep = json.load(f)
+            runs = []
+            for r in sweep["runs"]:
+                with open(os.path.join(d, r["summary"])) as f:
+                    fig = results.figures(json.load(f))
+                runs.append({**fig, "seed": r["seed"], "wall_time_s": r["wall_time_s"]})
+        a, c = results.aggregate(runs, 4), sweep["aggregate"]
+        self.assertEqual(a["successes"], c["successes"])
+        for x, y in zip(a["success_wilson95"], c["success_wilson95"]):
+            self.assertAlmostEqual(x, y, places=12)
+        e, deg = c["rotation_error"], 180.0 / math.pi
+        self.assertEqual(a["error_deg"]["n"], e["n"])
+        self.assertAlmostEqual(a["error_deg"]["abs_median"], e["median_abs_rad"] * deg, places=9)
+        self.assertAlmostEqual(a["error_deg"]["abs_p95"], e["p95_abs_rad"] * deg, places=9)
+        self.assertAlmostEqual(max(abs(a["error_deg"]["min"]), abs(a["error_deg"]["max"])),
+                               e["max_abs_rad"] * deg, places=9)
+        for k in ("p50", "p90", "max"):
+            self.assertAlmostEqual(a["sim_time_s"][k], c["sim_time_s"][k], places=6)
+
+
 class RenderTest(unittest.TestCase):
     def test_the_docs_are_rendered_from_the_data(self):
         p = subprocess.run([sys.executable, SCRIPT, "render", "--check"], capture_output=True, text=True)
