@@ -176,7 +176,8 @@ def scenario_seed(path):
 
 
 def elf_sections(data):
-    """(name, flags, type, addr, bytes) of each section of a little-endian ELF64 file."""
+    """(name, flags, type, address, size, contents) of each section of a little-endian
+    ELF64 file."""
     if data[:4] != b"\x7fELF" or data[4] != 2 or data[5] != 1:
         raise ValueError("not a little-endian 64-bit ELF file")
     shoff, = struct.unpack_from("<Q", data, 0x28)

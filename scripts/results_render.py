@@ -266,11 +266,12 @@ def seed_rows(family, data_dir, fams, ids):
 
 
 def mm_span(xs):
-    """Millimetres of a list of metres: the value, or the range and median."""
+    """Millimetres of a list of metres: the value, or the range and the median (the
+    nearest rank, as every median of these pages)."""
     xs = sorted(x * 1e3 for x in xs)
     if len(xs) == 1:
         return f"{xs[0]:+.2f} mm"
-    mid = xs[len(xs) // 2] if len(xs) % 2 else (xs[len(xs) // 2 - 1] + xs[len(xs) // 2]) / 2
+    mid = xs[math.ceil(len(xs) / 2) - 1]
     return f"{xs[0]:+.2f} … {xs[-1]:+.2f} mm (median {mid:+.2f})"
 
 
