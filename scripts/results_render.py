@@ -92,6 +92,10 @@ def deg(rad, digits=1):
     return "—" if rad is None else f"{rad * DEG:.{digits}f}°"
 
 
+def signed_deg(rad, digits=2):
+    return "—" if rad is None else f"{rad * DEG:+.{digits}f}°"
+
+
 def label(eid, e):
     return e.get("title") or eid
 
@@ -139,17 +143,22 @@ def outcome_text(run):
     return text
 
 
+def entries_with_data(family, data_dir, fams, ids):
+    """(id, entry, its data or None) for each of `ids`."""
+    return [(eid, fams[family]["entries"][eid], load(data_dir, family, eid)) for eid in ids]
+
+
+def table_with_provenance(rows, items, family):
+    return "\n".join(rows) + "\n\n" + provenance([doc for _, _, doc in items], family) + "\n"
+
+
 def seed_table(family, data_dir, fams, ids=()):
     """One row per entry (all of the family's, or `ids`): the command, the seed's
     result and ours; an entry with a title or patches is named by them."""
-    fam = fams[family]
     rows = ["| scenario | command | seed | tactus | error to command | outcome | dropped | sim time |",
             "|---|---|---|---|---|---|---|---|"]
-    docs = []
-    for eid in ids or fam["entries"]:
-        e = fam["entries"][eid]
-        doc = load(data_dir, family, eid)
-        docs.append(doc)
+    items = entries_with_data(family, data_dir, fams, ids or list(fams[family]["entries"]))
+    for eid, e, doc in items:
         path = os.path.join(ROOT, e["scenario"])
         name = f"`{os.path.basename(path)}`"
         if e.get("patch") or e.get("config_patch"):
@@ -169,7 +178,7 @@ def seed_table(family, data_dir, fams, ids=()):
         rows.append(f"| {name} | {c} | {seed_tables.seed_result(path)} | {got} | "
                     f"{err} | {outcome_text(run)} | {'yes' if o.get('dropped') else 'no'} | "
                     f"{run.get('sim_time_s', 0):.0f} s |")
-    return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
+    return table_with_provenance(rows, items, family)
 
 
 def entry_table(family, data_dir, fams, ids, header, pick, row):
@@ -177,15 +186,13 @@ def entry_table(family, data_dir, fams, ids, header, pick, row):
     provenance line; an entry without data says so."""
     fam = fams[family]
     rows = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    docs = []
-    for eid in ids or [i for i, e in fam["entries"].items() if pick(e)]:
-        e = fam["entries"][eid]
-        doc = load(data_dir, family, eid)
-        docs.append(doc)
+    items = entries_with_data(family, data_dir, fams,
+                              ids or [i for i, e in fam["entries"].items() if pick(e)])
+    for eid, e, doc in items:
         cells = row(e, doc) if doc else ([str(len(e["seeds"]))] if len(e["seeds"]) > 1 else []) + ["not measured"]
         cells = [label(eid, e), scenario_cell(e)] + cells
         rows.append("| " + " | ".join(cells + [""] * (len(header) - len(cells))) + " |")
-    return "\n".join(rows) + "\n\n" + provenance(docs, family) + "\n"
+    return table_with_provenance(rows, items, family)
 
 
 SWEEP_HEADER = ["entry", "scenario", "seeds", "success: completed, held, within the scenario's limit",
@@ -222,7 +229,7 @@ def run_row(e, doc):
     o = run.get("object") or {}
     rc = run.get("reconfigurations") or {}
     err = o.get("rotation_error_rad")
-    return [deg(o.get("rotation_about_axis_rad"), 2), "—" if err is None else f"{err * DEG:+.2f}°",
+    return [deg(o.get("rotation_about_axis_rad"), 2), signed_deg(err),
             deg(o.get("off_axis_rotation_rad"), 2),
             f"{rc.get('rolled', 0)}, {rc.get('regrasped', 0)}, {rc.get('rolls_refused', 0)}",
             outcome_text(run), "yes" if o.get("dropped") else "no",
@@ -235,15 +242,6 @@ def sweeps(family, data_dir, fams, ids):
 
 def runs(family, data_dir, fams, ids):
     return entry_table(family, data_dir, fams, ids, RUN_HEADER, lambda e: len(e["seeds"]) == 1, run_row)
-
-
-def entries_with_data(family, data_dir, fams, ids):
-    """(id, entry, its data or None) for each of `ids`."""
-    return [(eid, fams[family]["entries"][eid], load(data_dir, family, eid)) for eid in ids]
-
-
-def table_with_provenance(rows, items, family):
-    return "\n".join(rows) + "\n\n" + provenance([doc for _, _, doc in items], family) + "\n"
 
 
 def seed_rows(family, data_dir, fams, ids):
@@ -260,7 +258,7 @@ def seed_rows(family, data_dir, fams, ids):
             err = o.get("rotation_error_rad")
             rows.append(f"| {label(eid, e)} | {scenario_cell(e)} | {run['seed']} | "
                         f"{deg(o.get('rotation_about_axis_rad'), 2)} | "
-                        f"{'—' if err is None else f'{err * DEG:+.2f}°'} | {outcome_text(run)} | "
+                        f"{signed_deg(err)} | {outcome_text(run)} | "
                         f"{'yes' if o.get('dropped') else 'no'} | {run.get('sim_time_s', 0):.0f} s |")
     return table_with_provenance(rows, items, family)
 
@@ -271,7 +269,8 @@ def mm_span(xs):
     xs = sorted(x * 1e3 for x in xs)
     if len(xs) == 1:
         return f"{xs[0]:+.2f} mm"
-    mid = xs[math.ceil(len(xs) / 2) - 1]
+    import results  # scripts/results.py: the medians of the sweeps
+    mid = results.nearest_rank(xs, 0.5)
     return f"{xs[0]:+.2f} … {xs[-1]:+.2f} mm (median {mid:+.2f})"
 
 
@@ -474,8 +473,7 @@ def inline_value(args, data_dir, fams):
         h = o.get("lifted_height_m")
         return "—" if h is None else f"{h / INCH:.2f} in"
     if kind == "err":
-        e = o.get("rotation_error_rad")
-        return "—" if e is None else f"{e * DEG:+.1f}°"
+        return signed_deg(o.get("rotation_error_rad"), 1)
     if kind == "off_axis":
         return deg(o.get("off_axis_rotation_rad"))
     if kind == "sim":
