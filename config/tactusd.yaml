@@ -119,6 +119,7 @@ commands:
   max_rotation_deg: 720
   max_step_deg: 60
   max_bracket_iterations: 100
+  forget_client_after_s: 30 # a client silent this long (and holding no lease) is forgotten; the 32-id table never locks one out (docs/interfaces.md "Clients")
 
 systemd:
   watchdog: true          # WATCHDOG=1 pings while the control loop is alive

@@ -112,7 +112,9 @@ void Daemon::OnCommandBytes(const void* data, std::size_t size) {
   comms::Verdict v = comms::CheckCommand(wire, config_.commands, &c);
   c.received_ns = SteadyNanos();
   if (v.ok() && c.kind != control::CommandKind::kEStop) {
-    const control::RejectCode code = sequences_.Check(c.client_id, c.seq);
+    const control::RejectCode code =
+        sequences_.Check(c.client_id, c.seq, static_cast<double>(c.received_ns) * 1e-9,
+                         lease_client_.load(std::memory_order_relaxed));
     if (code != control::RejectCode::kNone) {
       v.code = code;
       std::snprintf(v.reason.data(), v.reason.size(), "%s (seq %lld)",
@@ -143,6 +145,7 @@ void Daemon::ControlTick() {
   pod.state = supervisor_->state();
   pod.faults = supervisor_->faults();
   pod.lease_client = supervisor_->lease_client();
+  lease_client_.store(pod.lease_client, std::memory_order_relaxed);
   ObservePads(records, lost, now, &pod);
   if (tick_ % 100 == 0)
     loop_summary_ = control::Summarize(loop_stats_);  // a few µs: not every tick

@@ -297,6 +297,7 @@ void VisitFields(V& v, comms::CommandLimits& l) {
   v.Number("max_step_deg", l.max_step_rad, {0.1, 180.0}, Presence::kRequired,
            units::kRadiansPerDegree);
   v.Count("max_bracket_iterations", l.max_bracket_iterations, {0, 10000});
+  v.Number("forget_client_after_s", l.forget_client_after_s, {1.0, 86400.0}, Presence::kOptional);
 }
 
 template <class V>

@@ -174,20 +174,42 @@ Verdict CheckCommand(const tactus_lcm::command_t& w, const CommandLimits& lim,
   return Verdict{};
 }
 
-control::RejectCode SequenceTracker::Check(std::int64_t client_id, std::int64_t seq) {
+void SequenceTracker::Remove(int i) {
+  entries_[static_cast<std::size_t>(i)] = entries_[static_cast<std::size_t>(count_ - 1)];
+  --count_;
+  ++forgotten_;
+}
+
+control::RejectCode SequenceTracker::Check(std::int64_t client_id, std::int64_t seq,
+                                           double now_s, std::int64_t keep_id) {
   if (client_id == 0) return RejectCode::kBadClient;
   for (int i = 0; i < count_; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    if (ids_[k] != client_id) continue;
-    if (seq == last_[k]) return RejectCode::kDuplicate;
-    if (seq < last_[k]) return RejectCode::kOutOfOrder;
-    last_[k] = seq;
+    Entry& e = entries_[static_cast<std::size_t>(i)];
+    if (e.id != client_id) continue;
+    e.heard_s = now_s;
+    if (seq == e.last_seq) return RejectCode::kDuplicate;
+    if (seq < e.last_seq) return RejectCode::kOutOfOrder;
+    e.last_seq = seq;
     return RejectCode::kNone;
   }
-  if (count_ == kMaxClients) return RejectCode::kBadClient;
-  ids_[static_cast<std::size_t>(count_)] = client_id;
-  last_[static_cast<std::size_t>(count_)] = seq;
-  ++count_;
+  // A new id: forget the ones silent too long, then, if still full, the one heard from
+  // longest ago that does not hold the lease.
+  for (int i = count_ - 1; i >= 0; --i) {
+    const Entry& e = entries_[static_cast<std::size_t>(i)];
+    if (e.id != keep_id && now_s - e.heard_s >= forget_after_s_) Remove(i);
+  }
+  if (count_ == kMaxClients) {
+    int oldest = -1;
+    for (int i = 0; i < count_; ++i) {
+      const Entry& e = entries_[static_cast<std::size_t>(i)];
+      if (e.id != keep_id &&
+          (oldest < 0 || e.heard_s < entries_[static_cast<std::size_t>(oldest)].heard_s))
+        oldest = i;
+    }
+    Remove(oldest);  // kMaxClients > 1, so at most one entry is kept
+    ++displaced_;
+  }
+  entries_[static_cast<std::size_t>(count_++)] = Entry{client_id, seq, now_s};
   return RejectCode::kNone;
 }
 

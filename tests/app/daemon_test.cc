@@ -287,6 +287,31 @@ TEST_F(DaemonE2E, EStopFromAnyClientIsActedOnAtTheNextTick) {
   EXPECT_EQ(daemon_->state(), SupervisorState::kFault);
 }
 
+// Issue: after about 32 one-shot clients (a `tactus send` per call) every new client was
+// refused (code 12), `reset` included, and the daemon needed a restart.
+TEST_F(DaemonE2E, ManyOneShotClientsNeverLockOutAResetFromANewOne) {
+  Send(CommandKind::kEnable);
+  Run(5);
+  control::Command stop;
+  stop.kind = CommandKind::kEStop;
+  stop.client_id = 999;
+  node_->Publish(daemon_->channels().command, comms::ToWire(stop, 0));
+  Run(5);
+  ASSERT_EQ(daemon_->state(), SupervisorState::kFault);
+  for (int i = 0; i < 3 * comms::SequenceTracker::kMaxClients; ++i) {
+    Send(CommandKind::kHeartbeat, 20000 + i);
+    Run(1);
+  }
+  for (const auto& a : acks_)
+    EXPECT_NE(a.code, static_cast<std::int16_t>(control::RejectCode::kBadClient)) << a.client_id;
+  Send(CommandKind::kReset, 777777);  // a client never seen
+  const std::int64_t reset_seq = seq_;
+  Run(5);
+  ASSERT_NE(AckFor(reset_seq), nullptr);
+  EXPECT_TRUE(AckFor(reset_seq)->accepted) << reinterpret_cast<const char*>(AckFor(reset_seq)->reason);
+  EXPECT_EQ(daemon_->state(), SupervisorState::kIdle);
+}
+
 TEST_F(DaemonE2E, AClientThatStopsHeartBeatingGetsAControlledStopAndHold) {
   Send(CommandKind::kEnable);
   Send(CommandKind::kAcquire);

@@ -209,15 +209,52 @@ TEST(CommandCodecTest, AHugeFiniteAxisNormalisesToAUnitAxis) {
 
 TEST(SequenceTrackerTest, RejectsDuplicatesAndOldNumbersPerClient) {
   SequenceTracker t;
-  EXPECT_EQ(t.Check(1, 5), RejectCode::kNone);
-  EXPECT_EQ(t.Check(1, 5), RejectCode::kDuplicate);
-  EXPECT_EQ(t.Check(1, 4), RejectCode::kOutOfOrder);
-  EXPECT_EQ(t.Check(2, 1), RejectCode::kNone);  // another client has its own numbers
-  EXPECT_EQ(t.Check(1, 6), RejectCode::kNone);
-  EXPECT_EQ(t.Check(0, 1), RejectCode::kBadClient);
-  for (int i = 3; i < 3 + SequenceTracker::kMaxClients - 2; ++i)
-    EXPECT_EQ(t.Check(i, 1), RejectCode::kNone);
-  EXPECT_EQ(t.Check(999, 1), RejectCode::kBadClient);  // table full
+  EXPECT_EQ(t.Check(1, 5, 0.0), RejectCode::kNone);
+  EXPECT_EQ(t.Check(1, 5, 0.1), RejectCode::kDuplicate);
+  EXPECT_EQ(t.Check(1, 4, 0.2), RejectCode::kOutOfOrder);
+  EXPECT_EQ(t.Check(2, 1, 0.3), RejectCode::kNone);  // another client has its own numbers
+  EXPECT_EQ(t.Check(1, 6, 0.4), RejectCode::kNone);
+  EXPECT_EQ(t.Check(0, 1, 0.5), RejectCode::kBadClient);
+}
+
+// The 33rd client used to be refused for good (and with it `reset`): a full table
+// now hands the place of the client heard from longest ago to the new one.
+TEST(SequenceTrackerTest, AFullTableServesANewClientInThePlaceOfTheOldest) {
+  SequenceTracker t(/*forget_after_s=*/1000.0);
+  for (int i = 1; i <= SequenceTracker::kMaxClients; ++i)
+    ASSERT_EQ(t.Check(i, 1, 0.1 * i), RejectCode::kNone);
+  EXPECT_EQ(t.size(), SequenceTracker::kMaxClients);
+  EXPECT_EQ(t.Check(1, 2, 10.0), RejectCode::kNone);  // client 1 speaks again: 2 is now the oldest
+  EXPECT_EQ(t.Check(999, 1, 11.0), RejectCode::kNone);
+  EXPECT_EQ(t.size(), SequenceTracker::kMaxClients);
+  EXPECT_EQ(t.displaced(), 1);
+  EXPECT_EQ(t.Check(1, 2, 12.0), RejectCode::kDuplicate);  // 1 is still known
+  EXPECT_EQ(t.Check(2, 1, 13.0), RejectCode::kNone);       // 2 was forgotten: a new client
+  // Hundreds of one-shot clients (a `tactus send` per call) never lock anyone out.
+  for (int i = 0; i < 500; ++i) ASSERT_EQ(t.Check(10000 + i, 1, 20.0 + i), RejectCode::kNone);
+  EXPECT_EQ(t.size(), SequenceTracker::kMaxClients);
+}
+
+TEST(SequenceTrackerTest, TheLeaseHolderIsNeverForgotten) {
+  SequenceTracker t(/*forget_after_s=*/5.0);
+  ASSERT_EQ(t.Check(7, 100, 0.0), RejectCode::kNone);  // the lease holder, heard first
+  for (int i = 0; i < 3 * SequenceTracker::kMaxClients; ++i)
+    ASSERT_EQ(t.Check(1000 + i, 1, 1.0 + 0.01 * i, /*keep_id=*/7), RejectCode::kNone);
+  // Long silent and the oldest, yet kept: a replay of its last command is still refused.
+  EXPECT_EQ(t.Check(7, 100, 60.0, 7), RejectCode::kDuplicate);
+  EXPECT_EQ(t.Check(7, 101, 60.1, 7), RejectCode::kNone);
+}
+
+TEST(SequenceTrackerTest, ASilentClientIsForgottenAfterTheConfiguredTime) {
+  SequenceTracker t(/*forget_after_s=*/5.0);
+  ASSERT_EQ(t.Check(1, 10, 0.0), RejectCode::kNone);
+  ASSERT_EQ(t.Check(2, 10, 4.0), RejectCode::kNone);
+  EXPECT_EQ(t.Check(1, 10, 4.9), RejectCode::kDuplicate);  // heard at 4.9 now
+  ASSERT_EQ(t.Check(3, 1, 9.5), RejectCode::kNone);         // 2 silent 5.5 s: forgotten
+  EXPECT_EQ(t.size(), 2);
+  EXPECT_EQ(t.forgotten(), 1);
+  EXPECT_EQ(t.displaced(), 0);
+  EXPECT_EQ(t.Check(2, 1, 9.6), RejectCode::kNone);  // back as a new client, any number
 }
 
 TEST(CommandCodecTest, AckCarriesTheVerdict) {

@@ -206,9 +206,10 @@ class Daemon {
   SpscQueue<const control::BenchTrajectory*, 8>* retired_plans_ = nullptr;  // control → planner
   SpscQueue<control::SupervisorEvent, 64>* events_ = nullptr;             // control → comms
   std::atomic<std::int64_t> ticks_done_{0};        // control → comms (the watchdog)
+  std::atomic<std::int64_t> lease_client_{0};      // control → comms (kept in sequences_)
 
   // Comms thread.
-  comms::SequenceTracker sequences_;
+  comms::SequenceTracker sequences_{config_.commands.forget_client_after_s};
   std::uint64_t decode_failures_ = 0;
   std::int64_t event_seq_ = 0;
   double next_status_s_ = 0.0;

@@ -89,7 +89,7 @@ enum class RejectCode : std::int16_t {
   kLeaseHeld = 9,       ///< another client holds the motion lease
   kFaultLatched = 10,   ///< a fault needs an explicit reset first
   kBusy = 11,           ///< the command queue is full
-  kBadClient = 12,      ///< client id 0, or too many clients
+  kBadClient = 12,      ///< client id 0
   kUnsupported = 13,    ///< not available in this build (see docs/interfaces.md)
   kUnknownParameter = 14,
 };
