@@ -1,6 +1,8 @@
 #include "tactus/app/daemon_config.h"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -399,6 +401,34 @@ void ReadManipulate(const Field& man, control::ManipulateConfig* m) {
   }
 }
 
+// lcm: a URL LCM can open, and a channel prefix that is a plain name (the daemon
+// subscribes by the channel's name, which LCM reads as a regular expression: with
+// `HAND+1_` it would match nothing, e-stop included).
+void CheckLcm(const Field& lcm, const LcmSettings& l) {
+  for (const char ch : l.channel_prefix)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
+      lcm["channel_prefix"].Fail("'" + l.channel_prefix +
+                                 "': only letters, digits and '_' (LCM matches channel names "
+                                 "as regular expressions)");
+  const Field url = lcm["url"];
+  const auto scheme = l.url.find("://");
+  const std::string provider = scheme == std::string::npos ? "" : l.url.substr(0, scheme);
+  static const std::array<const char*, 5> kProviders = {"udpm", "mpudpm", "memq", "file", "tcpq"};
+  if (std::find_if(kProviders.begin(), kProviders.end(),
+                   [&](const char* p) { return provider == p; }) == kProviders.end())
+    url.Fail("'" + l.url + "': expected PROVIDER://..., PROVIDER one of udpm, mpudpm, memq, "
+             "file, tcpq (e.g. udpm://239.255.76.67:7667?ttl=0)");
+  if (provider != "udpm") return;
+  // udpm://A.B.C.D:PORT[?options], A.B.C.D a multicast group (224.0.0.0/4).
+  const std::string rest = l.url.substr(scheme + 3, l.url.find('?') - scheme - 3);
+  unsigned a = 0, b = 0, c = 0, d = 0, port = 0;
+  char tail = 0;
+  const int n = std::sscanf(rest.c_str(), "%u.%u.%u.%u:%u%c", &a, &b, &c, &d, &port, &tail);
+  if (n != 5 || a < 224 || a > 239 || b > 255 || c > 255 || d > 255 || port == 0 || port > 65535)
+    url.Fail("'" + l.url + "': udpm needs a multicast group and a port, "
+             "udpm://224.0.0.0-239.255.255.255:PORT");
+}
+
 }  // namespace
 
 DaemonConfig LoadDaemonConfig(const std::string& path) {
@@ -421,7 +451,7 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
   ReadAcquire(path, root, c.bench_file, &c.acquire);
   if (const auto man = root.Find("manipulate")) ReadManipulate(*man, &c.manipulate);
   if (const auto cal = root.Find("calibration")) ReadCalibration(path, *cal, &c.calibration);
-  ReadSection(root, "lcm", c.lcm);
+  CheckLcm(ReadSection(root, "lcm", c.lcm).section(), c.lcm);
   ReadSection(root, "commands", c.commands);
   ReadSection(root, "systemd", c.systemd);
 

@@ -144,6 +144,16 @@ const Bad kBad[] = {
      "acquire.object_gains.teapot: unknown object or grasp 'teapot'"},
     {"edge_gain_zero", "    cube_edge: 0.15 ", "    cube_edge: 0 ",
      "acquire.object_gains.cube_edge: value 0 is outside"},
+    // LCM matches channel names as regular expressions: with '+' in the prefix the
+    // daemon heard nothing, e-stop included, after --check-config had passed.
+    {"channel_prefix_regex", "channel_prefix: \"\"", "channel_prefix: \"HAND+1_\"",
+     "lcm.channel_prefix: 'HAND+1_': only letters, digits and '_'"},
+    {"lcm_url_bogus", "url: \"udpm://239.255.76.67:7667?ttl=0\"", "url: \"bogus\"",
+     "lcm.url: 'bogus': expected PROVIDER://"},
+    {"lcm_url_not_multicast", "url: \"udpm://239.255.76.67:7667?ttl=0\"",
+     "url: \"udpm://10.1.2.3:7667\"", "udpm needs a multicast group and a port"},
+    {"lcm_url_no_port", "url: \"udpm://239.255.76.67:7667?ttl=0\"",
+     "url: \"udpm://239.255.76.67?ttl=0\"", "udpm needs a multicast group and a port"},
 };
 
 class BadDaemonConfigTest : public ::testing::TestWithParam<Bad> {};
