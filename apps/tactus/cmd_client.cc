@@ -56,6 +56,7 @@ json StatusJson(const tactus_lcm::status_t& s) {
           {"time_s", s.sim_time},
           {"tick", s.tick},
           {"faults", s.faults},
+          {"fault_text", Text(s.fault_text)},
           {"lease_client", s.lease_client},
           {"joints_rad", joints},
           {"motor_counts", counts},

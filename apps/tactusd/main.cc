@@ -20,9 +20,15 @@
 
 namespace {
 
-std::atomic<bool> g_stop{false};  // set by SIGTERM/SIGINT; signals need one global
+// Set by SIGTERM, SIGINT and SIGHUP (no reload: a controlled stop as SIGTERM, so
+// that a hang-up never kills the daemon uncontrolled); signals need one global.
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
 
-extern "C" void OnSignal(int) { g_stop.store(true); }
+extern "C" void OnSignal(int signo) {
+  g_signal.store(signo);
+  g_stop.store(true);
+}
 
 std::string DefaultConfig() {
   return tactus::config::DataPath("config/tactusd.yaml", TACTUS_SOURCE_DATA_DIR,
@@ -82,12 +88,13 @@ void ReportRealtime(const tactus::app::Daemon& daemon) {
                   us(lat.Quantile(0.99)), us(lat.max_ns()));
 }
 
-// Builds the daemon on the configured LCM URL and runs it until SIGTERM or
-// SIGINT (real-time) or `ticks` (lockstep; 0: until a signal).
+// Builds the daemon on the configured LCM URL and runs it until SIGTERM, SIGINT or
+// SIGHUP (real-time) or `ticks` (lockstep; 0: until a signal).
 int RunDaemon(const tactus::app::DaemonConfig& config, std::int64_t ticks) {
   try {
     std::signal(SIGTERM, OnSignal);
     std::signal(SIGINT, OnSignal);
+    std::signal(SIGHUP, OnSignal);
     auto node = std::make_shared<tactus::comms::LcmNode>(config.lcm.url);
     tactus::app::Daemon daemon(config, node);
     const tactus::app::SystemdNotifier notifier;
@@ -114,8 +121,10 @@ int RunDaemon(const tactus::app::DaemonConfig& config, std::int64_t ticks) {
       ReportRealtime(daemon);
     }
     notifier.Stopping();
-    kProgram.Logf(Level::kInfo, "stopped in state %s",
-                  std::string(tactus::control::SupervisorStateName(daemon.state())).c_str());
+    const int signo = g_signal.load();
+    kProgram.Logf(Level::kInfo, "stopped in state %s%s%s",
+                  std::string(tactus::control::SupervisorStateName(daemon.state())).c_str(),
+                  signo != 0 ? " on " : "", signo != 0 ? sigabbrev_np(signo) : "");
     return 0;
   } catch (const tactus::Error& e) {
     kProgram.Write(Level::kError, std::nullopt, e.what());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -146,6 +147,7 @@ void Daemon::ControlTick() {
   pod.faults = supervisor_->faults();
   pod.lease_client = supervisor_->lease_client();
   lease_client_.store(pod.lease_client, std::memory_order_relaxed);
+  std::memcpy(pod.fault_text, supervisor_->fault_text(), sizeof pod.fault_text);
   ObservePads(records, lost, now, &pod);
   if (tick_ % 100 == 0)
     loop_summary_ = control::Summarize(loop_stats_);  // a few µs: not every tick
@@ -303,6 +305,7 @@ void Daemon::PublishStatus(const StatusPod& pod) {
   comms::SetText(s.state_name, control::SupervisorStateName(pod.state));
   s.faults = static_cast<std::int32_t>(pod.faults);
   s.lease_client = pod.lease_client;
+  comms::SetText(s.fault_text, pod.fault_text);
   for (std::size_t f = 0; f < kFingers; ++f) {
     for (int j = 0; j < board::kJointsPerArm; ++j) {
       s.joints[f][j] = pod.joints[f][j];

@@ -61,6 +61,12 @@ SkillContext Supervisor::Context() {
 
 void Supervisor::Enter(SupervisorState next, double now_s, const char* why) {
   events_.Transition(now_s, state_, next, why);
+  if (next == SupervisorState::kFault) {
+    std::size_t n = 0;
+    for (; why != nullptr && why[n] != '\0' && n + 1 < fault_text_.size(); ++n)
+      fault_text_[n] = why[n];
+    fault_text_[n] = '\0';
+  }
   state_ = next;
   if (next != SupervisorState::kMoving && skill_ != nullptr) skill_->Interrupt();  // a stop ends it
 }
@@ -176,12 +182,14 @@ RejectCode Supervisor::Reset() {
     for (board::MotionBoard* b : boards_)
       if (!b->ServoHere(board::AxisSet::All()).ok()) return RejectCode::kFaultLatched;
     faults_ = 0;
+    fault_text_[0] = '\0';
     lease_.Free();
     Enter(SupervisorState::kIdle, obs_.now_s, "reset");
     return RejectCode::kNone;
   }
   if (state_ == SupervisorState::kAborted) {
     faults_ = 0;
+    fault_text_[0] = '\0';
     Enter(SupervisorState::kDisabled, obs_.now_s, "reset");
     return RejectCode::kNone;
   }

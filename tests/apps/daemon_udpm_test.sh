@@ -61,6 +61,21 @@ rc=$?
 PID=""
 [ $rc -eq 0 ] || fail "tactusd exited $rc on SIGTERM"
 grep -q "real-time:" "$LOG" || fail "no real-time report in the log"
+# SIGHUP: the same controlled stop (no reload), after a latched e-stop whose
+# reason status carries in fault_text.
+ip netns exec "$NS" "$TACTUSD" --lcm-url "$URL" > "$LOG" 2>&1 &
+PID=$!
+sleep 1
+out=$(in_ns "$TACTUS" --json send enable --lcm-url "$URL") || fail "enable (2nd daemon): $out"
+in_ns "$TACTUS" --json send e-stop --lcm-url "$URL" > /dev/null || fail "e-stop"
+out=$(in_ns "$TACTUS" --json status --lcm-url "$URL") || fail "status after e-stop: $out"
+echo "$out" | grep -q '"fault_text":"e-stop' || fail "no fault_text after e-stop: $out"
+kill -HUP "$PID"
+wait "$PID"
+rc=$?
+PID=""
+[ $rc -eq 0 ] || fail "tactusd exited $rc on SIGHUP"
+grep -q "stopped in state fault on HUP" "$LOG" || fail "no controlled stop on SIGHUP in the log"
 # Replay the recorded session: a client sees the daemon's status again.
 if [ -n "$LOGGER_PID" ]; then
   kill -INT "$LOGGER_PID"; wait "$LOGGER_PID" 2>/dev/null; LOGGER_PID=""

@@ -226,11 +226,14 @@ TEST(SupervisorTest, EStopIsActedOnAtOnceRampsToRestAndLatches) {
   EXPECT_EQ(rig.streamer_->state(), StreamState::kStopping);
   ASSERT_TRUE(rig.RunUntil(SupervisorState::kFault, 1000));
   EXPECT_NE(rig.sup_->faults() & kFaultEStop, 0u);
+  EXPECT_NE(std::string(rig.sup_->fault_text()).find("e-stop"), std::string::npos)
+      << rig.sup_->fault_text();  // status fault_text says why
   EXPECT_NE(rig.sup_->counts(), rig.CountsOf(rig.config_.acquire));  // stopped short
   EXPECT_EQ(rig.Send(CommandKind::kHome), RejectCode::kFaultLatched);
   EXPECT_EQ(rig.Send(CommandKind::kReset), RejectCode::kNone);
   EXPECT_EQ(rig.sup_->state(), SupervisorState::kIdle);
   EXPECT_EQ(rig.sup_->faults(), 0u);
+  EXPECT_STREQ(rig.sup_->fault_text(), "");
 }
 
 TEST(SupervisorTest, LostHeartbeatStopsAndHoldsThenResumeFinishes) {

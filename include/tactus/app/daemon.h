@@ -45,6 +45,7 @@ struct StatusPod {
   control::SupervisorState state = control::SupervisorState::kDisabled;
   std::uint32_t faults = 0;
   std::int64_t lease_client = 0;
+  char fault_text[80] = {};  ///< why the fault is latched (Supervisor::fault_text)
   double joints[control::kFingers][board::kJointsPerArm] = {};
   std::int32_t counts[control::kFingers][board::kJointsPerArm] = {};
   double pad_volts[control::kFingers][board::kPadsPerFinger] = {};

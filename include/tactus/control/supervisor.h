@@ -80,6 +80,9 @@ class Supervisor {
 
   SupervisorState state() const { return state_; }
   std::uint32_t faults() const { return faults_; }
+  /// Why the supervisor last entered kFault (the event's text, cut to fit), "" when
+  /// no fault is latched: status `fault_text`.
+  const char* fault_text() const { return fault_text_.data(); }
   std::int64_t lease_client() const { return lease_.client(); }
   /// True after an acquire completed (the object is held) until the hand moves away.
   bool holding_object() const { return grasp_.holding; }
@@ -163,6 +166,7 @@ class Supervisor {
 
   SupervisorState state_ = SupervisorState::kDisabled;
   std::uint32_t faults_ = 0;
+  std::array<char, 80> fault_text_{};  ///< status_t.fault_text's size
   Lease lease_;
   Observation obs_;
   HeldGrasp grasp_;
