@@ -2,6 +2,7 @@
 // (board 1 on --port P, board 2 on P+1, board 3 on P+2). Thin: parse, load
 // the test bed, build, run until SIGTERM/SIGINT.
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdint>
 #include <cstdlib>
@@ -47,6 +48,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 65533));
   cli.add_option("--bind", config.bind_address,
                  "IPv4 address to listen on (default loopback only)");
+  double idle_timeout_s = static_cast<double>(config.idle_timeout.count()) / 1000.0;
+  cli.add_option("--idle-timeout-s", idle_timeout_s,
+                 "close a client silent this long (a full board gives a newcomer the place of "
+                 "one silent for 1 s or more); 0: never")
+      ->check(CLI::Range(0.0, 86400.0));
   cli.add_option("--seed", seed, "simulation seed (pad noise, ODE)");
   cli.add_option("--object", object, "object from sim.objects (default: sim.object)");
   cli.add_option("--finger-type", finger_type, "finger type from sim.finger_types");
@@ -60,6 +66,7 @@ int main(int argc, char** argv) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
   tactus::log::Configure({.program = "tactus-galil-sim"});
+  config.idle_timeout = std::chrono::milliseconds(static_cast<std::int64_t>(idle_timeout_s * 1000.0));
 
   std::unique_ptr<tactus::sim::GalilSimServer> server;
   try {

@@ -31,6 +31,7 @@ struct DmcServer::Session {
   std::size_t offset = 0;
   DmcWaitState wait;
   bool peer_closed = false;
+  std::chrono::steady_clock::time_point heard;  // connected, or last bytes received
 };
 
 DmcServer::DmcServer(const DmcServerConfig& config) : config_(config) {
@@ -39,19 +40,33 @@ DmcServer::DmcServer(const DmcServerConfig& config) : config_(config) {
 
 DmcServer::~DmcServer() = default;
 
-void DmcServer::Accept() {
+void DmcServer::Accept(MotionBoard& board) {
   while (true) {
     const int fd = ::accept4(listener_.get(), nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) return;  // EAGAIN, or a transient accept error: try next poll
     UniqueFd owned(fd);
+    const auto now = std::chrono::steady_clock::now();
     if (sessions_.size() >= config_.max_clients) {
-      ++disconnects_;
-      continue;  // closed by UniqueFd
+      // Full: the newcomer takes the place of the client silent longest, if it has
+      // been silent long enough; otherwise it is refused (closed by UniqueFd).
+      std::size_t oldest = sessions_.size();
+      for (std::size_t i = 0; i < sessions_.size(); ++i)
+        if (!sessions_[i]->have_line &&
+            (oldest == sessions_.size() || sessions_[i]->heard < sessions_[oldest]->heard))
+          oldest = i;
+      if (oldest == sessions_.size() || config_.idle_timeout.count() == 0 ||
+          now - sessions_[oldest]->heard < config_.min_idle_to_replace) {
+        ++disconnects_;
+        continue;
+      }
+      Close(oldest, board);
+      ++idle_closes_;
     }
     detail::SetNoDelay(fd);
     auto s = std::make_unique<Session>();
     s->id = next_session_id_++;
     s->fd = std::move(owned);
+    s->heard = now;
     sessions_.push_back(std::move(s));
   }
 }
@@ -136,8 +151,6 @@ void DmcServer::Poll(MotionBoard& board, std::chrono::milliseconds timeout) {
       ::poll(fds.data(), fds.size(), static_cast<int>(std::max<std::int64_t>(wait_ms, 0)));
   if (n < 0 && errno != EINTR) return;
 
-  if (fds[0].revents & POLLIN) Accept();
-
   // Serve in order; iterate by id so that closing one does not skip another.
   const std::size_t polled = fds.size() - 1;
   std::size_t i = 0;
@@ -149,6 +162,7 @@ void DmcServer::Poll(MotionBoard& board, std::chrono::milliseconds timeout) {
       while (true) {
         const ssize_t got = ::recv(s.fd.get(), buf.data(), buf.size(), MSG_DONTWAIT);
         if (got > 0) {
+          s.heard = std::chrono::steady_clock::now();
           s.inbox.append(buf.data(), static_cast<std::size_t>(got));
           if (s.inbox.size() > kMaxPendingInput) break;
           continue;
@@ -160,13 +174,18 @@ void DmcServer::Poll(MotionBoard& board, std::chrono::milliseconds timeout) {
     }
     bool keep = Serve(s, board);
     keep = Flush(s) && keep;
-    if (!keep || s.peer_closed) {
+    const bool silent = config_.idle_timeout.count() > 0 && !s.have_line &&
+                        std::chrono::steady_clock::now() - s.heard > config_.idle_timeout;
+    if (!keep || s.peer_closed || silent) {
+      if (silent && keep && !s.peer_closed) ++idle_closes_;
       Close(i, board);
       continue;
     }
     ++i;
   }
-  // Sessions accepted during this call are served from the next call on.
+  // Accepted after serving (a full table may close a silent session for a newcomer);
+  // new sessions are served from the next call on.
+  if (fds[0].revents & POLLIN) Accept(board);
 }
 
 }  // namespace tactus::board

@@ -38,6 +38,7 @@ GalilSimServer::GalilSimServer(const SimModel& model, std::uint64_t seed,
     c.bind_address = config.bind_address;
     c.port = config.port == 0 ? 0 : static_cast<std::uint16_t>(config.port + b);
     c.max_clients = config.max_clients;
+    c.idle_timeout = config.idle_timeout;
     servers_[static_cast<std::size_t>(b)] = std::make_unique<board::DmcServer>(c);
   }
 }

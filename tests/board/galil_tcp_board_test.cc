@@ -259,5 +259,38 @@ TEST(GalilTcpBoardTest, ServerRefusesClientsBeyondItsLimit) {
   t.join();
 }
 
+// Issue: tactus-galil-sim accepted 8 idle connections and then locked out every new
+// client, tactusd included.
+TEST(GalilTcpBoardTest, IdleConnectionsNeverLockOutAWorkingClient) {
+  DmcServerConfig config;
+  config.max_clients = 2;
+  config.idle_timeout = 400ms;
+  config.min_idle_to_replace = 100ms;
+  DmcServer server(config);
+  FakeBoard board;
+  std::atomic<bool> stop{false};
+  std::thread t([&] {
+    while (!stop) server.Poll(board, 1ms);
+  });
+  {
+    RawClient idle1(server.port()), idle2(server.port());  // connect, then say nothing
+    std::this_thread::sleep_for(200ms);
+    // Full, but both have been silent past min_idle_to_replace: a newcomer is served.
+    GalilTcpBoard worker(Config(server.port()));
+    DataRecord r;
+    EXPECT_TRUE(worker.ReadRecord(r).ok());
+    // The working client keeps talking and is never closed; the other silent one is,
+    // after the idle timeout.
+    for (int k = 0; k < 12; ++k) {
+      std::this_thread::sleep_for(50ms);
+      EXPECT_TRUE(worker.ReadRecord(r).ok()) << k;
+    }
+    stop = true;
+    t.join();
+    EXPECT_EQ(server.client_count(), 1u);
+    EXPECT_EQ(server.idle_closes(), 2u);  // one to make room, one for the timeout
+  }
+}
+
 }  // namespace
 }  // namespace tactus::board

@@ -21,6 +21,12 @@ struct DmcServerConfig {
   std::uint16_t port = 0;                  ///< 0: ephemeral
   std::size_t max_clients = 8;
   std::size_t max_pending_output = 64 * 1024;
+  /// A client that sends nothing for this long (and has no WC waiting) is closed, and
+  /// when `max_clients` are connected a newcomer takes the place of the one silent
+  /// longest, if that one has been silent for `min_idle_to_replace`: idle connections
+  /// never lock out a working client. 0: never closed for silence.
+  std::chrono::milliseconds idle_timeout{10000};
+  std::chrono::milliseconds min_idle_to_replace{1000};
 };
 
 class DmcServer {
@@ -41,10 +47,12 @@ class DmcServer {
   std::size_t client_count() const { return sessions_.size(); }
   /// Connections closed so far (by the peer or by the server).
   std::size_t disconnects() const { return disconnects_; }
+  /// Of those, closed for silence (the idle timeout, or to make room for a newcomer).
+  std::size_t idle_closes() const { return idle_closes_; }
 
  private:
   struct Session;
-  void Accept();
+  void Accept(MotionBoard& board);
   bool Serve(Session& s, MotionBoard& board);  // false: close it
   bool Flush(Session& s);
   void Close(std::size_t index, MotionBoard& board);
@@ -57,6 +65,7 @@ class DmcServer {
   std::uint32_t contour_owner_ = 0;  // session id that issued the current CM; 0 = none
   std::uint32_t next_session_id_ = 1;
   std::size_t disconnects_ = 0;
+  std::size_t idle_closes_ = 0;
 };
 
 }  // namespace tactus::board

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -20,6 +21,7 @@ struct GalilSimServerConfig {
   std::string bind_address = "127.0.0.1";  ///< IPv4 dotted quad
   std::uint16_t port = 0;                  ///< board 1; 0: ephemeral ports
   std::size_t max_clients = 8;             ///< per board
+  std::chrono::milliseconds idle_timeout{10000};  ///< board::DmcServerConfig::idle_timeout
 };
 
 /// What `Run` did.
