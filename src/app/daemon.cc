@@ -133,8 +133,10 @@ void Daemon::OnCommandBytes(const void* data, std::size_t size) {
 void Daemon::ControlTick() {
   const double now = time_s();
   control::Supervisor::Records records{};
-  const bool lost = !ReadBoards(&records);
-  if (lost) supervisor_->ReportBoardLost(now);
+  int lost_board = -1;
+  board::BoardStatus lost_why = board::BoardStatus::kOk;
+  const bool lost = !ReadBoards(&records, &lost_board, &lost_why);
+  if (lost) supervisor_->ReportBoardLost(now, lost_board, lost_why);
   ServeCommands(now);
   ServePlanReplies();
   if (!lost) supervisor_->Tick(now, records);
@@ -157,12 +159,21 @@ void Daemon::ControlTick() {
   ticks_done_.store(tick_, std::memory_order_release);
 }
 
-// Every board's record, even after one fails; false when any failed.
-bool Daemon::ReadBoards(control::Supervisor::Records* records) {
+// Every board's record, even after one fails; false when any failed (the first
+// failed board and why in `board`, `why`).
+bool Daemon::ReadBoards(control::Supervisor::Records* records, int* board,
+                        board::BoardStatus* why) {
   bool all = true;
   const control::Supervisor::Boards& boards = backend_.boards();
-  for (std::size_t b = 0; b < boards.size(); ++b)
-    if (!boards[b]->ReadRecord((*records)[b]).ok()) all = false;
+  for (std::size_t b = 0; b < boards.size(); ++b) {
+    const board::BoardResult r = boards[b]->ReadRecord((*records)[b]);
+    if (r.ok()) continue;
+    if (all) {
+      *board = static_cast<int>(b);
+      *why = r.status;
+    }
+    all = false;
+  }
   return all;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <thread>
 
 namespace tactus::control {
 
@@ -31,29 +32,105 @@ void AsyncBoard::Stop() {
   thread_.join();
 }
 
+namespace {
+
+// Statuses that mean the link itself is gone, not a command the board refused.
+bool LinkFailure(BoardStatus s) {
+  return s == BoardStatus::kTimeout || s == BoardStatus::kDisconnected ||
+         s == BoardStatus::kProtocolError;
+}
+
+constexpr std::chrono::milliseconds kFirstBackoff{50}, kMaxBackoff{2000};
+
+}  // namespace
+
+void AsyncBoard::LinkLost(BoardStatus why) {
+  faulted_.store(true, std::memory_order_release);
+  link_error_.store(static_cast<std::uint8_t>(why), std::memory_order_release);
+  link_.store(static_cast<std::uint8_t>(Link::kDown), std::memory_order_release);
+  backoff_ = kFirstBackoff;
+  next_try_ = std::chrono::steady_clock::now() + backoff_;
+}
+
+// The board's state after a drop is unknown (a DMC runs its contour buffer dry on its
+// own): stop every axis first, then read it, and only then say the link is back.
+void AsyncBoard::TryReconnect() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now < next_try_) {
+    std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(
+        next_try_ - now, std::chrono::milliseconds(10)));
+    return;
+  }
+  Observed seen;
+  seen.segments_done = segments_done_;
+  seen.modes_done = modes_done_;
+  seen.ends_done = ends_done_;
+  const bool back = inner_->Reconnect().ok() && inner_->Stop(board::AxisSet::All()).ok() &&
+                    (!pending_abort_ || inner_->Abort().ok()) &&
+                    (pending_motor_off_.Empty() || inner_->MotorOff(pending_motor_off_).ok()) &&
+                    inner_->ReadRecord(seen.record).ok();
+  if (back) {
+    pending_abort_ = false;
+    pending_motor_off_ = {};
+    record_.Publish(seen);
+    reconnects_.fetch_add(1, std::memory_order_acq_rel);
+    link_.store(static_cast<std::uint8_t>(Link::kBack), std::memory_order_release);
+    return;
+  }
+  backoff_ = std::min(backoff_ * 2, kMaxBackoff);
+  next_try_ = std::chrono::steady_clock::now() + backoff_;
+}
+
 void AsyncBoard::Loop() {
   // Execute queued commands in order, then refresh the record; ~1 ms period.
   while (!stop_.load(std::memory_order_acquire)) {
+    if (link() == Link::kDown) {
+      // Nothing reaches the board now; the safety commands asked for meanwhile are
+      // carried out once it is back (after the stop every reconnection sends).
+      Request r;
+      while (requests_.TryPop(&r)) {
+        Discard(r);
+        executed_.fetch_add(1, std::memory_order_acq_rel);
+      }
+      TryReconnect();
+      continue;
+    }
     Request r;
     int n = 0;
     while (requests_.TryPop(&r)) {
-      if (!Execute(r).ok()) faulted_.store(true, std::memory_order_release);
+      const BoardResult res = Execute(r);
+      if (!res.ok()) {
+        faulted_.store(true, std::memory_order_release);
+        if (LinkFailure(res.status)) LinkLost(res.status);
+      }
       executed_.fetch_add(1, std::memory_order_acq_rel);
       ++n;
+      if (link() == Link::kDown) break;
     }
+    if (link() == Link::kDown) continue;
     Observed seen;
     seen.segments_done = segments_done_;
     seen.modes_done = modes_done_;
     seen.ends_done = ends_done_;
-    if (inner_->ReadRecord(seen.record).ok()) {
+    const BoardResult read = inner_->ReadRecord(seen.record);
+    if (read.ok()) {
       record_.Publish(seen);
     } else {
       faulted_.store(true, std::memory_order_release);
+      if (LinkFailure(read.status)) LinkLost(read.status);
     }
     if (n == 0) std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
   Request r;  // drain: a stop or abort queued last must still reach the board
   while (requests_.TryPop(&r)) Execute(r);
+}
+
+void AsyncBoard::Discard(const Request& r) {
+  if (r.op == Op::kContourData || r.op == Op::kContourDataExp) ++segments_done_;
+  if (r.op == Op::kContourMode) ++modes_done_;
+  if (r.op == Op::kEndContour) ++ends_done_;
+  if (r.op == Op::kAbort) pending_abort_ = true;
+  if (r.op == Op::kMotorOff) pending_motor_off_ = pending_motor_off_ | r.axes;
 }
 
 BoardResult AsyncBoard::Execute(const Request& r) {
@@ -106,7 +183,12 @@ BoardResult AsyncBoard::Enqueue(const Request& r) {
 }
 
 BoardResult AsyncBoard::ReadRecord(board::DataRecord& out) {
-  if (faulted()) return BoardResult::Failed(BoardStatus::kDisconnected);
+  if (faulted()) {
+    const BoardStatus why = link_error();
+    return BoardResult::Failed(link() != Link::kUp && why != BoardStatus::kOk
+                                   ? why
+                                   : BoardStatus::kDisconnected);
+  }
   Observed seen;
   switch (record_.TryRead(&seen)) {
     case Snapshot<Observed>::ReadResult::kOk:
@@ -178,7 +260,16 @@ BoardResult AsyncBoard::ContourData(const board::PerAxis<std::int32_t>& c, int e
   return Queue(Op::kContourDataExp, {}, &c, exponent);
 }
 BoardResult AsyncBoard::EndContour() { return Queue(Op::kEndContour); }
-BoardResult AsyncBoard::ServoHere(board::AxisSet axes) { return Queue(Op::kServoHere, axes); }
+BoardResult AsyncBoard::ServoHere(board::AxisSet axes) {
+  // Reset or enable once the board answers (a refused command, or a link that came back:
+  // its axes were stopped and read again by the I/O thread): the fault clears here, and
+  // motion needs a command after this. While the link is down it stays refused.
+  if (faulted() && link() != Link::kDown) {
+    link_.store(static_cast<std::uint8_t>(Link::kUp), std::memory_order_release);
+    faulted_.store(false, std::memory_order_release);
+  }
+  return Queue(Op::kServoHere, axes);
+}
 BoardResult AsyncBoard::MotorOff(board::AxisSet axes) { return Queue(Op::kMotorOff, axes); }
 BoardResult AsyncBoard::Stop(board::AxisSet axes) { return Queue(Op::kStop, axes); }
 BoardResult AsyncBoard::Abort() { return Queue(Op::kAbort); }

@@ -413,11 +413,18 @@ void Supervisor::ObserveEdges(const std::array<bool, kFingers>& at_edge,
     streamer_->RequestStop();
 }
 
-void Supervisor::ReportBoardLost(double now_s) {
+void Supervisor::ReportBoardLost(double now_s, int board, board::BoardStatus why) {
   if (state_ == SupervisorState::kFault || state_ == SupervisorState::kAborted ||
       state_ == SupervisorState::kDisabled)
     return;
-  HaltAndLatch(kFaultBoardLost, now_s, "a board stopped answering: every finger stops");
+  if (board >= 0)
+    std::snprintf(lost_text_.data(), lost_text_.size(),
+                  "board %d stopped answering (%s): every finger stops", board + 1,
+                  board::BoardStatusText(why));
+  else
+    std::snprintf(lost_text_.data(), lost_text_.size(),
+                  "a board stopped answering: every finger stops");
+  HaltAndLatch(kFaultBoardLost, now_s, lost_text_.data());
 }
 
 }  // namespace tactus::control

@@ -102,6 +102,41 @@ TEST(AsyncBoardTest, ADeadLinkIsAFaultAndCallsNeverBlockOrAllocate) {
   async.Stop();
 }
 
+// Issue: one reply later than the reply timeout closed the board's link for good, and
+// reset answered "a fault is latched" until the daemon was restarted.
+TEST(AsyncBoardTest, ALostLinkComesBackStoppedAndOnlyServoHereClearsTheFault) {
+  board::FakeBoard fake;
+  AsyncBoard async(&fake);
+  ASSERT_TRUE(async.Start().ok());
+  fake.DropLink();
+  for (int i = 0; i < 500 && async.link() != AsyncBoard::Link::kDown; ++i)
+    std::this_thread::sleep_for(1ms);
+  ASSERT_EQ(async.link(), AsyncBoard::Link::kDown);
+  EXPECT_TRUE(async.faulted());
+  EXPECT_EQ(async.link_error(), board::BoardStatus::kDisconnected);
+  board::DataRecord r;
+  EXPECT_EQ(async.ReadRecord(r).status, board::BoardStatus::kDisconnected);
+  EXPECT_FALSE(async.ServoHere(board::AxisSet::All()).ok());  // not while it is down
+  EXPECT_TRUE(async.MotorOff(board::AxisSet::All()).ok());    // asked for meanwhile
+  std::this_thread::sleep_for(300ms);                          // tries, backing off
+  fake.RestoreLink();
+  for (int i = 0; i < 3000 && async.link() != AsyncBoard::Link::kBack; ++i)
+    std::this_thread::sleep_for(1ms);
+  ASSERT_EQ(async.link(), AsyncBoard::Link::kBack);
+  EXPECT_EQ(async.reconnects(), 1u);
+  EXPECT_TRUE(async.faulted());  // back, but nothing moves until an explicit command
+  EXPECT_FALSE(async.Begin(board::AxisSet::All()).ok());
+  EXPECT_TRUE(async.ServoHere(board::AxisSet::All()).ok());
+  EXPECT_FALSE(async.faulted());
+  EXPECT_EQ(async.link(), AsyncBoard::Link::kUp);
+  for (int i = 0; i < 200 && !async.ReadRecord(r).ok(); ++i) std::this_thread::sleep_for(1ms);
+  EXPECT_TRUE(async.ReadRecord(r).ok());
+  async.Stop();
+  // A handful of tries over 300 ms (50, 100, 200 ms apart), not a busy loop.
+  EXPECT_GE(fake.reconnects(), 2);
+  EXPECT_LE(fake.reconnects(), 6);
+}
+
 TEST(AsyncBoardTest, AReadTheIoThreadContendsServesTheLastRecordNotALostBoard) {
   // A writer preempted mid-publish on a loaded machine used to fail the read,
   // and the daemon took it for a board that stopped answering.

@@ -64,8 +64,9 @@ class Rig {
   void Tick() {
     ContourStreamer::Records r{};
     for (std::size_t b = 0; b < 3; ++b) {
-      if (!fake_[b].ReadRecord(r[b]).ok()) {
-        sup_->ReportBoardLost(t_);
+      const board::BoardResult read = fake_[b].ReadRecord(r[b]);
+      if (!read.ok()) {
+        sup_->ReportBoardLost(t_, static_cast<int>(b), read.status);
         break;
       }
     }
@@ -282,6 +283,17 @@ TEST(SupervisorTest, ALostBoardStopsEveryFingerAndLatches) {
   rig.fake_[1].DropLink();
   ASSERT_TRUE(rig.RunUntil(SupervisorState::kFault, 100));
   EXPECT_NE(rig.sup_->faults() & kFaultBoardLost, 0u);
+  // The fault names the board and why (it said only "a board stopped answering").
+  EXPECT_STREQ(rig.sup_->fault_text(), "board 2 stopped answering (disconnected): every finger stops");
+  EXPECT_EQ(rig.Send(CommandKind::kReset), RejectCode::kFaultLatched);  // still not answering
+  // The link comes back: AsyncBoard's I/O thread stops the board's axes (the halt at
+  // the latch never reached it) before it says so; here, by hand.
+  rig.fake_[1].RestoreLink();
+  ASSERT_TRUE(rig.fake_[1].Stop(board::AxisSet::All()).ok());
+  for (int k = 0; k < 500; ++k) rig.Tick();
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kFault);  // nothing clears it by itself
+  EXPECT_EQ(rig.Send(CommandKind::kReset), RejectCode::kNone);  // every board answers
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kIdle);
 }
 
 TEST(SupervisorTest, ABlockedJointTripsThePositionErrorFault) {

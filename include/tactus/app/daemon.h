@@ -149,7 +149,7 @@ class Daemon {
   };
   // Control thread.
   void ControlTick();
-  bool ReadBoards(control::Supervisor::Records* records);
+  bool ReadBoards(control::Supervisor::Records* records, int* board, board::BoardStatus* why);
   void ServeCommands(double now);
   void ServePlanReplies();
   void ObservePads(const control::Supervisor::Records& records, bool lost, double now,

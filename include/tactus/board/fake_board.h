@@ -53,6 +53,12 @@ class FakeBoard final : public MotionBoard {
     link_ = Link::kUp;
     fail_after_ = -1;
   }
+  /// A dropped or stalled link comes back only after RestoreLink (kDisconnected before).
+  BoardResult Reconnect() override {
+    ++reconnects_;
+    return link_ == Link::kUp ? BoardResult::Ok() : BoardResult::Failed(BoardStatus::kDisconnected);
+  }
+  int reconnects() const { return reconnects_; }
   /// After `calls` more successful calls, every call fails with `status`
   /// (kTimeout or kDisconnected) until `RestoreLink()`.
   void FailAfterCalls(int calls, BoardStatus status);
@@ -94,6 +100,7 @@ class FakeBoard final : public MotionBoard {
 
   // faults
   Link link_ = Link::kUp;
+  int reconnects_ = 0;
   int fail_after_ = -1;
   BoardStatus fail_status_ = BoardStatus::kTimeout;
   std::int64_t calls_ = 0;

@@ -2,7 +2,8 @@
 /// @file
 /// `GalilTcpBoard`: a `MotionBoard` that speaks DMC ASCII over TCP to a Galil DMC-40x0 (or a
 /// `DmcServer`). Allocation-free after construction; each call blocks at most `reply_timeout`; a
-/// dropped link is never reconnected automatically. Link policy: docs/board.md, "TCP behaviour".
+/// dropped link is reconnected only by `Reconnect` (AsyncBoard's I/O thread does, with backoff).
+/// Link policy: docs/board.md, "TCP behaviour".
 
 #include <array>
 #include <chrono>
@@ -48,7 +49,7 @@ class GalilTcpBoard final : public MotionBoard {
   BoardResult GetContourTime(int& exponent) override;
 
   /// Closes any connection and connects again. Not real-time safe.
-  BoardResult Reconnect();
+  BoardResult Reconnect() override;
   bool connected() const { return socket_.valid(); }
 
  private:

@@ -19,6 +19,11 @@ class MotionBoard {
   /// Reads the data record (TP, TE, TT, TS, SC, AN, _CM, TIME, contour state).
   virtual BoardResult ReadRecord(DataRecord& out) = 0;
 
+  /// Opens a dropped link again (a board over a network). The board's state after a
+  /// drop is unknown: the caller stops its axes and reads them again. Blocks; not
+  /// real-time safe. A board without a link has nothing to do.
+  virtual BoardResult Reconnect() { return BoardResult::Ok(); }
+
   /// SP/AC/DC/KP/KI/KD/ER/OE/TL for the axes in `axes` (others unchanged).
   /// Out-of-range values reject the whole command with kNumberOutOfRange.
   virtual BoardResult SetParameter(AxisParameter p, AxisSet axes,

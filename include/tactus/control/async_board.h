@@ -1,10 +1,15 @@
 #pragma once
 /// @file
 /// `AsyncBoard`: a `MotionBoard` whose calls return at once; an I/O thread owns the real (blocking)
-/// board, runs the queued commands and reads records. Latches a fault when the board fails. Why and
-/// the record correction: docs/board.md, "The layers above: the streamer and `AsyncBoard`".
+/// board, runs the queued commands and reads records. Latches a fault when the board fails. A lost
+/// link (timeout, drop, unparseable reply) is reconnected by the I/O thread with backoff; once it is
+/// back the axes are stopped and read again, and the fault clears only with the next ServoHere (the
+/// supervisor's reset or enable): motion resumes only by an explicit command. ServoHere also clears
+/// a refused command's fault while the board answers. Why and the record
+/// correction: docs/board.md, "The layers above: the streamer and `AsyncBoard`".
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <thread>
 
@@ -29,6 +34,15 @@ class AsyncBoard final : public board::MotionBoard {
   /// Clears a latched fault (set-up, after the link is back).
   void Reset() { faulted_.store(false, std::memory_order_release); }
   bool faulted() const { return faulted_.load(std::memory_order_acquire); }
+  /// The link: up; down (the I/O thread reconnects, backing off from 50 ms to 2 s); or
+  /// back (reconnected, axes stopped and read; the fault stands until ServoHere).
+  enum class Link : std::uint8_t { kUp, kDown, kBack };
+  Link link() const { return static_cast<Link>(link_.load(std::memory_order_acquire)); }
+  /// Why the link went down last (kOk: never).
+  board::BoardStatus link_error() const {
+    return static_cast<board::BoardStatus>(link_error_.load(std::memory_order_acquire));
+  }
+  std::uint64_t reconnects() const { return reconnects_.load(std::memory_order_acquire); }
   std::uint64_t commands_executed() const { return executed_.load(std::memory_order_acquire); }
   /// Reads that found the I/O thread mid-publish on every try and were
   /// served the previous record (one I/O period older) instead.
@@ -89,6 +103,9 @@ class AsyncBoard final : public board::MotionBoard {
                            const board::PerAxis<std::int32_t>* counts = nullptr, std::int32_t number = 0);
   board::BoardResult Execute(const Request& r);
   void Loop();
+  void LinkLost(board::BoardStatus why);  // I/O thread
+  void Discard(const Request& r);         // I/O thread, link down
+  void TryReconnect();                    // I/O thread
 
   // What the I/O thread read, with how many contour commands it had executed
   // before reading it.
@@ -110,6 +127,14 @@ class AsyncBoard final : public board::MotionBoard {
   // I/O-thread counts of contour commands executed.
   std::uint64_t segments_done_ = 0, modes_done_ = 0, ends_done_ = 0;
   std::atomic<bool> faulted_{false};
+  std::atomic<std::uint8_t> link_{0};        // Link
+  std::atomic<std::uint8_t> link_error_{0};  // board::BoardStatus
+  std::atomic<std::uint64_t> reconnects_{0};
+  // I/O thread: when to try again, and the backoff.
+  std::chrono::steady_clock::time_point next_try_{};
+  std::chrono::milliseconds backoff_{50};
+  bool pending_abort_ = false;            // asked for while the link was down
+  board::AxisSet pending_motor_off_{};
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> executed_{0};
   std::int32_t sample_time_us_ = 0;

@@ -72,8 +72,10 @@ class Supervisor {
   int calibration_touch_count() const { return skills_.calibrate.touch_count(); }
   const CalibrationTouch& calibration_touch(int i) const { return skills_.calibrate.touch(i); }
 
-  /// The caller could not read a board this tick: stop everything, latch.
-  void ReportBoardLost(double now_s);
+  /// The caller could not read `board` (0-based) this tick, for `why`: stop everything,
+  /// latch, and say which board and why (event, status fault_text).
+  void ReportBoardLost(double now_s, int board = -1,
+                       board::BoardStatus why = board::BoardStatus::kDisconnected);
 
   /// Delivers a plan the planner built for `reply.id`. Real-time safe.
   void OnPlan(const PlanReply& reply);
@@ -167,6 +169,7 @@ class Supervisor {
   SupervisorState state_ = SupervisorState::kDisabled;
   std::uint32_t faults_ = 0;
   std::array<char, 80> fault_text_{};  ///< status_t.fault_text's size
+  std::array<char, 96> lost_text_{};   ///< ReportBoardLost's message
   Lease lease_;
   Observation obs_;
   HeldGrasp grasp_;
