@@ -34,7 +34,15 @@ std::string ValueText(const YAML::Node& node) {
 }  // namespace
 
 Field::Field(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+    : Field(std::move(node), std::move(file), std::move(path),
+            std::make_shared<std::set<std::string>>()) {}
+
+Field::Field(YAML::Node node, std::string file, std::string path,
+             std::shared_ptr<std::set<std::string>> asked)
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      path_(std::move(path)),
+      asked_(std::move(asked)) {}
 
 Field Field::LoadFile(const std::string& file) {
   std::ifstream in(file);
@@ -66,14 +74,18 @@ Field Field::operator[](std::string_view key) const {
   if (!node_.IsMap()) Fail("expected a map with field '" + std::string(key) + "'");
   YAML::Node child = node_[std::string(key)];
   if (!child.IsDefined()) Fail("missing required field '" + std::string(key) + "'");
-  return Field(child, file_, Join(path_, key));
+  std::string path = Join(path_, key);
+  asked_->insert(path);
+  return Field(child, file_, std::move(path), asked_);
 }
 
 std::optional<Field> Field::Find(std::string_view key) const {
   if (!node_.IsMap()) return std::nullopt;
   YAML::Node child = node_[std::string(key)];
   if (!child.IsDefined()) return std::nullopt;
-  return Field(child, file_, Join(path_, key));
+  std::string path = Join(path_, key);
+  asked_->insert(path);
+  return Field(child, file_, std::move(path), asked_);
 }
 
 bool Field::Has(std::string_view key) const { return Find(key).has_value(); }
@@ -83,7 +95,9 @@ Field Field::At(std::size_t i) const {
   if (i >= node_.size())
     Fail("index " + std::to_string(i) + " out of range (" + std::to_string(node_.size()) +
          " elements)");
-  return Field(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  std::string path = path_ + "[" + std::to_string(i) + "]";
+  asked_->insert(path);
+  return Field(node_[i], file_, std::move(path), asked_);
 }
 
 std::size_t Field::Size() const { return node_.size(); }
@@ -94,8 +108,41 @@ std::vector<std::string> Field::Keys() const {
   std::vector<std::string> keys;
   if (!node_.IsMap()) return keys;
   for (const auto& kv : node_) keys.push_back(kv.first.as<std::string>());
+  for (const std::string& k : keys) asked_->insert(Join(path_, k));  // the caller reads them all
   return keys;
 }
+
+bool Field::Asked(const std::string& path) const {
+  // The path itself, or anything under it (a map's field, a list's element).
+  const auto it = asked_->lower_bound(path);
+  if (it == asked_->end()) return false;
+  if (*it == path) return true;
+  return it->size() > path.size() && it->compare(0, path.size(), path) == 0 &&
+         ((*it)[path.size()] == '.' || (*it)[path.size()] == '[');
+}
+
+void Field::CheckKeys(const YAML::Node& node, const std::string& path) const {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      if (node[i].IsMap()) CheckKeys(node[i], path + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YAML::Dump(kv.first);
+    const std::string child = Join(path, key);
+    const Field at(kv.first, file_, child, asked_);
+    if (!seen.insert(key).second) at.Fail("given twice");
+    if (!Asked(child)) {
+      at.Fail(path.empty() ? "unknown field (not read by this program: misspelt?)"
+                           : "unknown field of '" + path + "' (not read by this program: misspelt?)");
+    }
+    CheckKeys(kv.second, child);
+  }
+}
+
+void Field::RejectUnknownKeys() const { CheckKeys(node_, path_); }
 
 double Field::Number() const {
   if (!node_.IsScalar()) Fail("expected a number, got " + ValueText(node_));

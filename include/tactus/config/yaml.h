@@ -6,7 +6,9 @@
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <optional>
+#include <set>
 #include <span>
 #include <string>
 #include <string_view>
@@ -70,10 +72,22 @@ class Field {
   /// @throws ConfigError "file:line: path: what".
   [[noreturn]] void Fail(std::string_view what) const;
 
+  /// After a loader has read what it knows: @throws ConfigError naming the first key of
+  /// this map, or of a map under it, that no reader asked for (by operator[], Find, Has,
+  /// Keys or a unit-suffixed quantity: a misspelt or unknown field), or that is given
+  /// twice. The fields made from one loaded document share what was asked for.
+  void RejectUnknownKeys() const;
+
  private:
+  Field(YAML::Node node, std::string file, std::string path,
+        std::shared_ptr<std::set<std::string>> asked);
+  bool Asked(const std::string& path) const;
+  void CheckKeys(const YAML::Node& node, const std::string& path) const;
+
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  std::shared_ptr<std::set<std::string>> asked_;  ///< paths of the fields asked for
 };
 
 /// A unit suffix a field name may carry, and the factor that takes a value
