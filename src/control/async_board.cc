@@ -264,9 +264,11 @@ BoardResult AsyncBoard::ServoHere(board::AxisSet axes) {
   // Reset or enable once the board answers (a refused command, or a link that came back:
   // its axes were stopped and read again by the I/O thread): the fault clears here, and
   // motion needs a command after this. While the link is down it stays refused.
-  if (faulted() && link() != Link::kDown) {
-    link_.store(static_cast<std::uint8_t>(Link::kUp), std::memory_order_release);
-    faulted_.store(false, std::memory_order_release);
+  if (faulted()) {
+    auto back = static_cast<std::uint8_t>(Link::kBack);
+    const bool was_back = link_.compare_exchange_strong(
+        back, static_cast<std::uint8_t>(Link::kUp), std::memory_order_acq_rel);
+    if (was_back || link() == Link::kUp) faulted_.store(false, std::memory_order_release);
   }
   return Queue(Op::kServoHere, axes);
 }
