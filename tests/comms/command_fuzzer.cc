@@ -41,10 +41,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       __builtin_trap();
     for (const auto& q : command.joints)
       if (command.kind == control::CommandKind::kMove && !q.allFinite()) __builtin_trap();
-    if (command.kind != control::CommandKind::kEStop)
+    if (command.kind != control::CommandKind::kEStop) {
       static double now_s = 0.0;  // 10 ms between inputs: ids are forgotten too
       now_s += 0.01;
       v.code = tracker.Check(command.client_id, command.seq, now_s);
+    }
   }
   if (v.reason.back() != '\0') __builtin_trap();  // always NUL-terminated
   const tactus_lcm::command_ack_t ack = comms::MakeAck(wire.client_id, wire.seq, wire.kind, v, 0);
