@@ -21,7 +21,7 @@ add_custom_command(
 add_custom_target(tactus_lcm_types DEPENDS ${TACTUS_LCM_HEADERS} ${TACTUS_LCM_PY})
 
 tactus_add_layer(comms
-  SOURCES command_codec.cc lcm_node.cc
+  SOURCES command_codec.cc lcm_node.cc udpm_receiver.cc
   PUBLIC_DEPS tactus::control PkgConfig::LCM)
 add_dependencies(tactus_comms tactus_lcm_types)
 # Generated code is not ours to warn about: a SYSTEM include.

@@ -1,4 +1,4 @@
-tactus_add_test(comms_test SOURCES wire_test.cc command_codec_test.cc lcm_node_test.cc
+tactus_add_test(comms_test SOURCES wire_test.cc command_codec_test.cc lcm_node_test.cc udpm_receiver_test.cc
   DEPS tactus::comms tactus_test_support)
 
 # libFuzzer on the command handler (decode, checks, sequence, ack), built with

@@ -1,8 +1,10 @@
 #pragma once
 /// @file
 /// One LCM endpoint for the comms thread (or a client): raw subscriptions whose handlers never let
-/// an exception reach LCM, a size cap, typed publishing. Not real-time. Keep the multicast TTL at
-/// 0: docs/interfaces.md, "LCM channels" ("Security", "Hostile input").
+/// an exception reach LCM, a size cap, typed publishing. Not real-time. On a udpm URL the node
+/// receives on its own bounded socket (`UdpmReceiver`) and LCM only publishes, so that no packet
+/// can make the process allocate more than the cap. Keep the multicast TTL at 0:
+/// docs/interfaces.md, "LCM channels" ("Security", "Hostile input").
 
 #include <cstddef>
 #include <cstdint>
@@ -24,6 +26,8 @@ struct Channels {
 };
 
 inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
+
+class UdpmReceiver;
 
 class LcmNode {
  public:
@@ -55,10 +59,16 @@ class LcmNode {
 
   std::uint64_t dropped_oversize() const { return dropped_oversize_; }
   std::uint64_t handler_exceptions() const { return handler_exceptions_; }
+  /// Datagrams refused before any handler (malformed, claiming more than the cap, orphan
+  /// fragments); udpm only, 0 otherwise.
+  std::uint64_t dropped_datagrams() const;
 
  private:
   struct Subscription;
   std::unique_ptr<lcm::LCM> lcm_;
+  std::string url_;
+  bool own_receiver_;
+  std::unique_ptr<UdpmReceiver> receiver_;
   std::vector<std::unique_ptr<Subscription>> subscriptions_;
   std::vector<unsigned char> buffer_;
   std::size_t max_bytes_;
