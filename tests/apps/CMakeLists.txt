@@ -17,6 +17,10 @@ add_test(NAME DaemonLcmFloodKeepsMemoryBounded
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daemon_lcm_flood_test.sh $<TARGET_FILE:tactusd> $<TARGET_FILE:tactus_cli>
           $<TARGET_FILE:comms_test>)
 set_tests_properties(DaemonLcmFloodKeepsMemoryBounded PROPERTIES LABELS "e2e" SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
+add_test(NAME DaemonGalilLinkEndToEnd
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daemon_galil_test.sh $<TARGET_FILE:tactusd> $<TARGET_FILE:tactus_cli>
+          $<TARGET_FILE:tactus_galil_sim>)
+set_tests_properties(DaemonGalilLinkEndToEnd PROPERTIES LABELS "e2e" SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
 add_test(NAME SystemdUnitIsSandboxed
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_test.sh ${PROJECT_SOURCE_DIR}/config/systemd/tactusd.service 3.0)
 set_tests_properties(SystemdUnitIsSandboxed PROPERTIES LABELS "unit" SKIP_RETURN_CODE 77 TIMEOUT 60)
