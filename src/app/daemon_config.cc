@@ -458,6 +458,7 @@ DaemonConfig LoadDaemonConfig(const std::string& path) {
   if (c.backend == BackendKind::kGalil && c.mode == RunMode::kLockstep)
     root["mode"].Fail(
         "lockstep needs in-process boards (sim or fake); real boards keep their own time");
+  root.RejectUnknownKeys();  // a misspelt key must not leave its default silently in force
   return c;
 }
 
