@@ -67,7 +67,7 @@ endfunction()
 # ASan/UBSan, and a ctest entry that runs it for a bounded time (label fuzz).
 # Without a clang that ships libFuzzer the test reports itself skipped.
 function(tactus_add_fuzzer name)
-  cmake_parse_arguments(ARG "" "TEST;SECONDS" "SOURCES;INCLUDES;DEPENDS;ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TEST;SECONDS;RUNS" "SOURCES;INCLUDES;DEPENDS;ARGS;DEFINES;LIBS" ${ARGN})
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     set(fuzz_cxx ${CMAKE_CXX_COMPILER})
   else()
@@ -92,16 +92,28 @@ function(tactus_add_fuzzer name)
   foreach(dir ${ARG_INCLUDES})
     list(APPEND include_flags -isystem ${dir})
   endforeach()
+  set(define_flags)
+  foreach(d ${ARG_DEFINES})
+    list(APPEND define_flags -D${d})
+  endforeach()
   set(bin ${CMAKE_CURRENT_BINARY_DIR}/${name})
   add_custom_command(OUTPUT ${bin}
     COMMAND ${fuzz_cxx} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
-            -fno-sanitize-recover=undefined -Wall -Wextra ${include_flags} ${ARG_SOURCES} -o ${bin}
+            -fno-sanitize-recover=undefined -Wall -Wextra ${define_flags} ${include_flags}
+            ${ARG_SOURCES} ${ARG_LIBS} -o ${bin}
     DEPENDS ${ARG_SOURCES} ${ARG_DEPENDS}
     COMMENT "Building libFuzzer target ${name} with ${fuzz_cxx}"
     VERBATIM)
   add_custom_target(tactus_${name} ALL DEPENDS ${bin})
+  # RUNS: a bounded count of inputs from a fixed seed; else SECONDS. The corpus folder in the
+  # build tree keeps what earlier runs found, so later runs start further.
+  if(ARG_RUNS)
+    set(bound -runs=${ARG_RUNS} -seed=1)
+  else()
+    set(bound -max_total_time=${ARG_SECONDS})
+  endif()
   add_test(NAME ${ARG_TEST}
-    COMMAND ${bin} -max_total_time=${ARG_SECONDS} -timeout=10 -rss_limit_mb=1024 ${ARG_ARGS})
+    COMMAND ${bin} ${bound} -timeout=10 -rss_limit_mb=1024 ${ARG_ARGS})
   set_tests_properties(${ARG_TEST} PROPERTIES LABELS "fuzz" TIMEOUT 120)
 endfunction()
 

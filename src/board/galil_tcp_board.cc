@@ -116,9 +116,11 @@ BoardResult GalilTcpBoard::Transact() {
   const BoardResult r = Transact();
   if (!r.ok()) return r;
   double code = 0.0;
-  if (!responses_[0].ok || ParseNumberList(responses_[0].data, std::span<double>(&code, 1)) != 1)
+  std::int32_t tc = 0;
+  if (!responses_[0].ok || ParseNumberList(responses_[0].data, std::span<double>(&code, 1)) != 1 ||
+      !ToInt32(code, tc) || tc < 0 || tc > 255)
     return Drop(BoardStatus::kProtocolError);
-  return BoardResult::Rejected(static_cast<TcCode>(static_cast<int>(code)));
+  return BoardResult::Rejected(static_cast<TcCode>(tc));
 }
 
 BoardResult GalilTcpBoard::Simple(const DmcCommand& cmd) {
@@ -180,15 +182,20 @@ BoardResult GalilTcpBoard::ReadRecord(DataRecord& out) {
     a.switches = static_cast<std::uint8_t>(sw);
     a.stop_code = static_cast<StopCode>(sc);
   }
-  out.contour_buffer_space = static_cast<std::int32_t>(status[0]);
-  const bool contouring = (static_cast<int>(status[2]) & kTbContouring) != 0;
+  // A number DMC allows (10 digits) may not fit the field: a protocol error, never a
+  // conversion out of range (undefined behaviour; the reply fuzzer's first finding).
+  std::int32_t space = 0, status_byte = 0, error_code = 0;
+  if (!ToInt32(status[0], space) || !ToInt32(status[2], status_byte) ||
+      !ToInt32(status[3], error_code) || !(status[4] >= 0.0 && status[4] <= UINT32_MAX))
+    return BoardResult::Failed(BoardStatus::kProtocolError);
+  out.contour_buffer_space = space;
+  const bool contouring = (status_byte & kTbContouring) != 0;
   out.contour_state = !contouring
                           ? ContourState::kOff
                           : (status[1] == -1.0 ? ContourState::kPaused : ContourState::kRunning);
-  if (static_cast<int>(status[3]) == static_cast<int>(TcCode::kContourDataTooSlow))
-    underrun_latched_ = true;
+  if (error_code == static_cast<int>(TcCode::kContourDataTooSlow)) underrun_latched_ = true;
   out.contour_underrun = underrun_latched_;
-  out.sample_counter = static_cast<std::uint32_t>(status[4] >= 0 ? status[4] : 0);
+  out.sample_counter = static_cast<std::uint32_t>(status[4]);
   for (int c = 0; c < kAnalogCount; ++c)
     out.analog_counts[U(c)] = AnalogVoltsToCounts(analog[U(c)]);
   return BoardResult::Ok();
@@ -281,7 +288,7 @@ BoardResult GalilTcpBoard::GetSampleTime(std::int32_t& microseconds) {
   cmd.scalar_query = true;
   double v = 0.0;
   const BoardResult r = QueryNumbers(cmd, std::span<double>(&v, 1), 1);
-  if (r.ok()) microseconds = static_cast<std::int32_t>(std::llround(v));
+  if (r.ok() && !ToInt32(v, microseconds)) return BoardResult::Failed(BoardStatus::kProtocolError);
   return r;
 }
 
@@ -291,7 +298,9 @@ BoardResult GalilTcpBoard::GetContourTime(int& exponent) {
   cmd.scalar_query = true;
   double v = 0.0;
   const BoardResult r = QueryNumbers(cmd, std::span<double>(&v, 1), 1);
-  if (r.ok()) exponent = static_cast<int>(std::llround(v));
+  std::int32_t e = 0;
+  if (r.ok() && !ToInt32(v, e)) return BoardResult::Failed(BoardStatus::kProtocolError);
+  if (r.ok()) exponent = e;
   return r;
 }
 

@@ -19,16 +19,83 @@ std::string Join(std::string_view path, std::string_view key) {
   return out;
 }
 
+// A node as short flow text for messages, e.g. "[1, 2]". Bounded: it stops at 60 characters,
+// so a node shared through aliases (a "billion laughs") costs no more than a plain one.
+void AppendFlow(const YAML::Node& node, std::string* out) {
+  constexpr std::size_t kLimit = 60;
+  if (out->size() > kLimit) return;
+  if (node.IsScalar()) {
+    *out += node.Scalar();
+  } else if (node.IsSequence() || node.IsMap()) {
+    *out += node.IsSequence() ? '[' : '{';
+    bool first = true;
+    for (const auto& item : node) {
+      if (out->size() > kLimit) return;
+      if (!first) *out += ", ";
+      first = false;
+      if (node.IsSequence()) {
+        AppendFlow(item, out);
+      } else {
+        AppendFlow(item.first, out);
+        *out += ": ";
+        AppendFlow(item.second, out);
+      }
+    }
+    *out += node.IsSequence() ? ']' : '}';
+  }
+}
+
 std::string ValueText(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "(nothing)";
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  std::ostringstream out;
-  out << YAML::Dump(node);
-  std::string text = out.str();
+  std::string text;
+  AppendFlow(node, &text);
   for (char& c : text)
     if (c == '\n') c = ' ';
   if (text.size() > 60) text = text.substr(0, 57) + "...";
   return text;
+}
+
+// yaml-cpp 0.7 falls over on some hostile input before it can say so: flow collections nested
+// 50,000 deep (100 KB) take 2.4 GB and 3 s, 200,000 deep 15 GB and then std::bad_alloc. So the
+// text is checked first: at most kMaxYamlBytes, flow collections at most kMaxFlowDepth deep
+// (block nesting yaml-cpp refuses by itself, fast). Quotes and comments are skipped roughly;
+// the bounds are far above any real file, so a rough count cannot refuse one.
+constexpr std::size_t kMaxYamlBytes = std::size_t{1} << 20;
+constexpr int kMaxFlowDepth = 64;
+
+void GuardBeforeParsing(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxYamlBytes)
+    throw ConfigError(name + ": " + std::to_string(text.size()) +
+                      " bytes: a config file may be at most 1 MiB (refused before parsing)");
+  int depth = 0;
+  int line = 1;
+  char quote = 0;
+  bool comment = false;
+  char previous = '\n';
+  for (const char c : text) {
+    if (c == '\n') {
+      ++line;
+      comment = false;
+      if (quote == '\'') quote = 0;  // a plain scalar's apostrophe: not really a quote
+    } else if (comment) {
+    } else if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '#' && (previous == ' ' || previous == '\t' || previous == '\n')) {
+      comment = true;
+    } else if ((c == '"' || c == '\'') &&
+               (previous == ' ' || previous == '\n' || previous == '[' || previous == '{' ||
+                previous == ',' || previous == ':')) {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxFlowDepth)
+        throw ConfigError(name + ":" + std::to_string(line) + ": lists or maps nested more than " +
+                          std::to_string(kMaxFlowDepth) + " deep (refused before parsing)");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+    previous = c;
+  }
 }
 
 }  // namespace
@@ -45,14 +112,16 @@ Field::Field(YAML::Node node, std::string file, std::string path,
       asked_(std::move(asked)) {}
 
 Field Field::LoadFile(const std::string& file) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw ConfigError(file + ": cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return LoadString(text.str(), file);
+  std::string text(kMaxYamlBytes + 1, '\0');  // one byte more than allowed: the guard's cue
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return LoadString(text, file);
 }
 
 Field Field::LoadString(const std::string& text, const std::string& name) {
+  GuardBeforeParsing(text, name);
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw ConfigError(name + ": top level must be a map of fields");
@@ -121,16 +190,20 @@ bool Field::Asked(const std::string& path) const {
          ((*it)[path.size()] == '.' || (*it)[path.size()] == '[');
 }
 
-void Field::CheckKeys(const YAML::Node& node, const std::string& path) const {
+void Field::CheckKeys(const YAML::Node& node, const std::string& path,
+                      std::size_t* budget) const {
+  // Aliases share nodes, so a small file can describe an exponentially large tree.
+  if ((*budget)-- == 0)
+    Fail("more than 100,000 nodes to check (aliases nested into a huge tree?)");
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i)
-      if (node[i].IsMap()) CheckKeys(node[i], path + "[" + std::to_string(i) + "]");
+      if (node[i].IsMap()) CheckKeys(node[i], path + "[" + std::to_string(i) + "]", budget);
     return;
   }
   if (!node.IsMap()) return;
   std::set<std::string> seen;
   for (const auto& kv : node) {
-    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YAML::Dump(kv.first);
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : ValueText(kv.first);
     const std::string child = Join(path, key);
     const Field at(kv.first, file_, child, asked_);
     if (!seen.insert(key).second) at.Fail("given twice");
@@ -138,11 +211,14 @@ void Field::CheckKeys(const YAML::Node& node, const std::string& path) const {
       at.Fail(path.empty() ? "unknown field (not read by this program: misspelt?)"
                            : "unknown field of '" + path + "' (not read by this program: misspelt?)");
     }
-    CheckKeys(kv.second, child);
+    CheckKeys(kv.second, child, budget);
   }
 }
 
-void Field::RejectUnknownKeys() const { CheckKeys(node_, path_); }
+void Field::RejectUnknownKeys() const {
+  std::size_t budget = 100'000;
+  CheckKeys(node_, path_, &budget);
+}
 
 double Field::Number() const {
   if (!node_.IsScalar()) Fail("expected a number, got " + ValueText(node_));

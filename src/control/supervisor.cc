@@ -25,26 +25,6 @@ const char* ReconfigureName(ManipulateConfig::Reconfigure r) {
                                                          : "unknown";
 }
 
-const char* SupervisorStateName(SupervisorState s) {
-  switch (s) {
-    case SupervisorState::kDisabled:
-      return "disabled";
-    case SupervisorState::kIdle:
-      return "idle";
-    case SupervisorState::kMoving:
-      return "moving";
-    case SupervisorState::kHolding:
-      return "holding";
-    case SupervisorState::kStopping:
-      return "stopping";
-    case SupervisorState::kFault:
-      return "fault";
-    case SupervisorState::kAborted:
-      return "aborted";
-  }
-  return "unknown";
-}
-
 Supervisor::Supervisor(const SupervisorConfig& config, ContourStreamer* streamer,
                        const board::AxisMap* map,
                        const std::array<kinematics::ArmDrive, kFingers>* drives,

@@ -17,6 +17,19 @@ tactus_add_fuzzer(dmc_fuzzer TEST board.dmc_fuzz SECONDS ${TACTUS_FUZZ_SECONDS}
           ${PROJECT_SOURCE_DIR}/src/board/fake_board.cc
   ARGS -max_len=4096 ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus)
 
+# The client side: arbitrary replies to GalilTcpBoard from a loopback stand-in board, for a
+# bounded count of inputs (label fuzz; docs/reliability.md has the counts).
+set(TACTUS_REPLY_FUZZ_RUNS 20000 CACHE STRING "How many inputs the board-reply fuzz test runs")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/reply_fuzz_corpus)
+tactus_add_fuzzer(reply_fuzzer TEST board.reply_fuzz RUNS ${TACTUS_REPLY_FUZZ_RUNS}
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/reply_fuzzer.cc
+          ${PROJECT_SOURCE_DIR}/src/board/galil_tcp_board.cc
+          ${PROJECT_SOURCE_DIR}/src/board/dmc_codec.cc
+          ${PROJECT_SOURCE_DIR}/src/board/types.cc
+          ${PROJECT_SOURCE_DIR}/src/board/socket_util.cc
+  INCLUDES ${PROJECT_SOURCE_DIR}/src/board
+  ARGS -max_len=4096 ${CMAKE_CURRENT_BINARY_DIR}/reply_fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/reply_corpus)
+
 # Its own binary: it replaces the global operator new to count allocations.
 tactus_add_test(tactus_board_no_alloc_test
   SOURCES no_alloc_test.cc

@@ -53,7 +53,6 @@ class GalilTcpBoard final : public MotionBoard {
   bool connected() const { return socket_.valid(); }
 
  private:
-  BoardResult Connect();
   /// Sends `line_` and collects `line_.command_count()` responses into
   /// `responses_`. On `?`, fetches the TC code.
   BoardResult Transact();

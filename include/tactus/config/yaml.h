@@ -82,7 +82,7 @@ class Field {
   Field(YAML::Node node, std::string file, std::string path,
         std::shared_ptr<std::set<std::string>> asked);
   bool Asked(const std::string& path) const;
-  void CheckKeys(const YAML::Node& node, const std::string& path) const;
+  void CheckKeys(const YAML::Node& node, const std::string& path, std::size_t* budget) const;
 
   YAML::Node node_;
   std::string file_;
