@@ -38,6 +38,7 @@ planner:
 
 supervisor:
   lease_timeout_s: 0.25   # stop and hold when the motion's client stops heart-beating
+  holding_lease_s: 10     # then only that client may resume for 10 s after its last command; after that, any client
   max_position_error_counts: 2000
   home_deg: [0, 0, 0, 0, 0, 0]     # joint angles of "home" (the zero offsets, seed 3.7)
   acquire_object: ball              # the object (testbed.yaml sim.objects)

@@ -250,6 +250,7 @@ void VisitFields(V& v, control::MovePlannerConfig& p) {
 template <class V>
 void VisitFields(V& v, control::SupervisorConfig& s, AcquireSettings& a) {
   v.Number("lease_timeout_s", s.lease_timeout_s, {0.05, 10.0});
+  v.Number("holding_lease_s", s.holding_lease_s, {0.0, 3600.0}, Presence::kOptional);
   v.Count("max_position_error_counts", s.max_position_error_counts, {1, 1e9});
   v.Choice("acquire_object", a.object, kAcquireObjectNames);
   v.Text("acquire_grasp", a.grasp, Presence::kOptional);

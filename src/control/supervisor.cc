@@ -176,11 +176,15 @@ RejectCode Supervisor::Reset() {
   return RejectCode::kIllegalInState;
 }
 
+bool Supervisor::HoldingLeaseBlocks(std::int64_t client) const {
+  return lease_.HeldByOther(client) && !lease_.Expired(obs_.now_s, config_.holding_lease_s);
+}
+
 RejectCode Supervisor::Resume(const Command& c) {
   if (state_ != SupervisorState::kHolding) return RejectCode::kIllegalInState;
   // Object motions are re-commanded, not resumed.
   if (skill_ == nullptr || !skill_->resumable()) return RejectCode::kIllegalInState;
-  if (lease_.HeldByOther(c.client_id)) return RejectCode::kLeaseHeld;
+  if (HoldingLeaseBlocks(c.client_id)) return RejectCode::kLeaseHeld;
   SkillContext ctx = Context();
   if (!skill_->Resume(ctx)) return RejectCode::kBusy;
   lease_.Take(c.client_id, obs_.now_s);
@@ -196,7 +200,7 @@ RejectCode Supervisor::Admit(const Skill& skill, const Command& c) const {
   switch (skill.admission()) {
     case Admission::kArms:
       if (!idle && s != SupervisorState::kHolding) return RejectCode::kIllegalInState;
-      if (s == SupervisorState::kHolding && lease_.HeldByOther(c.client_id))
+      if (s == SupervisorState::kHolding && HoldingLeaseBlocks(c.client_id))
         return RejectCode::kLeaseHeld;
       return RejectCode::kNone;
     case Admission::kHeldObject:

@@ -237,6 +237,22 @@ TEST(SupervisorTest, EStopIsActedOnAtOnceRampsToRestAndLatches) {
   EXPECT_STREQ(rig.sup_->fault_text(), "");
 }
 
+// A holder killed mid-motion locks no one out: after holding_lease_s of its silence any
+// client may resume (before that only the holder may).
+TEST(SupervisorTest, AHoldingLeaseWhoseHolderIsSilentPassesToAnotherClient) {
+  Rig rig;
+  rig.Send(CommandKind::kEnable);
+  rig.Send(CommandKind::kAcquire, 7);
+  ASSERT_TRUE(rig.RunUntil(SupervisorState::kHolding, 2000));  // client 7 fell silent
+  EXPECT_EQ(rig.Send(CommandKind::kResume, 8), RejectCode::kLeaseHeld);
+  const int ticks_past = static_cast<int>(rig.config_.holding_lease_s * 1000.0) + 10;
+  for (int k = 0; k < ticks_past; ++k) rig.Tick();
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kHolding);  // nothing moved meanwhile
+  EXPECT_EQ(rig.Send(CommandKind::kResume, 8), RejectCode::kNone);
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kMoving);
+  EXPECT_EQ(rig.Send(CommandKind::kResume, 7), RejectCode::kIllegalInState);  // 8 holds it now
+}
+
 TEST(SupervisorTest, LostHeartbeatStopsAndHoldsThenResumeFinishes) {
   Rig rig;
   rig.Send(CommandKind::kEnable);

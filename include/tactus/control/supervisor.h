@@ -140,6 +140,8 @@ class Supervisor {
   // The kernel's checks of a skill's start: its states, the lease.
   RejectCode Admit(const Skill& skill, const Command& c) const;
   RejectCode Resume(const Command& c);
+  /// In holding: another client holds the lease and was heard within holding_lease_s.
+  bool HoldingLeaseBlocks(std::int64_t client) const;
   RejectCode SetParameter(const Command& c);
   RejectCode EStop();
   RejectCode Reset();

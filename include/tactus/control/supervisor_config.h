@@ -17,6 +17,9 @@ namespace tactus::control {
 
 struct SupervisorConfig {
   double lease_timeout_s = 0.25;                  ///< motion lease (heartbeat) timeout
+  /// In holding, how long after its last command the lease holder alone may resume or start a
+  /// motion; after that any client may (a holder killed mid-motion locks no one out).
+  double holding_lease_s = 10.0;
   std::int32_t max_position_error_counts = 2000;  ///< |TE| that faults
   BenchJoints home{};                             ///< joint angles of "home" (zero offsets)
   BenchJoints acquire{};                          ///< approach pose for acquire
