@@ -109,7 +109,17 @@ int RunDaemon(const tactus::app::DaemonConfig& config, std::int64_t ticks) {
     } else {
       std::int64_t last_ping_us = 0;
       daemon.RunRealtime(
-          g_stop, [&] { notifier.Ready("control loop running"); },
+          g_stop,
+          [&] {
+            // What the OS granted, at start: a refusal (no CAP_SYS_NICE, say) is not fatal,
+            // the loop runs with worse timing, but the operator must know at once.
+            const tactus::control::RealtimeReport& rt = daemon.realtime_report();
+            const bool all = !config.realtime.enable ||
+                             (rt.fifo && (rt.memory_locked || !config.realtime.lock_memory));
+            kProgram.Logf(all ? Level::kInfo : Level::kWarning, "real-time: %s",
+                          rt.Describe().c_str());
+            notifier.Ready("control loop running");
+          },
           [&] {
             const std::int64_t t = SteadyMicros();
             if (config.systemd.watchdog && notifier.watchdog_usec() > 0 &&

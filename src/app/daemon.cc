@@ -408,8 +408,10 @@ void Daemon::RunRealtime(const std::atomic<bool>& stop, const std::function<void
                          const std::function<void()>& alive) {
   std::atomic<bool> stop_workers{false};
   std::atomic<bool> settle{false};
+  std::atomic<bool> realtime_applied{false};
   std::thread control([&] {
     rt_report_ = control::ApplyRealtime(config_.realtime);
+    realtime_applied.store(true, std::memory_order_release);
     control::PeriodicTimer timer(static_cast<std::int64_t>(period_s_ * 1e9),
                                  config_.control.overrun);
     timer.Start();
@@ -431,6 +433,10 @@ void Daemon::RunRealtime(const std::atomic<bool>& stop, const std::function<void
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   });
+  // Ready once the OS has granted or refused the real-time settings, so that `ready` can
+  // say which (realtime_report()).
+  while (!realtime_applied.load(std::memory_order_acquire))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   if (ready) ready();
   std::int64_t last_ticks = 0;
   // At rest as the control thread last published it (the comms thread reads

@@ -21,6 +21,10 @@ add_test(NAME DaemonGalilLinkEndToEnd
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daemon_galil_test.sh $<TARGET_FILE:tactusd> $<TARGET_FILE:tactus_cli>
           $<TARGET_FILE:tactus_galil_sim>)
 set_tests_properties(DaemonGalilLinkEndToEnd PROPERTIES LABELS "e2e" SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
+add_test(NAME DaemonProcessFaults
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daemon_process_test.sh $<TARGET_FILE:tactusd> $<TARGET_FILE:tactus_cli>
+          ${PROJECT_SOURCE_DIR}/config)
+set_tests_properties(DaemonProcessFaults PROPERTIES LABELS "e2e" SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
 add_test(NAME SystemdUnitIsSandboxed
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_test.sh ${PROJECT_SOURCE_DIR}/config/systemd/tactusd.service 3.0)
 set_tests_properties(SystemdUnitIsSandboxed PROPERTIES LABELS "unit" SKIP_RETURN_CODE 77 TIMEOUT 60)
