@@ -130,6 +130,14 @@ int RunDaemon(const tactus::app::DaemonConfig& config, std::int64_t ticks) {
           });
       ReportRealtime(daemon);
     }
+    // What hostile or broken input cost: nothing of it reached a handler uncaught.
+    kProgram.Logf(Level::kInfo,
+                  "comms: %llu undecodable commands, %llu datagrams dropped before decoding, "
+                  "%llu oversize, %llu handler exceptions",
+                  static_cast<unsigned long long>(daemon.decode_failures()),
+                  static_cast<unsigned long long>(node->dropped_datagrams()),
+                  static_cast<unsigned long long>(node->dropped_oversize()),
+                  static_cast<unsigned long long>(node->handler_exceptions()));
     notifier.Stopping();
     const int signo = g_signal.load();
     kProgram.Logf(Level::kInfo, "stopped in state %s%s%s",

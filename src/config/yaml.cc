@@ -176,7 +176,13 @@ bool Field::IsMap() const { return node_.IsMap(); }
 std::vector<std::string> Field::Keys() const {
   std::vector<std::string> keys;
   if (!node_.IsMap()) return keys;
-  for (const auto& kv : node_) keys.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) {
+    // A complex key ("? [a, b]") is YAML, not a field name (yaml-cpp would throw its own type).
+    if (!kv.first.IsScalar())
+      Field(kv.first, file_, path_, asked_).Fail("a key must be a plain name, got " +
+                                                  ValueText(kv.first));
+    keys.push_back(kv.first.Scalar());
+  }
   for (const std::string& k : keys) asked_->insert(Join(path_, k));  // the caller reads them all
   return keys;
 }

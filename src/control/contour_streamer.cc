@@ -109,8 +109,9 @@ std::string ContourStreamer::Validate(const BenchTrajectory& traj,
   return {};
 }
 
-void ContourStreamer::Fail(StreamFault f) {
+void ContourStreamer::Fail(StreamFault f, int board) {
   fault_ = f;
+  fault_board_ = board;
   state_ = StreamState::kFault;
 }
 
@@ -129,6 +130,7 @@ StreamState ContourStreamer::Start(const BenchTrajectory* traj,
   cursor_ = 0;
   t_sent_ = 0.0;
   fault_ = StreamFault::kNone;
+  fault_board_ = -1;
   for (std::size_t f = 0; f < kFingers; ++f)
     for (std::size_t j = 0; j < 6; ++j) {
       sent_[f][j] = start_counts[f][j];
@@ -137,9 +139,10 @@ StreamState ContourStreamer::Start(const BenchTrajectory* traj,
       stop_carry_[f][j] = 0.0;
     }
   state_ = StreamState::kStreaming;
-  for (board::MotionBoard* b : boards_) {
-    if (!b->ContourMode(board::AxisSet::All()).ok() || !b->SetContourTime(-1).ok()) {
-      Fail(StreamFault::kBoardRejected);
+  for (std::size_t b = 0; b < boards_.size(); ++b) {
+    if (!boards_[b]->ContourMode(board::AxisSet::All()).ok() ||
+        !boards_[b]->SetContourTime(-1).ok()) {
+      Fail(StreamFault::kBoardRejected, static_cast<int>(b));
       return state_;
     }
   }
@@ -148,9 +151,9 @@ StreamState ContourStreamer::Start(const BenchTrajectory* traj,
   for (auto& r : empty) r.contour_buffer_space = board::kContourBufferSegments;
   Tick(empty);
   if (state_ == StreamState::kFault) return state_;
-  for (board::MotionBoard* b : boards_) {
-    if (!b->SetContourTime(dt_exponent_).ok()) {
-      Fail(StreamFault::kBoardRejected);
+  for (std::size_t b = 0; b < boards_.size(); ++b) {
+    if (!boards_[b]->SetContourTime(dt_exponent_).ok()) {
+      Fail(StreamFault::kBoardRejected, static_cast<int>(b));
       return state_;
     }
   }
@@ -219,7 +222,7 @@ bool ContourStreamer::SendSegment(const Increments& inc) {
   map_.Scatter(bench, per_board);
   for (std::size_t b = 0; b < boards_.size(); ++b) {
     if (!boards_[b]->ContourData(per_board[b]).ok()) {
-      Fail(StreamFault::kBoardRejected);
+      Fail(StreamFault::kBoardRejected, static_cast<int>(b));
       return false;
     }
   }
@@ -231,9 +234,10 @@ StreamState ContourStreamer::Tick(const Records& records) {
     return state_;
   int queued = 0;
   bool all_off = true;
-  for (const board::DataRecord& r : records) {
+  for (std::size_t b = 0; b < records.size(); ++b) {
+    const board::DataRecord& r = records[b];
     if (r.contour_underrun) {
-      Fail(StreamFault::kUnderrun);
+      Fail(StreamFault::kUnderrun, static_cast<int>(b));
       return state_;
     }
     queued = std::max(queued, board::kContourBufferSegments - r.contour_buffer_space);
@@ -269,9 +273,9 @@ StreamState ContourStreamer::Tick(const Records& records) {
         if (!SendSegment(inc)) return state_;
         continue;
       }
-      for (board::MotionBoard* b : boards_) {
-        if (!b->EndContour().ok()) {
-          Fail(StreamFault::kBoardRejected);
+      for (std::size_t b = 0; b < boards_.size(); ++b) {
+        if (!boards_[b]->EndContour().ok()) {
+          Fail(StreamFault::kBoardRejected, static_cast<int>(b));
           return state_;
         }
       }

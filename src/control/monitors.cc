@@ -3,9 +3,13 @@
 namespace tactus::control {
 
 bool ForceOverLimit(const std::array<double, kFingers>& max_force_n, double limit_n) {
-  for (double f : max_force_n)
-    if (f > limit_n) return true;
-  return false;
+  return FirstFingerOverForce(max_force_n, limit_n) >= 0;
+}
+
+int FirstFingerOverForce(const std::array<double, kFingers>& max_force_n, double limit_n) {
+  for (std::size_t f = 0; f < max_force_n.size(); ++f)
+    if (max_force_n[f] > limit_n) return static_cast<int>(f);
+  return -1;
 }
 
 DropMonitor::Verdict DropMonitor::Observe(const std::array<bool, kFingers>& in_contact,

@@ -317,8 +317,15 @@ bool Supervisor::StreamTick(const Records& records) {
   if (st == StreamState::kFault) {
     HaltAllBoards();
     Retire();
-    Latch(streamer_->fault() == StreamFault::kBoardRejected ? kFaultBoardLost : kFaultStreamer,
-          obs_.now_s, "contour streaming failed");
+    const bool rejected = streamer_->fault() == StreamFault::kBoardRejected;
+    char why[80];
+    if (streamer_->fault_board() < 0)
+      std::snprintf(why, sizeof why, "contour streaming failed");
+    else
+      std::snprintf(why, sizeof why, "contour streaming failed: board %d %s",
+                    streamer_->fault_board() + 1,
+                    rejected ? "refused a contour command" : "ran dry (buffer underrun)");
+    Latch(rejected ? kFaultBoardLost : kFaultStreamer, obs_.now_s, why);
     return false;
   }
   if (st != StreamState::kDone) return true;
@@ -333,10 +340,16 @@ void Supervisor::Tick(double now_s, const Records& records) {
   obs_.now_s = now_s;
   ReadJoints(records);
   const bool enabled = state_ != SupervisorState::kDisabled && state_ != SupervisorState::kAborted;
-  if (enabled && state_ != SupervisorState::kFault &&
-      PositionErrorOverLimit(records, config_.max_position_error_counts)) {
-    HaltAndLatch(kFaultPositionError, obs_.now_s, "position error over the limit");
-    return;
+  if (enabled && state_ != SupervisorState::kFault) {
+    if (const AxisOverLimit over =
+            FirstPositionErrorOverLimit(records, config_.max_position_error_counts)) {
+      char why[80];
+      std::snprintf(why, sizeof why, "position error over the limit: board %d axis %c, %d counts",
+                    over.board + 1, board::AxisLetter(static_cast<board::Axis>(over.axis)),
+                    static_cast<int>(over.error_counts));
+      HaltAndLatch(kFaultPositionError, obs_.now_s, why);
+      return;
+    }
   }
   if (state_ == SupervisorState::kMoving && lease_.Expired(now_s, config_.lease_timeout_s)) {
     hold_after_stop_ = true;
@@ -362,8 +375,12 @@ void Supervisor::ObserveForces(const std::array<double, kFingers>& max_force_n, 
   if (state_ == SupervisorState::kDisabled || state_ == SupervisorState::kAborted ||
       state_ == SupervisorState::kFault)
     return;
-  if (ForceOverLimit(max_force_n, config_.max_fingertip_force_n))
-    HaltAndLatch(kFaultForce, now_s, "fingertip force over the limit");
+  const int finger = FirstFingerOverForce(max_force_n, config_.max_fingertip_force_n);
+  if (finger < 0) return;
+  char why[80];
+  std::snprintf(why, sizeof why, "fingertip force over the limit: finger %d, %.1f N", finger + 1,
+                max_force_n[static_cast<std::size_t>(finger)]);
+  HaltAndLatch(kFaultForce, now_s, why);
 }
 
 void Supervisor::ObserveContacts(const std::array<bool, kFingers>& in_contact, double now_s) {

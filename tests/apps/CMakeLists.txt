@@ -25,6 +25,11 @@ add_test(NAME DaemonProcessFaults
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daemon_process_test.sh $<TARGET_FILE:tactusd> $<TARGET_FILE:tactus_cli>
           ${PROJECT_SOURCE_DIR}/config)
 set_tests_properties(DaemonProcessFaults PROPERTIES LABELS "e2e" SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
+# The soak, short (scripts/soak.sh runs the hour): labelled slow and soak, outside the default run.
+add_test(NAME DaemonSoakShort
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/soak.sh --duration-s 120 --build ${PROJECT_BINARY_DIR}
+          --out ${CMAKE_CURRENT_BINARY_DIR}/soak)
+set_tests_properties(DaemonSoakShort PROPERTIES LABELS "slow;soak" SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME SystemdUnitIsSandboxed
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_test.sh ${PROJECT_SOURCE_DIR}/config/systemd/tactusd.service 3.0)
 set_tests_properties(SystemdUnitIsSandboxed PROPERTIES LABELS "unit" SKIP_RETURN_CODE 77 TIMEOUT 60)

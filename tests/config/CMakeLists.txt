@@ -19,7 +19,9 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/daemon_config_corpus
 file(COPY ${PROJECT_SOURCE_DIR}/config/tactusd.yaml
      DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/daemon_config_seed)
 file(GLOB scenario_seeds ${PROJECT_SOURCE_DIR}/config/scenarios/*.yaml)
-file(COPY ${scenario_seeds} DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/scenario_seed)
+# Inputs that once broke a loader stay in the seeds, so every run replays them.
+file(GLOB scenario_regressions ${CMAKE_CURRENT_SOURCE_DIR}/scenario_regressions/*)
+file(COPY ${scenario_seeds} ${scenario_regressions} DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/scenario_seed)
 foreach(kind daemon_config scenario)
   set(defines TACTUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(kind STREQUAL "scenario")
@@ -31,5 +33,6 @@ foreach(kind daemon_config scenario)
     INCLUDES ${PROJECT_BINARY_DIR}/generated /usr/include/eigen3
     DEPENDS tactus_lcm_types
     LIBS -lyaml-cpp
-    ARGS -max_len=16384 ${CMAKE_CURRENT_BINARY_DIR}/${kind}_corpus ${CMAKE_CURRENT_BINARY_DIR}/${kind}_seed)
+    ARGS -max_len=16384 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${kind}-
+         ${CMAKE_CURRENT_BINARY_DIR}/${kind}_corpus ${CMAKE_CURRENT_BINARY_DIR}/${kind}_seed)
 endforeach()

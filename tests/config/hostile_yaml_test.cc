@@ -76,5 +76,15 @@ TEST(HostileYamlTest, AliasesNestedIntoAHugeTreeCostLittleToCheckOrToQuote) {
   EXPECT_LT(quote_s, 0.5);
 }
 
+TEST(HostileYamlTest, AComplexKeyIsAConfigErrorNotYamlCppsException) {
+  // The scenario fuzzer's first finding: "? [a]" as a key threw YAML::TypedBadConversion out of
+  // Keys(), past every `catch (const tactus::Error&)`, and killed the program.
+  const Field root = Field::LoadString("report:\n  ? [a, b]\n  : 1\n", "complex.yaml");
+  const auto [what, seconds] = Refusal([&] { root["report"].Keys(); });
+  EXPECT_NE(what.find("complex.yaml:2: report: a key must be a plain name, got [a, b]"),
+            std::string::npos)
+      << what;
+}
+
 }  // namespace
 }  // namespace tactus::config

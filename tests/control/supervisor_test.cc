@@ -1,6 +1,7 @@
 #include "tactus/control/supervisor.h"
 
 #include <algorithm>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -237,6 +238,33 @@ TEST(SupervisorTest, EStopIsActedOnAtOnceRampsToRestAndLatches) {
   EXPECT_STREQ(rig.sup_->fault_text(), "");
 }
 
+// Two clients contending for the hand: anyone may stop it (hold), only the motion's client
+// may move it while heard (resume, a new motion), and the other is told why.
+TEST(SupervisorTest, TwoClientsContendAndOnlyTheHolderMovesTheHandWhileItIsHeard) {
+  Rig rig;
+  rig.Send(CommandKind::kEnable, 7);
+  ASSERT_EQ(rig.Send(CommandKind::kAcquire, 7), RejectCode::kNone);
+  const auto run = [&](int ticks) {
+    for (int k = 0; k < ticks; ++k) {
+      if (k % 100 == 0) rig.Send(CommandKind::kHeartbeat, 7);
+      rig.Tick();
+    }
+  };
+  run(200);
+  EXPECT_EQ(rig.Send(CommandKind::kAcquire, 8), RejectCode::kIllegalInState);
+  EXPECT_EQ(rig.Send(CommandKind::kHome, 8), RejectCode::kIllegalInState);
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kMoving);
+  EXPECT_EQ(rig.Send(CommandKind::kHold, 8), RejectCode::kNone);  // anyone may stop it
+  for (int k = 0; k < 2000 && rig.sup_->state() != SupervisorState::kHolding; ++k) run(1);
+  ASSERT_EQ(rig.sup_->state(), SupervisorState::kHolding);
+  run(500);
+  EXPECT_EQ(rig.Send(CommandKind::kResume, 8), RejectCode::kLeaseHeld);
+  EXPECT_EQ(rig.Send(CommandKind::kHome, 8), RejectCode::kLeaseHeld);
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kHolding);
+  EXPECT_EQ(rig.Send(CommandKind::kResume, 7), RejectCode::kNone);
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kMoving);
+}
+
 // A holder killed mid-motion locks no one out: after holding_lease_s of its silence any
 // client may resume (before that only the holder may).
 TEST(SupervisorTest, AHoldingLeaseWhoseHolderIsSilentPassesToAnotherClient) {
@@ -311,6 +339,91 @@ TEST(SupervisorTest, ALostBoardStopsEveryFingerAndLatches) {
   EXPECT_EQ(rig.Send(CommandKind::kReset), RejectCode::kNone);  // every board answers
   EXPECT_EQ(rig.sup_->state(), SupervisorState::kIdle);
 }
+
+// The fault matrix at the supervisor (docs/reliability.md): each fault injected on the fake
+// boards; the state, the bit and a text that names the source; nothing moves while it is
+// latched (the boards' own position records); reset from a client never seen clears it once the
+// cause has, and that client is then served.
+struct FaultRow {
+  const char* name;
+  int ticks_into_acquire;               // injected this long into an acquire (−1: in idle)
+  std::function<void(Rig&)> inject;
+  std::function<void(Rig&)> clear;      // the cause removed before reset
+  std::uint32_t bit;
+  const char* text;                     // in fault_text and the event
+};
+
+std::vector<std::int32_t> BoardPositions(Rig& rig) {
+  std::vector<std::int32_t> out;
+  for (auto& b : rig.fake_) {
+    board::DataRecord r{};
+    EXPECT_TRUE(b.ReadRecord(r).ok());
+    for (const auto& a : r.axes) out.push_back(a.position_counts);
+  }
+  return out;
+}
+
+class FaultMatrixTest : public ::testing::TestWithParam<FaultRow> {};
+
+TEST_P(FaultMatrixTest, NamesTheSourceMovesNothingAndResetFromANewClientRecovers) {
+  const FaultRow& row = GetParam();
+  Rig rig;
+  ASSERT_EQ(rig.Send(CommandKind::kEnable), RejectCode::kNone);
+  if (row.ticks_into_acquire >= 0) {
+    ASSERT_EQ(rig.Send(CommandKind::kAcquire), RejectCode::kNone);
+    for (int k = 0; k < row.ticks_into_acquire; ++k) {  // the client heart-beating
+      if (k % 100 == 0) rig.Send(CommandKind::kHeartbeat);
+      rig.Tick();
+    }
+    ASSERT_EQ(rig.sup_->state(), SupervisorState::kMoving);
+  }
+  row.inject(rig);
+  ASSERT_TRUE(rig.RunUntil(SupervisorState::kFault, 5000, true)) << row.name;
+  EXPECT_NE(rig.sup_->faults() & row.bit, 0u);
+  EXPECT_NE(std::string(rig.sup_->fault_text()).find(row.text), std::string::npos)
+      << rig.sup_->fault_text();
+  for (int k = 0; k < 500; ++k) rig.Tick();  // the halt's deceleration done
+  EXPECT_TRUE(std::any_of(rig.events_.begin(), rig.events_.end(), [&](const std::string& e) {
+    return e.find(row.text) != std::string::npos;
+  }));
+  const std::vector<std::int32_t> halted = BoardPositions(rig);
+  for (int k = 0; k < 1000; ++k) rig.Tick();
+  EXPECT_EQ(BoardPositions(rig), halted) << "an axis moved while the fault was latched";
+  EXPECT_EQ(rig.Send(CommandKind::kAcquire, 42), RejectCode::kFaultLatched);
+  row.clear(rig);
+  const std::vector<std::int32_t> before_reset = BoardPositions(rig);
+  EXPECT_EQ(rig.Send(CommandKind::kReset, 42), RejectCode::kNone);
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kIdle);
+  EXPECT_STREQ(rig.sup_->fault_text(), "");
+  for (int k = 0; k < 1000; ++k) rig.Tick();
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kIdle) << rig.sup_->fault_text();
+  EXPECT_EQ(BoardPositions(rig), before_reset) << "reset moved an axis";
+  EXPECT_EQ(rig.Send(CommandKind::kHome, 42), RejectCode::kNone);  // the new client is served
+}
+
+const auto kNothing = [](Rig&) {};
+INSTANTIATE_TEST_SUITE_P(
+    SupervisorTest, FaultMatrixTest,
+    ::testing::Values(
+        FaultRow{"following_error", 0,
+                 [](Rig& r) { r.fake_[0].BlockAxis(board::Axis::kA, true); },
+                 [](Rig& r) { r.fake_[0].BlockAxis(board::Axis::kA, false); },
+                 kFaultPositionError, "position error over the limit: board 1 axis A"},
+        // The fake's encoder keeps the offset until told: the encoder repaired, then reset.
+        FaultRow{"encoder_jump", -1,
+                 [](Rig& r) { r.fake_[1].InjectPositionError(board::Axis::kC, 20'000); },
+                 [](Rig& r) { r.fake_[1].InjectPositionError(board::Axis::kC, -20'000); },
+                 kFaultPositionError,
+                 "position error over the limit: board 2 axis C, -20000 counts"},
+        FaultRow{"contour_underrun", 300, [](Rig& r) { r.fake_[2].DryBuffer(); }, kNothing,
+                 kFaultStreamer, "contour streaming failed: board 3 ran dry (buffer underrun)"},
+        FaultRow{"fingertip_force", 100,
+                 [](Rig& r) {
+                   r.sup_->ObserveForces({1.0, r.config_.max_fingertip_force_n + 5.0, 0.0, 0.0},
+                                         r.t_);
+                 },
+                 kNothing, kFaultForce, "fingertip force over the limit: finger 2"}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SupervisorTest, ABlockedJointTripsThePositionErrorFault) {
   Rig rig;

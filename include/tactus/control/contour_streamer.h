@@ -82,6 +82,8 @@ class ContourStreamer {
 
   StreamState state() const { return state_; }
   StreamFault fault() const { return fault_; }
+  /// The board (0-based) that refused a call or ran dry, −1 if none is to blame.
+  int fault_board() const { return fault_board_; }
   /// Motor counts sent so far (the commanded contour position), [arm][joint].
   const std::array<std::array<std::int64_t, 6>, kFingers>& sent_counts() const { return sent_; }
   /// Trajectory time covered by the segments sent so far [s].
@@ -98,7 +100,7 @@ class ContourStreamer {
   bool SendSegment(const std::array<std::array<std::int64_t, 6>, kFingers>& increments);
   void ComputeTrajectorySegment(std::array<std::array<std::int64_t, 6>, kFingers>* inc);
   bool ComputeStopSegment(std::array<std::array<std::int64_t, 6>, kFingers>* inc);
-  void Fail(StreamFault f);
+  void Fail(StreamFault f, int board = -1);
 
   StreamerConfig config_;
   const board::AxisMap& map_;
@@ -115,6 +117,7 @@ class ContourStreamer {
   std::array<std::array<double, 6>, kFingers> stop_carry_{};     // fractional counts of the ramp
   StreamState state_ = StreamState::kIdle;
   StreamFault fault_ = StreamFault::kNone;
+  int fault_board_ = -1;
 };
 
 }  // namespace tactus::control

@@ -41,16 +41,31 @@ class Lease {
 
 /// A fingertip force over `limit_n` [N] in any finger.
 bool ForceOverLimit(const std::array<double, kFingers>& max_force_n, double limit_n);
+/// The first finger (0-based) whose force is over `limit_n`, or −1.
+int FirstFingerOverForce(const std::array<double, kFingers>& max_force_n, double limit_n);
 
 /// An axis whose |position error| exceeds `limit_counts`, or whose board
 /// flags its error limit.
+/// The first axis over the limit (board and axis 0-based, −1 if none), for the fault's text.
+struct AxisOverLimit {
+  int board = -1;
+  int axis = -1;
+  std::int32_t error_counts = 0;
+  explicit operator bool() const { return board >= 0; }
+};
+template <typename Records>
+AxisOverLimit FirstPositionErrorOverLimit(const Records& records, std::int32_t limit_counts) {
+  for (std::size_t b = 0; b < records.size(); ++b)
+    for (std::size_t i = 0; i < records[b].axes.size(); ++i) {
+      const board::AxisRecord& a = records[b].axes[i];
+      if (std::abs(a.position_error_counts) > limit_counts || a.error_limit())
+        return {static_cast<int>(b), static_cast<int>(i), a.position_error_counts};
+    }
+  return {};
+}
 template <typename Records>
 bool PositionErrorOverLimit(const Records& records, std::int32_t limit_counts) {
-  for (const board::DataRecord& r : records)
-    for (const board::AxisRecord& a : r.axes)
-      if (std::abs(a.position_error_counts) > limit_counts || a.error_limit())
-        return true;
-  return false;
+  return static_cast<bool>(FirstPositionErrorOverLimit(records, limit_counts));
 }
 
 /// The drop check while an object is held: fewer than two of the fingers
