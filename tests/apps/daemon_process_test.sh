@@ -44,6 +44,15 @@ stop() {  # stop SIGNAL STATE: the signal, exit 0, and the log's last word
   echo "SIG$1 while $2: exit 0, $(grep -o 'stopped in state .*' "$LOG")"
 }
 
+# Enable, then an acquire whose client (CLI_PID) heart-beats: moving 0.6 s later.
+acquire_with_a_live_client() {
+  cli send enable > /dev/null || fail "enable"
+  ip netns exec "$NS" "$TACTUS" --json send acquire --wait-s 60 --lcm-url "$URL" > /dev/null 2>&1 &  # $! must be the CLI
+  CLI_PID=$!
+  sleep 0.6
+  [ "$(state)" = moving ] || fail "acquire is not moving"
+}
+
 # A malformed config at start: exit 2, the file and the key named, for both entry points.
 sed 's/^seed: 1 /seed: 1\nbakend: galil /' "$CONFIG_DIR/tactusd.yaml" > "$BAD"
 for args in "--config $BAD --check-config" "--config $BAD --lcm-url $URL"; do
@@ -61,11 +70,7 @@ stop INT disabled
 
 # SIGTERM while moving (its client heart-beating): a controlled stop (ramped), exit 0.
 start
-cli send enable > /dev/null || fail "enable"
-ip netns exec "$NS" "$TACTUS" --json send acquire --wait-s 60 --lcm-url "$URL" > /dev/null 2>&1 &  # $! must be the CLI
-CLI_PID=$!
-sleep 0.6
-[ "$(state)" = moving ] || fail "acquire is not moving"
+acquire_with_a_live_client
 stop TERM moving
 kill "$CLI_PID" 2>/dev/null; wait "$CLI_PID" 2>/dev/null; CLI_PID=""
 
@@ -75,11 +80,7 @@ sed 's/^  holding_lease_s: 10 /  holding_lease_s: 1 /' "$CONFIG_DIR/tactusd.yaml
 grep -q "holding_lease_s: 1 " "$SHORT" || fail "could not shorten holding_lease_s"
 CONF="$SHORT"
 start
-cli send enable > /dev/null || fail "enable (short lease)"
-ip netns exec "$NS" "$TACTUS" --json send acquire --wait-s 60 --lcm-url "$URL" > /dev/null 2>&1 &  # $! must be the CLI
-CLI_PID=$!
-sleep 0.6
-[ "$(state)" = moving ] || fail "the killed client's acquire is not moving"
+acquire_with_a_live_client
 kill -9 "$CLI_PID"; wait "$CLI_PID" 2>/dev/null; CLI_PID=""
 for _ in $(seq 30); do [ "$(state)" = holding ] && break; sleep 0.1; done
 [ "$(state)" = holding ] || fail "no hold after the client was killed: $(state)"
