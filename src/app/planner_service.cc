@@ -46,9 +46,9 @@ PlannerService::PlannerService(Parts parts)
 
 PlanResult PlannerService::Plan(const control::PlanRequest& request,
                                 const std::vector<kinematics::SphereTouch>& touches) {
-  if (request.kind == CommandKind::kCalibrate)
-    return calibration_.Estimate(*context_.bench, touches);
   try {
+    if (request.kind == CommandKind::kCalibrate)
+      return calibration_.Estimate(*context_.bench, touches);
     // The cube's orientation by touch, where the hand holds it on its
     // faces: before a step, a roll, or the start of a face switch.
     const auto leg = static_cast<planning::FaceSwitchLeg>(request.face_leg);
@@ -67,6 +67,8 @@ PlanResult PlannerService::Plan(const control::PlanRequest& request,
     return PlanResult::Planned(std::move(traj));
   } catch (const std::exception& e) {  // a refusal, never a dead planner thread
     return PlanResult::Refused(PlanRefusalCode::kInternal, std::string("planner: ") + e.what());
+  } catch (...) {
+    return PlanResult::Refused(PlanRefusalCode::kInternal, "planner: an unknown exception");
   }
 }
 

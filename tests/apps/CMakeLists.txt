@@ -19,7 +19,7 @@ add_test(NAME DaemonLcmFloodKeepsMemoryBounded
 set_tests_properties(DaemonLcmFloodKeepsMemoryBounded PROPERTIES LABELS "e2e" SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME DaemonGalilLinkEndToEnd
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daemon_galil_test.sh $<TARGET_FILE:tactusd> $<TARGET_FILE:tactus_cli>
-          $<TARGET_FILE:tactus_galil_sim>)
+          $<TARGET_FILE:tactus_galil_sim> ${PROJECT_SOURCE_DIR}/config)
 set_tests_properties(DaemonGalilLinkEndToEnd PROPERTIES LABELS "e2e" SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
 add_test(NAME DaemonProcessFaults
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daemon_process_test.sh $<TARGET_FILE:tactusd> $<TARGET_FILE:tactus_cli>

@@ -2,13 +2,18 @@
 # The Galil path as real processes: tactusd --backend galil against tactus-galil-sim over TCP,
 # and the CLI over UDP multicast, all in a network namespace the test creates. Enable, acquire,
 # board stalls of 0.1 / 0.3 / 2 s (SIGSTOP on the simulator), the simulator killed and
-# restarted, e-stop; after each fault the recovery is `reset` from a new client, and the
-# boards' own position record (TP) shows that no axis moved meanwhile. Exits 77 (skipped)
+# restarted, e-stop, and corrupted replies of each kind (through tests/apps/dmc_proxy.py); after
+# each fault the recovery is `reset` from a new client, and the boards' own position record
+# (TP) shows that no axis moved meanwhile. Exits 77 (skipped)
 # without root, 1 instead under TACTUS_REQUIRE_NETNS=1.
 set -u
 TACTUSD=$1
 TACTUS=$2
 SIM=$3
+CONFIG_DIR=$4
+PROXIED="$CONFIG_DIR/.test_galil_relay_$$.yaml"
+CONTROL=$(mktemp -u /tmp/tactus-relay-XXXXXX)
+PROXY_PID=""
 . "$(dirname "$0")/netns.sh"
 URL='udpm://239.255.76.67:7667?ttl=0'
 LOG=$(mktemp)
@@ -22,7 +27,8 @@ fail() {
 cleanup() {
   [ -n "$SIM_PID" ] && kill -CONT "$SIM_PID" 2>/dev/null && kill "$SIM_PID" 2>/dev/null
   [ -n "$PID" ] && kill "$PID" 2>/dev/null
-  netns_down; rm -f "$LOG" "$SIMLOG"
+  [ -n "$PROXY_PID" ] && kill "$PROXY_PID" 2>/dev/null
+  netns_down; rm -f "$LOG" "$SIMLOG" "$PROXIED" "$CONTROL"
 }
 trap cleanup EXIT
 netns_up "tactus-galil-$$"
@@ -109,4 +115,31 @@ out=$(cli send e-stop) || fail "e-stop: $out"
 reset_until_accepted "e-stop"
 kill -TERM "$PID"; wait "$PID"; rc=$?; PID=""
 [ $rc -eq 0 ] || fail "tactusd exited $rc on SIGTERM"
+
+# Corrupted replies, each kind, through a relay that spoils one reply of board 2 on demand:
+# a protocol error (or a dropped link) is a lost board, named; reset recovers it.
+sed 's/"127.0.0.1:5023", "127.0.0.1:5024", "127.0.0.1:5025"/"127.0.0.1:5033", "127.0.0.1:5034", "127.0.0.1:5035"/' \
+  "$CONFIG_DIR/tactusd.yaml" > "$PROXIED"
+grep -q 5034 "$PROXIED" || fail "could not point the config at the relay"
+ip netns exec "$NS" python3 "$(dirname "$0")/dmc_proxy.py" 5033 5023 3 "$CONTROL" > /dev/null 2>&1 &
+PROXY_PID=$!
+sleep 0.5
+ip netns exec "$NS" "$TACTUSD" --config "$PROXIED" --backend galil --lcm-url "$URL" > "$LOG" 2>&1 &
+PID=$!
+sleep 1.5
+out=$(cli send enable) || fail "enable through the relay: $out"
+for kind in garbage truncated extra number binary; do
+  before=$(tp)
+  echo "$kind 2" > "$CONTROL"
+  for _ in $(seq 30); do [ "$(status_field state)" = fault ] && break; sleep 0.1; done
+  text=$(status_field fault_text)
+  [ "$(status_field state)" = fault ] || fail "a $kind reply from board 2 did not fault the daemon"
+  echo "$text" | grep -q "board 2 stopped answering" || fail "a $kind reply: fault_text '$text'"
+  [ ! -e "$CONTROL" ] || fail "the relay never spoiled a reply ($kind)"
+  reset_until_accepted "a $kind reply"
+  after=$(tp); same_tp "$before" "$after" 20
+  echo "corrupted reply ($kind): '$text', reset accepted, board 1 still"
+done
+kill -TERM "$PID"; wait "$PID"; rc=$?; PID=""
+[ $rc -eq 0 ] || fail "tactusd (through the relay) exited $rc on SIGTERM"
 echo "1 passed, 0 failed"
