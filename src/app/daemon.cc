@@ -394,11 +394,9 @@ void Daemon::RunLockstep(std::int64_t max_ticks, const std::atomic<bool>& stop) 
 // Lockstep: the caller's thread is the control thread, so it may command the
 // supervisor directly.
 void Daemon::StopAndSettle(int max_ticks) {
-  control::Command hold;
-  hold.kind = control::CommandKind::kHold;
   for (int k = 0; k < max_ticks; ++k) {
     const auto s = supervisor_->state();
-    if (s == SupervisorState::kMoving) supervisor_->OnCommand(hold, time_s());
+    if (s == SupervisorState::kMoving) supervisor_->Hold(time_s(), "hold: the daemon is stopping");
     if (AtRest(s)) return;
     StepLockstep();
   }
@@ -415,12 +413,12 @@ void Daemon::RunRealtime(const std::atomic<bool>& stop, const std::function<void
     control::PeriodicTimer timer(static_cast<std::int64_t>(period_s_ * 1e9),
                                  config_.control.overrun);
     timer.Start();
-    control::Command hold;
-    hold.kind = control::CommandKind::kHold;
     while (!stop_workers.load(std::memory_order_acquire)) {
       const bool ok = timer.Wait();
       timer.BeginTick();
-      if (!ok || settle.load(std::memory_order_acquire)) supervisor_->OnCommand(hold, time_s());
+      if (!ok) supervisor_->Hold(time_s(), "hold: control ticks overran their deadlines");
+      if (settle.load(std::memory_order_acquire))
+        supervisor_->Hold(time_s(), "hold: the daemon is stopping");
       ControlTick();
       StepBoards();
       if (tick_ % 100 == 99) loop_stats_ = timer.stats();  // ~8 KB copy: not every tick

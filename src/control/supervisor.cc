@@ -124,12 +124,7 @@ RejectCode Supervisor::OnCommand(const Command& c, double now_s) {
       Enter(SupervisorState::kIdle, obs_.now_s, "enabled: servo here");
       return RejectCode::kNone;
     case CommandKind::kHold:
-      if (s == SupervisorState::kHolding) return RejectCode::kNone;
-      if (s != SupervisorState::kMoving) return RejectCode::kIllegalInState;
-      hold_after_stop_ = true;
-      StopMotion();
-      Enter(SupervisorState::kStopping, obs_.now_s, "hold");
-      return RejectCode::kNone;
+      return Hold(now_s, "hold");
     case CommandKind::kResume:
       return Resume(c);
     case CommandKind::kSetParameter:
@@ -174,6 +169,16 @@ RejectCode Supervisor::Reset() {
     return RejectCode::kNone;
   }
   return RejectCode::kIllegalInState;
+}
+
+RejectCode Supervisor::Hold(double now_s, const char* why) {
+  obs_.now_s = now_s;
+  if (state_ == SupervisorState::kHolding) return RejectCode::kNone;
+  if (state_ != SupervisorState::kMoving) return RejectCode::kIllegalInState;
+  hold_after_stop_ = true;
+  StopMotion();
+  Enter(SupervisorState::kStopping, obs_.now_s, why);
+  return RejectCode::kNone;
 }
 
 bool Supervisor::HoldingLeaseBlocks(std::int64_t client) const {

@@ -238,6 +238,22 @@ TEST(SupervisorTest, EStopIsActedOnAtOnceRampsToRestAndLatches) {
   EXPECT_STREQ(rig.sup_->fault_text(), "");
 }
 
+// The daemon's own holds (the loop overran, the daemon is stopping) say why in the event.
+TEST(SupervisorTest, TheDaemonsOwnHoldSaysWhy) {
+  Rig rig;
+  rig.Send(CommandKind::kEnable);
+  EXPECT_EQ(rig.sup_->Hold(rig.t_, "hold: control ticks overran their deadlines"),
+            RejectCode::kIllegalInState);  // nothing to hold in idle
+  rig.Send(CommandKind::kAcquire);
+  ASSERT_EQ(rig.sup_->state(), SupervisorState::kMoving);
+  EXPECT_EQ(rig.sup_->Hold(rig.t_, "hold: control ticks overran their deadlines"),
+            RejectCode::kNone);
+  ASSERT_TRUE(rig.RunUntil(SupervisorState::kHolding, 2000, true));
+  EXPECT_TRUE(std::any_of(rig.events_.begin(), rig.events_.end(), [](const std::string& e) {
+    return e.find("hold: control ticks overran their deadlines") != std::string::npos;
+  }));
+}
+
 // Two clients contending for the hand: anyone may stop it (hold), only the motion's client
 // may move it while heard (resume, a new motion), and the other is told why.
 TEST(SupervisorTest, TwoClientsContendAndOnlyTheHolderMovesTheHandWhileItIsHeard) {

@@ -37,6 +37,9 @@ class Supervisor {
 
   /// Decides one command (already well-formed). Real-time safe.
   RejectCode OnCommand(const Command& command, double now_s);
+  /// A ramped stop and hold, as the hold command, with the event saying why (the daemon's own
+  /// holds: the loop overran its deadlines, the daemon is stopping). Real-time safe.
+  RejectCode Hold(double now_s, const char* why);
 
   /// One control tick, after the boards' records were read. Real-time safe.
   void Tick(double now_s, const Records& records);
