@@ -57,10 +57,18 @@ PID=$!
 sleep 1.5
 kill -0 "$PID" 2>/dev/null || { echo "soak.sh: tactusd did not start"; cat "$LOG"; exit 1; }
 
-cli() { timeout 30 ip netns exec "$NS" "$TACTUS" --json "$@" --lcm-url "$URL" > /dev/null 2>&1; echo $?; }
+# A CLI call; its exit code on stdout, and its last line in failures.log when it fails (a
+# refusal is expected; "no answer" is what the summary counts).
+cli() {
+  local out rc
+  out=$(timeout 30 ip netns exec "$NS" "$TACTUS" --json "$@" --lcm-url "$URL" 2>&1); rc=$?
+  [ $rc -eq 0 ] || echo "$(( $(date +%s) - start )) $1 $2: $(echo "$out" | tail -1)" >> "$OUT/failures.log"
+  echo $rc
+}
 kb() { awk -v k="$1:" '$1 == k { print $2 }' "/proc/$PID/status"; }
 echo "minute,elapsed_s,vm_rss_kb,vm_lck_kb,actions" > "$OUT/memory.csv"
 echo "elapsed_s,action,exit" > "$OUT/actions.csv"
+: > "$OUT/failures.log"
 start=$(date +%s)
 next_sample=$start
 minute=0
@@ -130,6 +138,8 @@ terminate=$(grep -c "terminate called\|Aborted\|uncaught" "$LOG")
   echo "- faults by kind:"
   grep -o -- '-> fault: .*' "$LOG" | sed 's/-> fault: //; s/[0-9]\+ counts/N counts/; s/[0-9.]\+ N$/F N/' |
     sort | uniq -c | sort -rn | sed 's/^ */  - /'
+  echo "- commands without an answer within the CLI's 2 s: $(grep -c 'no answer from tactusd' "$OUT/failures.log")" \
+       "($(grep 'no answer from tactusd' "$OUT/failures.log" | awk '{sub(/:$/, "", $3); print $3}' | sort | uniq -c | awk '{printf "%s %s, ", $2, $1}' | sed 's/, $//'))"
   echo "- unhandled exceptions: ${exceptions:-?} in handlers, $terminate terminations"
   echo "- tactusd: $([ $alive = 1 ] && echo "alive at the end, exit $rc on SIGTERM" || echo "DIED")"
 } > "$OUT/summary.md"

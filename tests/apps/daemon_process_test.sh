@@ -2,7 +2,8 @@
 # tactusd as a process under the faults of its own life, each with the recovery asserted:
 # a malformed config at start (exit 2, naming file and key), SIGINT while disabled, SIGTERM
 # while moving (a controlled stop), a client killed with SIGKILL mid-motion (hold; the holder's
-# lease passes to a new client after supervisor.holding_lease_s), SIGHUP while holding, and
+# lease passes to a new client after supervisor.holding_lease_s), SIGHUP while holding,
+# SIGTERM while stopping and in fault, SIGINT while aborted, and
 # refused real-time privileges (as user nobody: it runs and says what it was refused). In a
 # network namespace the test creates; exits 77 (skipped) without root, 1 instead under
 # TACTUS_REQUIRE_NETNS=1.
@@ -99,6 +100,25 @@ cli send acquire --no-wait > /dev/null || fail "acquire --no-wait"
 for _ in $(seq 30); do [ "$(state)" = holding ] && break; sleep 0.1; done
 [ "$(state)" = holding ] || fail "no hold without heartbeats: $(state)"
 stop HUP holding
+
+# SIGTERM while stopping (an e-stop's ramp), SIGINT while aborted, SIGTERM in fault.
+start
+acquire_with_a_live_client
+cli send e-stop > /dev/null || fail "e-stop while moving"
+s=$(state)
+[ "$s" = stopping ] || [ "$s" = fault ] || fail "after an e-stop while moving: $s"
+stop TERM "$s (an e-stop's ramp)"
+kill "$CLI_PID" 2>/dev/null; wait "$CLI_PID" 2>/dev/null; CLI_PID=""
+start
+cli send enable > /dev/null || fail "enable (for abort)"
+cli send abort > /dev/null || fail "abort"
+[ "$(state)" = aborted ] || fail "abort did not leave the daemon aborted: $(state)"
+stop INT aborted
+start
+cli send enable > /dev/null || fail "enable (for the fault)"
+cli send e-stop > /dev/null || fail "e-stop in idle"
+[ "$(state)" = fault ] || fail "e-stop in idle did not latch a fault: $(state)"
+stop TERM fault
 
 # Refused real-time privileges: as nobody, no capabilities. It runs, serves, and says so.
 CONF="$CONFIG_DIR/tactusd.yaml"
