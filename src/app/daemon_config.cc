@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "tactus/comms/udpm_receiver.h"
 #include "tactus/config/section_reader.h"
 #include "tactus/config/yaml.h"
 #include "tactus/core/error.h"
@@ -420,14 +421,20 @@ void CheckLcm(const Field& lcm, const LcmSettings& l) {
     url.Fail("'" + l.url + "': expected PROVIDER://..., PROVIDER one of udpm, mpudpm, memq, "
              "file, tcpq (e.g. udpm://239.255.76.67:7667?ttl=0)");
   if (provider != "udpm") return;
-  // udpm://A.B.C.D:PORT[?options], A.B.C.D a multicast group (224.0.0.0/4).
-  const std::string rest = l.url.substr(scheme + 3, l.url.find('?') - scheme - 3);
-  unsigned a = 0, b = 0, c = 0, d = 0, port = 0;
-  char tail = 0;
-  const int n = std::sscanf(rest.c_str(), "%u.%u.%u.%u:%u%c", &a, &b, &c, &d, &port, &tail);
-  if (n != 5 || a < 224 || a > 239 || b > 255 || c > 255 || d > 255 || port == 0 || port > 65535)
-    url.Fail("'" + l.url + "': udpm needs a multicast group and a port, "
-             "udpm://224.0.0.0-239.255.255.255:PORT");
+  // udpm://A.B.C.D:PORT[?options]: the receiver's own parser (comms::ParseUdpmUrl) decides,
+  // and the config names the port, which LCM would otherwise default.
+  const std::string host = l.url.substr(scheme + 3, l.url.find('?') - scheme - 3);
+  std::string why = "no port";
+  try {
+    if (host.find(':') != std::string::npos) {
+      comms::ParseUdpmUrl(l.url);
+      return;
+    }
+  } catch (const Error& e) {
+    why = e.what();
+  }
+  url.Fail("'" + l.url + "': udpm needs a multicast group and a port, "
+           "udpm://224.0.0.0-239.255.255.255:PORT (" + why + ")");
 }
 
 }  // namespace

@@ -11,7 +11,8 @@ set(config_fuzz_sources
     ${PROJECT_SOURCE_DIR}/src/config/yaml.cc ${PROJECT_SOURCE_DIR}/src/config/data_path.cc
     ${PROJECT_SOURCE_DIR}/src/config/section_reader.cc
     ${PROJECT_SOURCE_DIR}/src/control/command.cc
-    ${PROJECT_SOURCE_DIR}/src/control/supervisor_state.cc)
+    ${PROJECT_SOURCE_DIR}/src/control/supervisor_state.cc
+    ${PROJECT_SOURCE_DIR}/src/comms/udpm_receiver.cc)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/daemon_config_corpus
                     ${CMAKE_CURRENT_BINARY_DIR}/daemon_config_seed
                     ${CMAKE_CURRENT_BINARY_DIR}/scenario_corpus
