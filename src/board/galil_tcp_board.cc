@@ -288,7 +288,8 @@ BoardResult GalilTcpBoard::GetSampleTime(std::int32_t& microseconds) {
   cmd.scalar_query = true;
   double v = 0.0;
   const BoardResult r = QueryNumbers(cmd, std::span<double>(&v, 1), 1);
-  if (r.ok() && !ToInt32(v, microseconds)) return BoardResult::Failed(BoardStatus::kProtocolError);
+  if (!r.ok()) return r;
+  if (!ToInt32(v, microseconds)) return BoardResult::Failed(BoardStatus::kProtocolError);
   return r;
 }
 
@@ -298,9 +299,10 @@ BoardResult GalilTcpBoard::GetContourTime(int& exponent) {
   cmd.scalar_query = true;
   double v = 0.0;
   const BoardResult r = QueryNumbers(cmd, std::span<double>(&v, 1), 1);
+  if (!r.ok()) return r;
   std::int32_t e = 0;
-  if (r.ok() && !ToInt32(v, e)) return BoardResult::Failed(BoardStatus::kProtocolError);
-  if (r.ok()) exponent = e;
+  if (!ToInt32(v, e)) return BoardResult::Failed(BoardStatus::kProtocolError);
+  exponent = e;
   return r;
 }
 

@@ -182,8 +182,8 @@ std::vector<std::string> Field::Keys() const {
       Field(kv.first, file_, path_, asked_).Fail("a key must be a plain name, got " +
                                                   ValueText(kv.first));
     keys.push_back(kv.first.Scalar());
+    asked_->insert(Join(path_, keys.back()));  // the caller reads them all
   }
-  for (const std::string& k : keys) asked_->insert(Join(path_, k));  // the caller reads them all
   return keys;
 }
 

@@ -61,10 +61,7 @@ void AsyncBoard::TryReconnect() {
         next_try_ - now, std::chrono::milliseconds(10)));
     return;
   }
-  Observed seen;
-  seen.segments_done = segments_done_;
-  seen.modes_done = modes_done_;
-  seen.ends_done = ends_done_;
+  Observed seen = Counted();
   const bool back = inner_->Reconnect().ok() && inner_->Stop(board::AxisSet::All()).ok() &&
                     (!pending_abort_ || inner_->Abort().ok()) &&
                     (pending_motor_off_.Empty() || inner_->MotorOff(pending_motor_off_).ok()) &&
@@ -108,10 +105,7 @@ void AsyncBoard::Loop() {
       if (link() == Link::kDown) break;
     }
     if (link() == Link::kDown) continue;
-    Observed seen;
-    seen.segments_done = segments_done_;
-    seen.modes_done = modes_done_;
-    seen.ends_done = ends_done_;
+    Observed seen = Counted();
     const BoardResult read = inner_->ReadRecord(seen.record);
     if (read.ok()) {
       record_.Publish(seen);
@@ -125,18 +119,28 @@ void AsyncBoard::Loop() {
   while (requests_.TryPop(&r)) Execute(r);
 }
 
-void AsyncBoard::Discard(const Request& r) {
+AsyncBoard::Observed AsyncBoard::Counted() const {
+  Observed seen;
+  seen.segments_done = segments_done_;
+  seen.modes_done = modes_done_;
+  seen.ends_done = ends_done_;
+  return seen;
+}
+
+void AsyncBoard::CountDone(const Request& r) {
   if (r.op == Op::kContourData || r.op == Op::kContourDataExp) ++segments_done_;
   if (r.op == Op::kContourMode) ++modes_done_;
   if (r.op == Op::kEndContour) ++ends_done_;
+}
+
+void AsyncBoard::Discard(const Request& r) {
+  CountDone(r);  // a streamer waiting on them goes on; the link-lost fault stops it
   if (r.op == Op::kAbort) pending_abort_ = true;
   if (r.op == Op::kMotorOff) pending_motor_off_ = pending_motor_off_ | r.axes;
 }
 
 BoardResult AsyncBoard::Execute(const Request& r) {
-  if (r.op == Op::kContourData || r.op == Op::kContourDataExp) ++segments_done_;
-  if (r.op == Op::kContourMode) ++modes_done_;
-  if (r.op == Op::kEndContour) ++ends_done_;
+  CountDone(r);
   switch (r.op) {
     case Op::kSetParameter:
       return inner_->SetParameter(r.parameter, r.axes, r.values);

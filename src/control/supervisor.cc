@@ -423,14 +423,13 @@ void Supervisor::ReportBoardLost(double now_s, int board, board::BoardStatus why
   if (state_ == SupervisorState::kFault || state_ == SupervisorState::kAborted ||
       state_ == SupervisorState::kDisabled)
     return;
+  char text[96];
   if (board >= 0)
-    std::snprintf(lost_text_.data(), lost_text_.size(),
-                  "board %d stopped answering (%s): every finger stops", board + 1,
-                  board::BoardStatusText(why));
+    std::snprintf(text, sizeof text, "board %d stopped answering (%s): every finger stops",
+                  board + 1, board::BoardStatusText(why));
   else
-    std::snprintf(lost_text_.data(), lost_text_.size(),
-                  "a board stopped answering: every finger stops");
-  HaltAndLatch(kFaultBoardLost, now_s, lost_text_.data());
+    std::snprintf(text, sizeof text, "a board stopped answering: every finger stops");
+  HaltAndLatch(kFaultBoardLost, now_s, text);
 }
 
 }  // namespace tactus::control

@@ -105,6 +105,7 @@ class AsyncBoard final : public board::MotionBoard {
   void Loop();
   void LinkLost(board::BoardStatus why);  // I/O thread
   void Discard(const Request& r);         // I/O thread, link down
+  void CountDone(const Request& r);       // I/O thread: the streamer's progress counters
   void TryReconnect();                    // I/O thread
 
   // What the I/O thread read, with how many contour commands it had executed
@@ -113,6 +114,7 @@ class AsyncBoard final : public board::MotionBoard {
     board::DataRecord record;
     std::uint64_t segments_done = 0, modes_done = 0, ends_done = 0;
   };
+  Observed Counted() const;  // I/O thread: the counters so far, the record to be read
 
   board::MotionBoard* inner_;
   SpscQueue<Request, 1024> requests_;

@@ -174,7 +174,6 @@ class Supervisor {
   SupervisorState state_ = SupervisorState::kDisabled;
   std::uint32_t faults_ = 0;
   std::array<char, 80> fault_text_{};  ///< status_t.fault_text's size
-  std::array<char, 96> lost_text_{};   ///< ReportBoardLost's message
   Lease lease_;
   Observation obs_;
   HeldGrasp grasp_;
