@@ -44,6 +44,14 @@ supervisor:
   acquire_object: ball              # the object (testbed.yaml sim.objects)
   acquire_grasp: ""                 # approach pose from testbed.yaml `acquisition`; "" the object's own (e.g. cube_edge)
   max_fingertip_force_n: 40         # any pad force above this halts every axis and latches a fault
+  plan_timeout_s: 5                 # a motion whose plan has not come after this gives up (plans take milliseconds)
+  # The pads' own health (docs/reliability.md, "Pads"): a reading that is not a force
+  # (haptics.yaml fault_below_v, the converter's rail) for this long latches a pad fault,
+  pad_fault_confirm_s: 0.01
+  # and so does a loaded pad frozen to the count for this long while its finger moved by
+  # at least this much at some joint (0: not checked).
+  pad_stuck_after_s: 1.0
+  pad_stuck_motion_deg: 1.0
 
 acquire:                  # after the approach: close under the slip controller, then lift (seed C.8, 5.3)
   close: true             # false: acquire is the approach only

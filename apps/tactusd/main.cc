@@ -102,6 +102,11 @@ int RunDaemon(const tactus::app::DaemonConfig& config, std::int64_t ticks) {
                   tactus::app::BackendName(config.backend), tactus::app::RunModeName(config.mode),
                   config.control.rate_hz, config.lcm.url.c_str(),
                   daemon.channels().command.c_str());
+    if (daemon.measurable_pad_force_n() < config.supervisor.max_fingertip_force_n)
+      kProgram.Logf(Level::kWarning,
+                    "the pads saturate at %.1f N, below supervisor.max_fingertip_force_n %.1f N: "
+                    "a force between the two is seen only as a saturated pad (an event)",
+                    daemon.measurable_pad_force_n(), config.supervisor.max_fingertip_force_n);
     if (config.mode == tactus::app::RunMode::kLockstep) {
       notifier.Ready("lockstep");
       daemon.RunLockstep(ticks, g_stop);

@@ -41,6 +41,18 @@ bool AtRest(SupervisorState s) {
   return s != SupervisorState::kMoving && s != SupervisorState::kStopping;
 }
 
+// The haptics layer's pad state as the kernel's health check needs it.
+control::PadCondition PadConditionOf(haptics::PadState s) {
+  switch (s) {
+    case haptics::PadState::kUnloaded: return control::PadCondition::kUnloaded;
+    case haptics::PadState::kLoaded: return control::PadCondition::kLoaded;
+    case haptics::PadState::kSaturated: return control::PadCondition::kSaturated;
+    case haptics::PadState::kDead: return control::PadCondition::kDead;
+    case haptics::PadState::kFault: return control::PadCondition::kImplausible;
+  }
+  return control::PadCondition::kImplausible;
+}
+
 }  // namespace
 
 Daemon::Daemon(const DaemonConfig& config, std::shared_ptr<comms::LcmNode> node,
@@ -213,11 +225,13 @@ void Daemon::ObservePads(const control::Supervisor::Records& records, bool lost,
   supervisor_->ObservePads(pads);
   std::array<double, kFingers> max_force{}, max_volts{};
   std::array<bool, kFingers> in_contact{}, at_edge{}, on_face{};
+  control::BenchPadConditions conditions{};
   for (std::size_t f = 0; f < kFingers; ++f) {
     haptics::PadVolts v{};
     for (std::size_t p = 0; p < v.size(); ++p) v[p] = pads[f][p];
     haptics::FingertipReading reading;
     haptics::ReadFingertip(haptics_.fingers[f], v, &reading);
+    for (std::size_t p = 0; p < v.size(); ++p) conditions[f][p] = PadConditionOf(reading.state[p]);
     max_force[f] = reading.max_force_n;
     max_volts[f] = reading.max_volts;
     in_contact[f] = reading.in_contact;
@@ -229,6 +243,7 @@ void Daemon::ObservePads(const control::Supervisor::Records& records, bool lost,
     pod->centroid_m[f][1] = reading.in_contact ? reading.centroid_m.y() : 0.0;
   }
   supervisor_->ObservePadVolts(max_volts);
+  if (!lost) supervisor_->ObservePadHealth(conditions, now);
   if (!lost) supervisor_->ObserveContacts(in_contact, now);
   if (!lost) supervisor_->ObserveEdges(at_edge, on_face, now);
   if (!lost) supervisor_->ObserveForces(max_force, now);

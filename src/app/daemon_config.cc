@@ -256,6 +256,11 @@ void VisitFields(V& v, control::SupervisorConfig& s, AcquireSettings& a) {
   v.Choice("acquire_object", a.object, kAcquireObjectNames);
   v.Text("acquire_grasp", a.grasp, Presence::kOptional);
   v.Number("max_fingertip_force_n", s.max_fingertip_force_n, {0.1, 1000.0});
+  v.Number("plan_timeout_s", s.plan_timeout_s, {0.1, 3600.0}, Presence::kOptional);
+  v.Number("pad_fault_confirm_s", s.pads.fault_confirm_s, {0.0, 10.0}, Presence::kOptional);
+  v.Number("pad_stuck_after_s", s.pads.stuck_after_s, {0.0, 3600.0}, Presence::kOptional);
+  v.Number("pad_stuck_motion_deg", s.pads.stuck_motion_rad, {0.0, 90.0}, Presence::kOptional,
+           units::kRadiansPerDegree);
 }
 
 template <class V>

@@ -131,7 +131,7 @@ json FaultsJson(std::uint32_t faults) {
       {control::kFaultAbort, "abort"},       {control::kFaultPlan, "plan"},
       {control::kFaultOverrun, "overrun"},   {control::kFaultForce, "force"},
       {control::kFaultAcquire, "acquire"},   {control::kFaultDrop, "drop"},
-      {control::kFaultEdge, "edge"}};
+      {control::kFaultEdge, "edge"},         {control::kFaultPad, "pad"}};
   for (const auto& [bit, name] : kFaultNames)
     if ((faults & bit) != 0) names.push_back(name);
   return names;

@@ -47,6 +47,67 @@ DropMonitor::Verdict DropMonitor::Observe(const std::array<bool, kFingers>& in_c
   return v;
 }
 
+PadMonitor::Verdict PadMonitor::Observe(const BenchPadConditions& conditions,
+                                        const board::BenchPadVolts& volts,
+                                        const BenchJoints& joints, bool watching,
+                                        const PadHealthConfig& config, double now_s) {
+  Verdict v;
+  auto flag = [&v](Kind kind, std::size_t f, std::size_t p, double u, double for_s) {
+    v.kind = kind;
+    v.finger = static_cast<int>(f);
+    v.pad = static_cast<int>(p);
+    v.volts = u;
+    v.for_s = for_s;
+  };
+  any_implausible_ = false;
+  for (std::size_t f = 0; f < kFingers; ++f) {
+    bool saturated = false;
+    for (std::size_t p = 0; p < board::kPadsPerFinger; ++p) {
+      Track& t = tracks_[f][p];
+      const PadCondition c = conditions[f][p];
+      const double u = volts[f][p];
+      any_implausible_ = any_implausible_ || c == PadCondition::kImplausible;
+      if (!watching) {
+        t = Track{};
+        continue;
+      }
+      if (c != PadCondition::kImplausible) {
+        t.implausible_since_s = -1.0;
+      } else {
+        if (t.implausible_since_s < 0.0) t.implausible_since_s = now_s;
+        if (!v && now_s - t.implausible_since_s >= config.fault_confirm_s)
+          flag(Kind::kImplausible, f, p, u, now_s - t.implausible_since_s);
+      }
+      if (c == PadCondition::kSaturated && !saturated) {
+        saturated = true;
+        if (now_s - last_saturated_s_[f] > config.saturation_quiet_s && v.saturated_finger < 0) {
+          v.saturated_finger = static_cast<int>(f);
+          v.saturated_pad = static_cast<int>(p);
+          v.saturated_volts = u;
+        }
+      }
+      if (c != PadCondition::kLoaded || config.stuck_after_s <= 0.0) {
+        t.unchanged_since_s = -1.0;
+        continue;
+      }
+      if (t.unchanged_since_s < 0.0 || u != t.volts) {  // loaded now, or its reading moved
+        t.volts = u;
+        t.unchanged_since_s = now_s;
+        t.joints_at_change = joints[f];
+        continue;
+      }
+      const double moved_rad = (joints[f] - t.joints_at_change).cwiseAbs().maxCoeff();
+      if (!v && now_s - t.unchanged_since_s >= config.stuck_after_s &&
+          moved_rad >= config.stuck_motion_rad)
+        flag(Kind::kStuck, f, p, u, now_s - t.unchanged_since_s);
+    }
+    if (saturated) last_saturated_s_[f] = now_s;
+  }
+  return v;
+}
+
+bool PadMonitor::any_implausible() const { return any_implausible_; }
+
 void EdgeDetector::Reset() {
   armed_ = false;
   since_s_ = -1.0;

@@ -154,6 +154,9 @@ RejectCode Supervisor::EStop() {
 
 RejectCode Supervisor::Reset() {
   if (state_ == SupervisorState::kFault) {
+    // The cause must have cleared: a pad still reading implausible keeps the latch.
+    if ((faults_ & kFaultPad) != 0 && pad_health_.any_implausible())
+      return RejectCode::kFaultLatched;
     for (board::MotionBoard* b : boards_)
       if (!b->ServoHere(board::AxisSet::All()).ok()) return RejectCode::kFaultLatched;
     faults_ = 0;
@@ -294,6 +297,19 @@ void Supervisor::OnPlan(const PlanReply& reply) {
   }
 }
 
+void Supervisor::GiveUpOnALatePlan(double now_s) {
+  const std::int64_t id = plans_.pending();
+  if (id != awaited_plan_) {
+    awaited_plan_ = id;
+    awaited_since_s_ = now_s;
+    return;
+  }
+  if (now_s - awaited_since_s_ <= config_.plan_timeout_s) return;
+  events_.Note(now_s, state_, "planner: no plan %lld within %.1f s: the motion gives up",
+               static_cast<long long>(id), config_.plan_timeout_s);
+  OnPlan({id, nullptr, nullptr});
+}
+
 void Supervisor::ReadJoints(const Records& records) {
   // Where the arms are: reference (commanded) counts, the basis of every plan.
   const auto joints_of = [&](auto counts_of, board::BenchCounts* bench, BenchJoints* joints) {
@@ -362,6 +378,7 @@ void Supervisor::Tick(double now_s, const Records& records) {
     Enter(SupervisorState::kStopping, obs_.now_s, "lease lost: no heartbeat");
   }
   if (active_plan_ != nullptr && !StreamTick(records)) return;
+  if (state_ == SupervisorState::kMoving && plans_.pending() != 0) GiveUpOnALatePlan(now_s);
   if (state_ == SupervisorState::kMoving && active_plan_ == nullptr && plans_.pending() == 0) {
     SkillContext ctx = Context();
     Apply(skill_->Poll(ctx));
@@ -386,6 +403,25 @@ void Supervisor::ObserveForces(const std::array<double, kFingers>& max_force_n, 
   std::snprintf(why, sizeof why, "fingertip force over the limit: finger %d, %.1f N", finger + 1,
                 max_force_n[static_cast<std::size_t>(finger)]);
   HaltAndLatch(kFaultForce, now_s, why);
+}
+
+void Supervisor::ObservePadHealth(const BenchPadConditions& conditions, double now_s) {
+  const bool watching = state_ != SupervisorState::kDisabled &&
+                        state_ != SupervisorState::kAborted && state_ != SupervisorState::kFault;
+  const PadMonitor::Verdict v = pad_health_.Observe(conditions, obs_.pad_volts, obs_.joints,
+                                                    watching, config_.pads, now_s);
+  if (v.saturated_finger >= 0)
+    events_.Note(now_s, state_, "pad saturated: finger %d pad %d at %.2f V, its force a lower bound",
+                 v.saturated_finger + 1, v.saturated_pad + 1, v.saturated_volts);
+  if (!v) return;
+  char why[80];
+  if (v.kind == PadMonitor::Kind::kImplausible)
+    std::snprintf(why, sizeof why, "pad fault: finger %d pad %d reads %.2f V, not a force",
+                  v.finger + 1, v.pad + 1, v.volts);
+  else
+    std::snprintf(why, sizeof why, "pad stuck: finger %d pad %d at %.3f V for %.1f s of motion",
+                  v.finger + 1, v.pad + 1, v.volts, v.for_s);
+  HaltAndLatch(kFaultPad, now_s, why);
 }
 
 void Supervisor::ObserveContacts(const std::array<bool, kFingers>& in_contact, double now_s) {

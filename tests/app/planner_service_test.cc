@@ -169,6 +169,26 @@ TEST_F(PlannerServiceTest, ServeCountsARefusalAndRepliesWithNoPlan) {
   EXPECT_EQ(service_->plans_kept(), 0u);
 }
 
+// What a planner throws is a refusal with its reason, never a dead planner thread: a face
+// switch to a face the cube does not have throws InvalidArgument inside the planning layer
+// (planning/face_switch.cc); the service refuses it as kPlannerThrew with the exception's text
+// and serves the next request.
+TEST_F(PlannerServiceTest, AThrowInsideAPlannerIsARefusalAndTheNextRequestIsServed) {
+  Hold("cube");
+  control::PlanRequest bad = BallRequest(CommandKind::kSwitchFace);
+  bad.face_leg = static_cast<std::uint8_t>(planning::FaceSwitchLeg::kPlace);
+  bad.face_finger = 0;
+  bad.to_face = 9;
+  const control::PlanReply reply = service_->Serve(bad);
+  EXPECT_EQ(reply.trajectory, nullptr);
+  EXPECT_EQ(service_->last_refusal().code, PlanRefusalCode::kPlannerThrew)
+      << PlanRefusalCodeName(service_->last_refusal().code);
+  EXPECT_EQ(service_->last_refusal().message, "face switch: faces 1 and 9 do not share an edge");
+  EXPECT_NE(service_->Serve(BallRequest(CommandKind::kHome)).trajectory, nullptr)
+      << service_->last_refusal().message;
+  EXPECT_EQ(service_->refusals(), 1u);
+}
+
 TEST_F(PlannerServiceTest, PlansABallStepFromTheArmsAndDeadReckonsIt) {
   Hold("ball");
   const control::PlanRequest r = BallRequest(CommandKind::kRotate, 5.0);

@@ -72,8 +72,10 @@ class Rig {
       }
     }
     sup_->Tick(t_, r);
+    sup_->ObservePads(pad_volts_);
+    sup_->ObservePadHealth(pad_conditions_, t_);
     PlanRequest req;
-    while (sup_->plan_requests().TryPop(&req)) {
+    while (!planner_stalled_ && sup_->plan_requests().TryPop(&req)) {
       std::string why;
       plans_.push_back(planner_->Plan(req, &why));
       sup_->OnPlan({req.id, plans_.back().get()});
@@ -84,6 +86,12 @@ class Rig {
     while (sup_->events().TryPop(&e)) events_.emplace_back(e.text.data());
     for (auto& b : fake_) b.Step(1);
     t_ += 1e-3;
+  }
+
+  // One pad as the daemon's read would give it from now on.
+  void SetPad(int finger, int pad, PadCondition condition, double volts) {
+    pad_conditions_[static_cast<std::size_t>(finger)][static_cast<std::size_t>(pad)] = condition;
+    pad_volts_[static_cast<std::size_t>(finger)][static_cast<std::size_t>(pad)] = volts;
   }
 
   // Ticks until `state` (true) or `max` ticks pass (false); heartbeats every 100 ms if asked.
@@ -109,6 +117,9 @@ class Rig {
   std::unique_ptr<Supervisor> sup_;
   std::vector<std::unique_ptr<BenchTrajectory>> plans_;
   std::vector<std::string> events_;
+  BenchPadConditions pad_conditions_{};
+  bool planner_stalled_ = false;  // the planner thread stuck: requests wait in the queue
+  board::BenchPadVolts pad_volts_{};
   int retired_ = 0;
   std::int64_t seq_ = 0;
   double t_ = 0.0;
@@ -407,6 +418,7 @@ TEST_P(FaultMatrixTest, NamesTheSourceMovesNothingAndResetFromANewClientRecovers
   EXPECT_EQ(BoardPositions(rig), halted) << "an axis moved while the fault was latched";
   EXPECT_EQ(rig.Send(CommandKind::kAcquire, 42), RejectCode::kFaultLatched);
   row.clear(rig);
+  rig.Tick();  // the cause's removal observed
   const std::vector<std::int32_t> before_reset = BoardPositions(rig);
   EXPECT_EQ(rig.Send(CommandKind::kReset, 42), RejectCode::kNone);
   EXPECT_EQ(rig.sup_->state(), SupervisorState::kIdle);
@@ -438,8 +450,85 @@ INSTANTIATE_TEST_SUITE_P(
                    r.sup_->ObserveForces({1.0, r.config_.max_fingertip_force_n + 5.0, 0.0, 0.0},
                                          r.t_);
                  },
-                 kNothing, kFaultForce, "fingertip force over the limit: finger 2"}),
-    [](const auto& info) { return std::string(info.param.name); });
+                 kNothing, kFaultForce, "fingertip force over the limit: finger 2"},
+        // A wire off the converter: the pad reads far below zero (or at the rail).
+        FaultRow{"pad_implausible", -1,
+                 [](Rig& r) { r.SetPad(3, 5, PadCondition::kImplausible, -3.0); },
+                 [](Rig& r) { r.SetPad(3, 5, PadCondition::kUnloaded, 0.0); }, kFaultPad,
+                 "pad fault: finger 4 pad 6 reads -3.00 V"},
+        // A frozen channel: loaded, not one count of change while the finger approaches.
+        FaultRow{"pad_stuck", 0, [](Rig& r) { r.SetPad(0, 2, PadCondition::kLoaded, 2.0); },
+                 [](Rig& r) { r.SetPad(0, 2, PadCondition::kUnloaded, 0.0); }, kFaultPad,
+                 "pad stuck: finger 1 pad 3 at 2.000 V"}),
+    [](const auto& row) { return std::string(row.param.name); });
+
+// A pad fault's cause must clear before reset: the pad still reading implausible keeps it.
+TEST(SupervisorTest, APadStillImplausibleKeepsTheFault) {
+  Rig rig;
+  rig.Send(CommandKind::kEnable);
+  rig.SetPad(1, 0, PadCondition::kImplausible, 9.999);
+  for (int k = 0; k < 9; ++k) rig.Tick();
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kIdle);  // 9 ms: not yet (confirm 10 ms)
+  ASSERT_TRUE(rig.RunUntil(SupervisorState::kFault, 5));
+  EXPECT_EQ(rig.Send(CommandKind::kReset, 42), RejectCode::kFaultLatched);
+  EXPECT_STREQ(rig.sup_->fault_text(), "pad fault: finger 2 pad 1 reads 10.00 V, not a force");
+  rig.SetPad(1, 0, PadCondition::kUnloaded, 0.0);
+  rig.Tick();
+  EXPECT_EQ(rig.Send(CommandKind::kReset, 42), RejectCode::kNone);
+}
+
+// A planner stuck in a search never hangs a motion: after plan_timeout_s the motion gives up
+// as if refused (idle, the lease free, an event naming the wait), the late plan is stale when
+// it comes, and the next motion is served.
+TEST(SupervisorTest, AMotionWhosePlanNeverComesGivesUpAfterThePlanTimeout) {
+  Rig rig;
+  rig.Send(CommandKind::kEnable);
+  rig.planner_stalled_ = true;
+  ASSERT_EQ(rig.Send(CommandKind::kAcquire), RejectCode::kNone);
+  const int timeout_ticks = static_cast<int>(rig.config_.plan_timeout_s * 1000.0);
+  for (int k = 0; k < timeout_ticks - 10; ++k) {
+    if (k % 100 == 0) rig.Send(CommandKind::kHeartbeat);
+    rig.Tick();
+  }
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kMoving);  // still waiting at 4.99 s
+  ASSERT_TRUE(rig.RunUntil(SupervisorState::kIdle, 50, true));
+  EXPECT_EQ(rig.sup_->lease_client(), 0);
+  EXPECT_TRUE(std::any_of(rig.events_.begin(), rig.events_.end(), [](const std::string& e) {
+    return e.find("planner: no plan 1 within 5.0 s: the motion gives up") != std::string::npos;
+  }));
+  const std::size_t plans_before = rig.plans_.size();
+  rig.planner_stalled_ = false;  // the late plan comes: stale, retired, nothing streams
+  rig.Tick();
+  EXPECT_EQ(rig.plans_.size(), plans_before + 1);
+  EXPECT_EQ(rig.retired_, 1);
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kIdle);
+  ASSERT_EQ(rig.Send(CommandKind::kAcquire), RejectCode::kNone);
+  EXPECT_TRUE(rig.RunUntil(SupervisorState::kIdle, 5000, true));
+  EXPECT_EQ(rig.sup_->faults(), 0u);
+}
+
+// What is not a stuck pad: a loaded pad that never changes while its finger rests, one whose
+// reading moves while the finger moves, and a saturated pad (it reads its rail by design; one
+// event per episode, no fault).
+TEST(SupervisorTest, RestingLiveAndSaturatedPadsAreNotStuck) {
+  Rig rig;
+  rig.Send(CommandKind::kEnable);
+  rig.SetPad(2, 3, PadCondition::kLoaded, 1.5);
+  for (int k = 0; k < 3000; ++k) rig.Tick();  // idle: nothing commanded moves
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kIdle) << rig.sup_->fault_text();
+  rig.SetPad(0, 0, PadCondition::kSaturated, 9.0);
+  ASSERT_EQ(rig.Send(CommandKind::kAcquire), RejectCode::kNone);
+  for (int k = 0; k < 3000 && rig.sup_->state() == SupervisorState::kMoving; ++k) {
+    if (k % 100 == 0) rig.Send(CommandKind::kHeartbeat);
+    rig.SetPad(2, 3, PadCondition::kLoaded, 1.5 + 0.001 * (k % 7));  // a live contact
+    rig.Tick();
+  }
+  EXPECT_EQ(rig.sup_->state(), SupervisorState::kIdle) << rig.sup_->fault_text();
+  const auto saturations = std::count_if(rig.events_.begin(), rig.events_.end(), [](auto& e) {
+    return e.find("pad saturated: finger 1 pad 1 at 9.00 V") != std::string::npos;
+  });
+  EXPECT_EQ(saturations, 1);
+}
 
 TEST(SupervisorTest, ABlockedJointTripsThePositionErrorFault) {
   Rig rig;

@@ -110,6 +110,12 @@ class Daemon {
   const comms::Channels& channels() const { return channels_; }
   std::uint64_t decode_failures() const { return decode_failures_; }
   const control::RealtimeReport& realtime_report() const { return rt_report_; }
+  /// The largest force one pad can measure (the calibration's force at saturation) [N]: above
+  /// it the fingertip force limit cannot be seen, only the saturation (docs/reliability.md).
+  double measurable_pad_force_n() const {
+    return haptics_.fingers[0].calibration.NewtonsFromVolts(
+        haptics_.fingers[0].calibration.SaturationVolts());
+  }
 
   // The planner's reports: any thread.
   /// Plans the planner refused so far, and the reason of the latest (for

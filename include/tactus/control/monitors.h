@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Monitors the kernel (or a skill) asks once per tick: the motion lease, fingertip force and
-/// position-error limits, a dropped object, the pads feeling a cube's edge. Control thread; no
+/// position-error limits, a dropped object, the pads feeling a cube's edge, the pads' own health. Control thread; no
 /// allocation, lock or throw. docs/architecture.md, "The supervisor: kernel and skills".
 
 #include <array>
@@ -10,6 +10,7 @@
 
 #include "tactus/board/types.h"
 #include "tactus/control/skill.h"
+#include "tactus/control/trajectory.h"
 
 namespace tactus::control {
 
@@ -105,6 +106,57 @@ class EdgeDetector {
   bool armed_ = false;  // the finger's top row was loaded in this roll
   double since_s_ = -1.0;
   bool detected_ = false;
+};
+
+/// What the daemon's read of a pad says of it this tick: the haptics layer's pad states
+/// (haptics/sensor.h), as the kernel needs them.
+enum class PadCondition : std::uint8_t {
+  kUnloaded,
+  kLoaded,
+  kSaturated,    ///< at the calibration's saturation: its force is a lower bound
+  kDead,         ///< configured dead
+  kImplausible,  ///< not a force: below -fault_below_v, at the converter's rail, not finite
+};
+using BenchPadConditions = std::array<std::array<PadCondition, board::kPadsPerFinger>, kFingers>;
+
+/// The pads' own health, per pad: an implausible reading for `fault_confirm_s` (wiring), a
+/// loaded pad frozen while its finger moves (a stuck channel: a contact under a moving finger
+/// changes within a few ticks, and the converter's noise more often), and the start of a
+/// saturation episode. Saturated and dead pads are never called stuck (a saturated pad reads
+/// its rail by design). docs/reliability.md, "Pads".
+class PadMonitor {
+ public:
+  enum class Kind : std::uint8_t { kNone, kImplausible, kStuck };
+  struct Verdict {
+    Kind kind = Kind::kNone;
+    int finger = -1;  ///< 0-based
+    int pad = -1;     ///< 0-based
+    double volts = 0.0;
+    double for_s = 0.0;  ///< how long the condition held
+    /// A saturation episode begins this tick (finger and pad 0-based, −1 none).
+    int saturated_finger = -1;
+    int saturated_pad = -1;
+    double saturated_volts = 0.0;
+    explicit operator bool() const { return kind != Kind::kNone; }
+  };
+  /// One tick. `watching`: the supervisor is enabled and not faulted; otherwise every
+  /// track restarts. `joints`: the commanded joints (a finger is moved when they change).
+  Verdict Observe(const BenchPadConditions& conditions, const board::BenchPadVolts& volts,
+                  const BenchJoints& joints, bool watching, const PadHealthConfig& config,
+                  double now_s);
+  /// Some pad read implausible on the last tick: the cause of a pad fault has not cleared.
+  bool any_implausible() const;
+
+ private:
+  struct Track {
+    double implausible_since_s = -1.0;
+    double volts = 0.0;                 // the reading when it last changed
+    double unchanged_since_s = -1.0;    // −1: not loaded (not tracked)
+    JointVector joints_at_change = JointVector::Zero();
+  };
+  std::array<std::array<Track, board::kPadsPerFinger>, kFingers> tracks_{};
+  std::array<double, kFingers> last_saturated_s_{-1e9, -1e9, -1e9, -1e9};
+  bool any_implausible_ = false;
 };
 
 }  // namespace tactus::control

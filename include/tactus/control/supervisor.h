@@ -53,6 +53,10 @@ class Supervisor {
   }
   /// Every pad's volts this tick, carried by the plan requests. Real-time safe.
   void ObservePads(const board::BenchPadVolts& volts) { obs_.pad_volts = volts; }
+  /// The pads' own health this tick (after ObservePads): an implausible or stuck pad halts
+  /// every axis and latches kFaultPad naming finger and pad; the start of a saturation
+  /// episode is an event. Real-time safe.
+  void ObservePadHealth(const BenchPadConditions& conditions, double now_s);
   /// Which fingertips feel contact this tick (pads): the drop check while an
   /// object is held. Real-time safe.
   void ObserveContacts(const std::array<bool, kFingers>& in_contact, double now_s);
@@ -159,6 +163,9 @@ class Supervisor {
   // Joints from the records: the references (every plan's start) and, while
   // the skill asks, the encoders'.
   void ReadJoints(const Records& records);
+  // The awaited plan is later than plan_timeout_s: the motion gives up (its skill is told
+  // the plan failed) and the plan, when it comes, is stale.
+  void GiveUpOnALatePlan(double now_s);
   // The plan in hand streams one tick; false after a streaming fault.
   bool StreamTick(const Records& records);
 
@@ -179,10 +186,13 @@ class Supervisor {
   HeldGrasp grasp_;
   ClosingState closing_;
   DropMonitor drop_;
+  PadMonitor pad_health_;
   SkillTable skills_;
   Skill* skill_ = nullptr;  // the skill of the current (or last) motion
   const BenchTrajectory* active_plan_ = nullptr;
   bool hold_after_stop_ = false;  // stopping because of hold / lease, not e-stop
+  std::int64_t awaited_plan_ = 0;  // the request GiveUpOnALatePlan times, since awaited_since_s_
+  double awaited_since_s_ = 0.0;
 
   PlanPort plans_;
   SpscQueue<const BenchTrajectory*, 8> retired_;

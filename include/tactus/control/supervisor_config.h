@@ -15,6 +15,18 @@
 
 namespace tactus::control {
 
+/// When the pads' own health faults (PadMonitor, monitors.h).
+struct PadHealthConfig {
+  /// An implausible reading latches after this long in a row [s] (one sample is not a wire).
+  double fault_confirm_s = 0.01;
+  /// A loaded pad whose reading has not changed by one count for this long [s], while its
+  /// finger was moved by at least `stuck_motion_rad` at some joint, is stuck. 0: not checked.
+  double stuck_after_s = 1.0;
+  double stuck_motion_rad = 0.0175;
+  /// A new saturation episode (an event) only after this long without one [s].
+  double saturation_quiet_s = 1.0;
+};
+
 struct SupervisorConfig {
   double lease_timeout_s = 0.25;                  ///< motion lease (heartbeat) timeout
   /// In holding, how long after its last command the lease holder alone may resume or start a
@@ -28,6 +40,10 @@ struct SupervisorConfig {
   JointVector upper_rad = JointVector::Constant(1e9);
   /// A fingertip force above this halts every axis and latches a fault [N].
   double max_fingertip_force_n = 40.0;
+  /// A motion whose plan has not come this long after it was asked gives up, as if the plan
+  /// had been refused [s] (a planner thread stuck in a search never hangs a motion).
+  double plan_timeout_s = 5.0;
+  PadHealthConfig pads;
 };
 
 /// The seed's acquisition (C.8, 5.3): after the approach, each finger closes

@@ -33,6 +33,7 @@ enum FaultBit : std::uint32_t {
   kFaultDrop =
       1u << 9,  ///< the held object is no longer felt by two of the fingers expected to hold it
   kFaultEdge = 1u << 10,  ///< face switch: the pads did not feel the edge within the roll
+  kFaultPad = 1u << 11,   ///< a pad reads implausible (wiring) or is stuck
 };
 
 /// A state change or notable event, for TACTUS_EVENT.
