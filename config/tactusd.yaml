@@ -14,7 +14,7 @@ manipulation: manipulation.yaml  # fixed-point plans of the held object (rotate,
 
 control:
   rate_hz: 1000           # control tick; the Galil servo sample is TM 1000 us
-  overrun_hold_after: 50  # overruns in a row before the supervisor holds
+  overrun_hold_after: 50  # deadlines missed in a row (a tick k periods late missed k+1) before the supervisor holds
 
 realtime:
   enable: true            # try SCHED_FIFO, mlockall, CPU pinning, 1 ns timer slack

@@ -12,6 +12,7 @@
 #include <bit>
 #include <cerrno>
 #include <cstring>
+#include <limits>
 
 namespace tactus::control {
 namespace {
@@ -179,11 +180,15 @@ bool PeriodicTimer::Wait() {
   ++stats_.ticks;
   bool keep_going = true;
   if (end > deadline_ns_) {
-    ++stats_.overruns;
-    ++stats_.overruns_in_a_row;
-    if (stats_.overruns_in_a_row >= policy_.hold_after) keep_going = false;
-    // More than a whole period late: skip the missed deadlines.
+    // More than a whole period late: the deadlines passed meanwhile are skipped, not run in a
+    // burst, and each counts as missed (a loop stalled for 60 periods missed 60 in a row,
+    // though it overran only once).
     const std::int64_t behind = (end - deadline_ns_) / period_ns_;
+    ++stats_.overruns;
+    stats_.overruns_in_a_row = static_cast<std::uint32_t>(
+        std::min<std::int64_t>(stats_.overruns_in_a_row + 1 + behind,
+                               std::numeric_limits<std::uint32_t>::max()));
+    if (stats_.overruns_in_a_row >= policy_.hold_after) keep_going = false;
     if (behind > 0) {
       stats_.skipped += static_cast<std::uint64_t>(behind);
       deadline_ns_ += behind * period_ns_;

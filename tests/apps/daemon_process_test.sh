@@ -3,7 +3,7 @@
 # a malformed config at start (exit 2, naming file and key), SIGINT while disabled, SIGTERM
 # while moving (a controlled stop), a client killed with SIGKILL mid-motion (hold; the holder's
 # lease passes to a new client after supervisor.holding_lease_s), SIGHUP while holding,
-# SIGTERM while stopping and in fault, SIGINT while aborted, and
+# SIGTERM while stopping and in fault, SIGINT while aborted, a stalled control loop (hold), and
 # refused real-time privileges (as user nobody: it runs and says what it was refused). In a
 # network namespace the test creates; exits 77 (skipped) without root, 1 instead under
 # TACTUS_REQUIRE_NETNS=1.
@@ -119,6 +119,22 @@ cli send enable > /dev/null || fail "enable (for the fault)"
 cli send e-stop > /dev/null || fail "e-stop in idle"
 [ "$(state)" = fault ] || fail "e-stop in idle did not latch a fault: $(state)"
 stop TERM fault
+
+# A stalled control loop (tactusd stopped 0.2 s with SIGSTOP while an acquire moves, as a CPU
+# taken by others would): every deadline missed counts, so the 200 missed in a row are past
+# control.overrun_hold_after (50): the hand holds, the event says why, and the daemon serves.
+start
+acquire_with_a_live_client
+kill -STOP "$PID"; sleep 0.2; kill -CONT "$PID"
+for _ in $(seq 30); do [ "$(state)" = holding ] && break; sleep 0.1; done
+[ "$(state)" = holding ] || fail "no hold after a stalled loop: $(state)"
+grep -q "hold: control ticks overran their deadlines" "$LOG" || fail "the hold does not say why"
+overruns=$(cli status | sed -n 's/.*"overruns":\([0-9]*\).*/\1/p')
+kill "$CLI_PID" 2>/dev/null; wait "$CLI_PID" 2>/dev/null; CLI_PID=""
+out=$(cli send e-stop) || fail "e-stop after the stall: $out"
+[ "$(state)" = fault ] || fail "e-stop after the stall did not latch: $(state)"
+echo "control loop stalled 0.2 s while moving: held ('hold: control ticks overran their deadlines', $overruns overruns), e-stop served"
+stop TERM "fault (after a stall)"
 
 # Refused real-time privileges: as nobody, no capabilities. It runs, serves, and says so.
 CONF="$CONFIG_DIR/tactusd.yaml"

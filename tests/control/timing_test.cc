@@ -105,7 +105,8 @@ TEST(PeriodicTimerTest, KeepsThePeriodAndCountsOverruns) {
   // 50 periods of 2 ms: the loop did not drift (median period within the
   // host's jitter; the bound is loose for shared CI machines).
   EXPECT_NEAR(static_cast<double>(timer.stats().period.Quantile(0.5)), 2e6, 1e6);
-  // Three ticks that each take longer than the period trip the hold policy.
+  // Ticks that each take longer than the period trip the hold policy: each 5 ms tick on the
+  // 2 ms period misses two deadlines (one skipped), so the second holds.
   bool held = false;
   for (int i = 0; i < 3 && !held; ++i) {
     timespec ts{0, 5'000'000};
@@ -114,8 +115,29 @@ TEST(PeriodicTimerTest, KeepsThePeriodAndCountsOverruns) {
     timer.BeginTick();
   }
   EXPECT_TRUE(held);
-  EXPECT_GE(timer.stats().overruns, 3u);
+  EXPECT_GE(timer.stats().overruns, 2u);
   EXPECT_GE(timer.stats().skipped, 3u);  // 5 ms late on a 2 ms period: deadlines skipped, not burst
+}
+
+// A loop stalled for many periods overran once but missed every deadline meanwhile: that is
+// a storm too (before, a loop that ran one tick in ten was never held).
+TEST(PeriodicTimerTest, AStallOfManyPeriodsCountsEveryMissedDeadline) {
+  PeriodicTimer timer(1'000'000, OverrunPolicy{.hold_after = 50});  // 1 ms
+  timer.Start();
+  ASSERT_TRUE(timer.Wait());
+  timer.BeginTick();
+  timespec ts{0, 20'000'000};  // 20 periods: not yet
+  nanosleep(&ts, nullptr);
+  EXPECT_TRUE(timer.Wait());
+  EXPECT_GE(timer.stats().overruns_in_a_row, 20u);
+  timer.BeginTick();
+  EXPECT_TRUE(timer.Wait());  // on time again: the count restarts
+  EXPECT_EQ(timer.stats().overruns_in_a_row, 0u);
+  timer.BeginTick();
+  ts.tv_nsec = 60'000'000;  // 60 periods
+  nanosleep(&ts, nullptr);
+  EXPECT_FALSE(timer.Wait());
+  EXPECT_EQ(timer.stats().overruns, 2u);
 }
 
 TEST(RealtimeTest, ReportsWhatTheOsGrantedOrRefused) {

@@ -58,7 +58,7 @@ struct LoopStats {
   std::uint64_t ticks = 0;
   std::uint64_t overruns = 0;  ///< ticks that ended after the next deadline
   std::uint64_t skipped = 0;   ///< periods skipped to catch up
-  std::uint32_t overruns_in_a_row = 0;
+  std::uint32_t overruns_in_a_row = 0;  ///< deadlines missed in a row, skipped ones included
 };
 
 /// Plain-old-data summary of LoopStats, for status messages and JSON.
@@ -96,7 +96,9 @@ RealtimeReport ApplyRealtime(const RealtimeConfig& config);
 
 /// Overrun policy: count every overrun; when a tick ends more than a whole
 /// period late, skip the missed deadlines instead of running a burst; after
-/// `hold_after` overruns in a row the loop asks the supervisor to hold.
+/// `hold_after` deadlines missed in a row (a tick that ends k whole periods
+/// late missed k + 1: a stalled loop is a storm too) the loop asks the
+/// supervisor to hold.
 struct OverrunPolicy {
   std::uint32_t hold_after = 50;
 };
