@@ -237,7 +237,7 @@ void RegisterClientCommands(CLI::App& app, GlobalOptions& g) {
                    "edge [m]")
       ->delimiter(',');
   send->add_option("--angle", a->angle, "rotate: angle");
-  send->add_option("--max-step", a->max_step, "rotate: max fixed-point rotation per step");
+  send->add_option("--max-step", a->max_step, "rotate: max fixed-point rotation per step (default 0: the daemon's manipulate.max_step_deg)");
   send->add_option("--iterations", a->iterations, "rotate: bracket iterations");
   send->add_option("--h-cutoff", a->h_cutoff, "rotate: P. Hall coordinate cutoff");
   send->add_flag("--variable-h", a->variable_h, "rotate: recompute h each iteration");

@@ -111,9 +111,10 @@ Verdict CheckCommand(const tactus_lcm::command_t& w, const CommandLimits& lim,
       if (std::abs(w.angle) > lim.max_rotation_rad)
         return Reject(RejectCode::kOutOfRange, "angle %g rad exceeds %g rad", w.angle,
                       lim.max_rotation_rad);
-      if (!(w.max_step > 0.0) || w.max_step > lim.max_step_rad)
-        return Reject(RejectCode::kOutOfRange, "max_step %g rad is not in (0, %g]", w.max_step,
-                      lim.max_step_rad);
+      // 0: the daemon's configured step (manipulate.max_step_deg).
+      if (w.max_step < 0.0 || w.max_step > lim.max_step_rad)
+        return Reject(RejectCode::kOutOfRange, "max_step %g rad is not 0 (the daemon's) or in (0, %g]",
+                      w.max_step, lim.max_step_rad);
       if (w.bracket_iterations < 0 || w.bracket_iterations > lim.max_bracket_iterations)
         return Reject(RejectCode::kOutOfRange, "bracket_iterations %d is not in [0, %d]",
                       w.bracket_iterations, lim.max_bracket_iterations);

@@ -120,8 +120,11 @@ const Case kCases[] = {
      [](tactus_lcm::command_t& w) { w.angle = std::nan(""); }, RejectCode::kNotFinite},
     {"rotate_huge_angle", CommandKind::kRotate, [](tactus_lcm::command_t& w) { w.angle = 100.0; },
      RejectCode::kOutOfRange},
-    {"rotate_zero_step", CommandKind::kRotate, [](tactus_lcm::command_t& w) { w.max_step = 0.0; },
-     RejectCode::kOutOfRange},
+    // 0: the daemon's configured step, not a refusal.
+    {"rotate_default_step", CommandKind::kRotate,
+     [](tactus_lcm::command_t& w) { w.max_step = 0.0; }, RejectCode::kNone},
+    {"rotate_negative_step", CommandKind::kRotate,
+     [](tactus_lcm::command_t& w) { w.max_step = -0.1; }, RejectCode::kOutOfRange},
     {"rotate_bad_iterations", CommandKind::kRotate,
      [](tactus_lcm::command_t& w) { w.bracket_iterations = -1; }, RejectCode::kOutOfRange},
     {"rotate_bad_cutoff", CommandKind::kRotate, [](tactus_lcm::command_t& w) { w.h_cutoff = 2.0; },
