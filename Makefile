@@ -26,7 +26,9 @@ build: bootstrap configure
 
 # The default headless scenario: progress on stderr, the JSON summary on stdout,
 # summary.json and trajectory.csv in $(BUILD_DIR)/scenario (docs/scenarios.md).
-demo: build
+# It builds only the `tactus` command (and what it links); `make check` builds the rest.
+demo: bootstrap configure
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target tactus
 	$(BUILD_DIR)/apps/tactus/tactus scenario config/scenarios/acquire_ball.yaml --json --out $(BUILD_DIR)/scenario
 
 check: build
