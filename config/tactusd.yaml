@@ -121,7 +121,7 @@ calibration:              # joint zero offsets by touch (`calibrate`, docs/calib
 lcm:
   url: "udpm://239.255.76.67:7667?ttl=0"  # ttl=0: never leaves this host (LCM has no authentication)
   channel_prefix: ""
-  status_rate_hz: 20
+  status_rate_hz: 100      # TACTUS_STATUS on a fixed schedule (0.1-1000 Hz; docs/interfaces.md)
 
 commands:
   max_translation_m: 0.2    # 7.9 in: the seed commanded 6 in (Table 6.1)

@@ -385,7 +385,12 @@ void Daemon::CommsStep(int timeout_ms) {
   StatusPod pod;
   if (status_.Read(&pod) && pod.time_s >= next_status_s_) {
     PublishStatus(pod);
-    next_status_s_ = pod.time_s + 1.0 / config_.lcm.status_rate_hz;
+    // On a fixed schedule, so the rate is the configured one (from the time read, a late
+    // read delayed every later status: 19.0 Hz at 20); a step more than a period late skips
+    // rather than bursts.
+    const double period = 1.0 / config_.lcm.status_rate_hz;
+    next_status_s_ += period;
+    if (next_status_s_ <= pod.time_s) next_status_s_ = pod.time_s + period;
   }
 }
 
@@ -458,8 +463,11 @@ void Daemon::RunRealtime(const std::atomic<bool>& stop, const std::function<void
     StatusPod pod;
     return status_.Read(&pod) && AtRest(pod.state);
   };
+  // Waiting for commands at most half a status period: the status leaves within it.
+  const int wait_ms =
+      std::clamp(static_cast<int>(500.0 / config_.lcm.status_rate_hz), 1, 10);
   for (int grace = 0;;) {
-    CommsStep(10);
+    CommsStep(wait_ms);
     const std::int64_t t = ticks_done_.load(std::memory_order_acquire);
     if (t != last_ticks && alive) alive();  // the control loop made progress
     last_ticks = t;

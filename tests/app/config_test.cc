@@ -155,11 +155,11 @@ const Bad kBad[] = {
     {"lcm_url_no_port", "url: \"udpm://239.255.76.67:7667?ttl=0\"",
      "url: \"udpm://239.255.76.67?ttl=0\"", "udpm needs a multicast group and a port"},
     // A misspelt key used to leave its default silently in force, with exit 0.
-    {"misspelt_key", "  status_rate_hz: 20", "  status_rate_hz: 20\n  staus_rate_hz: 5",
+    {"misspelt_key", "  status_rate_hz: 100", "  status_rate_hz: 100\n  staus_rate_hz: 5",
      "lcm.staus_rate_hz: unknown field of 'lcm' (not read by this program: misspelt?)"},
     {"unknown_top_level_key", "seed: 1 ", "seed: 1\nbakend: galil ",
      "bakend: unknown field (not read by this program: misspelt?)"},
-    {"duplicate_key", "  status_rate_hz: 20", "  status_rate_hz: 20\n  status_rate_hz: 5",
+    {"duplicate_key", "  status_rate_hz: 100", "  status_rate_hz: 100\n  status_rate_hz: 5",
      "lcm.status_rate_hz: given twice"},
 };
 
