@@ -45,6 +45,14 @@ find_package(PkgConfig REQUIRED)
 add_subdirectory(src)
 add_subdirectory(apps)
 
+# The project's one Python environment (scripts/bootstrap.sh makes .venv), for every Python
+# test and tool; python3 where it has not been made (those tests then say so).
+if(EXISTS ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+  set(TACTUS_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+else()
+  find_program(TACTUS_PYTHON python3 REQUIRED)
+endif()
+
 if(TACTUS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

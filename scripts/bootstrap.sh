@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian packages tactus needs to build and test. Idempotent:
-# installs only what is missing, and says what. Works as root (no sudo
-# needed) or through sudo. Usage: scripts/bootstrap.sh [--slurm] [--check]
+# Installs the Debian packages tactus needs to build and test, then makes the
+# project's one Python environment, .venv (the tactus package from python/ and
+# what every script and Python test needs; Debian 12 refuses system-wide pip).
+# Idempotent: installs only what is missing or changed, and says what. Works as
+# root (no sudo needed) or through sudo. Usage: scripts/bootstrap.sh [--slurm] [--check]
 #   --slurm   also the single-node Slurm of the sweep test (ctest -L slurm);
 #             not needed to build or for the default test run.
 #   --check   only report what is missing; exit 1 if anything is.
@@ -35,7 +37,8 @@ PACKAGES=(
   "libosmesa6-dev      off-screen OpenGL, Mesa llvmpipe (render)"
   "libassimp-dev       mesh loading (render)"
   "libpng-dev          PNG output (render)"
-  "python3             the LCM Python bindings and helper scripts"
+  "python3             the base of the project's Python environment (.venv)"
+  "python3-venv        makes .venv (with pip) on Debian's Python"
   "iproute2            network namespaces for the UDP multicast end-to-end test"
   "rt-tests            cyclictest, for scripts/latency_vs_cyclictest.sh"
   "python3-matplotlib  the plots of scenario reports (scripts/tactus_report.py)"
@@ -68,23 +71,48 @@ for entry in "${PACKAGES[@]}"; do
   fi
 done
 
-# The Python `lcm` module (PyPI) for the Python client and its test; optional.
-python_lcm() {
-  if ! python3 -c "import lcm" 2>/dev/null; then
-    if [[ $check_only -eq 1 ]]; then echo "bootstrap: Python module lcm missing (pip install lcm)"; return; fi
-    echo "bootstrap: pip install lcm (Python bindings of LCM)"
-    python3 -m pip install -q lcm 2>/dev/null || echo "bootstrap: pip install lcm failed; the Python client test will be skipped"
+# The project's one Python environment: .venv at the top of the tree, made from Debian's
+# python3, with the tactus package (python/: client, LCM types, log reader; matplotlib for
+# the report plots) and PyYAML (scripts/results.py). Remade when python/, the .lcm types or
+# this list change. A failed pip is an error, never hidden.
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+VENV="$ROOT/.venv"
+PIP_EXTRA=(pyyaml)
+python_env() {
+  local stamp="$VENV/.tactus-installed" want base
+  want=$(cat "$ROOT"/python/pyproject.toml "$ROOT"/python/setup.py "$ROOT"/python/tactus/*.py \
+             "$ROOT"/src/comms/lcmtypes/*.lcm <(printf '%s\n' "${PIP_EXTRA[@]}") | sha256sum | cut -c1-16)
+  if [[ -x "$VENV/bin/python" && -f "$stamp" && "$(cat "$stamp")" == "$want" ]]; then
+    echo "bootstrap: Python environment .venv up to date"
+    return 0
   fi
+  if [[ $check_only -eq 1 ]]; then
+    echo "bootstrap: Python environment .venv missing or out of date"
+    return 1
+  fi
+  base=/usr/bin/python3
+  [[ -x $base ]] || base=$(command -v python3)
+  if [[ ! -x "$VENV/bin/python" ]]; then
+    echo "bootstrap: python3 -m venv .venv"
+    "$base" -m venv "$VENV"
+  fi
+  echo "bootstrap: pip install ./python[plot] ${PIP_EXTRA[*]} into .venv"
+  if ! "$VENV/bin/python" -m pip install -q --disable-pip-version-check "$ROOT/python[plot]" \
+       "${PIP_EXTRA[@]}"; then
+    echo "bootstrap: pip install into .venv failed (see above)" >&2
+    exit 1
+  fi
+  echo "$want" > "$stamp"
 }
 
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "bootstrap: all ${#PACKAGES[@]} packages present"
-  python_lcm
-  exit 0
+  python_env
+  exit $?
 fi
 
 echo "bootstrap: missing packages: ${missing[*]}"
-if [[ $check_only -eq 1 ]]; then exit 1; fi
+if [[ $check_only -eq 1 ]]; then python_env || true; exit 1; fi
 
 if [[ $(id -u) -eq 0 ]]; then
   SUDO=()
@@ -100,5 +128,5 @@ echo "bootstrap: apt-get update"
 "${SUDO[@]}" apt-get update -q
 echo "bootstrap: apt-get install ${missing[*]}"
 "${SUDO[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
-python_lcm
+python_env
 echo "bootstrap: done"

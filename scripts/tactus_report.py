@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Builds a self-contained report folder from a scenario run.
 
   scripts/tactus_report.py DIR

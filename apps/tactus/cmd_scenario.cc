@@ -152,14 +152,22 @@ void RunScenarioCommand(const GlobalOptions& g, const ScenarioArgs& a) {
     if (!f) throw Error("cannot write " + (out / "summary.json").string());
   }
   if (!a.report_dir.empty()) {
-    // Plots and the page come from a small matplotlib tool (Debian python3-matplotlib).
+    // Plots and the page come from a small matplotlib tool, on the project's Python: .venv
+    // (scripts/bootstrap.sh), else $TACTUS_PYTHON, else python3.
     const std::string tool = DataPath(g, "scripts/tactus_report.py");
-    const std::string cmd = "/usr/bin/python3 '" + tool + "' '" + out.string() + "' > /dev/null";
+    const char* env_python = std::getenv("TACTUS_PYTHON");
+    const std::string venv = DataPath(g, ".venv/bin/python");
+    const std::string python = env_python != nullptr && *env_python != '\0' ? env_python
+                               : std::filesystem::exists(venv)             ? venv
+                                                                           : "python3";
+    const std::string cmd =
+        "'" + python + "' '" + tool + "' '" + out.string() + "' > /dev/null";
     if (std::system(cmd.c_str()) != 0)
       log::kProgram.Logf(log::Level::kWarning,
-                         "the report's plots were not made (%s needs /usr/bin/python3 with "
-                         "matplotlib); summary, trajectory and frames are in %s",
-                         tool.c_str(), out.string().c_str());
+                         "the report's plots were not made (%s needs %s with matplotlib: "
+                         "scripts/bootstrap.sh makes .venv); summary, trajectory and frames are "
+                         "in %s",
+                         tool.c_str(), python.c_str(), out.string().c_str());
     else
       log::kProgram.Logf(log::Level::kInfo, "scenario: report %s",
                          (out / "index.html").string().c_str());

@@ -25,6 +25,15 @@ add_test(NAME DaemonProcessFaults
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/daemon_process_test.sh $<TARGET_FILE:tactusd> $<TARGET_FILE:tactus_cli>
           ${PROJECT_SOURCE_DIR}/config)
 set_tests_properties(DaemonProcessFaults PROPERTIES LABELS "e2e" SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
+# The Python package (python/, in .venv) drives tactusd over UDP multicast: a session with
+# the lease kept, a refusal, e-stop, a client closed mid-motion, the lcm-logger log read back.
+add_test(NAME PythonClientEndToEnd
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.sh $<TARGET_FILE:tactusd> $<TARGET_FILE:tactus_cli>
+          ${TACTUS_PYTHON})
+set_tests_properties(PythonClientEndToEnd PROPERTIES LABELS "e2e;python" SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
+# `pip install ./python` into a fresh venv, without the build folder.
+add_test(NAME PythonPackageInstalls COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_install_test.sh)
+set_tests_properties(PythonPackageInstalls PROPERTIES LABELS "python" TIMEOUT 300)
 # The soak, short (scripts/soak.sh runs the hour): labelled slow and soak, outside the default run.
 add_test(NAME DaemonSoakShort
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/soak.sh --duration-s 120 --build ${PROJECT_BINARY_DIR}

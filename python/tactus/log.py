@@ -1,0 +1,135 @@
+"""tactus.log: an LCM log of a tactus session (lcm-logger) as pandas DataFrames.
+
+    frames = tactus.log.read_log("session.lcmlog")
+    frames.status[["time_s", "state", "q1_1_rad"]]
+    frames.events.text
+
+One DataFrame per channel kind: `status`, `events`, `acks`, `commands`. The status columns
+use the names of a scenario's trajectory.csv where the two carry the same thing (`time_s`,
+`state`, `faults`, `q{f}_{j}_rad`, `counts{f}_{j}`, `pad{f}_{k}_v`; docs/scenarios.md), then
+what only status has. `log_utime` is when lcm-logger received the message [µs].
+
+  tactus-log FILE [--prefix P] [--out DIR]    the frames' sizes, or CSVs in DIR
+"""
+import argparse
+import dataclasses
+import pathlib
+import sys
+
+import lcm
+import pandas as pd
+
+from . import types
+from .types import COMMAND_KINDS, STATES, channels, text
+
+
+@dataclasses.dataclass
+class LogFrames:
+    status: pd.DataFrame
+    events: pd.DataFrame
+    acks: pd.DataFrame
+    commands: pd.DataFrame
+    other: dict  # channel -> message count, for channels that are not tactus's
+
+    def __iter__(self):
+        return iter([("status", self.status), ("events", self.events), ("acks", self.acks),
+                     ("commands", self.commands)])
+
+
+def _state(i):
+    return STATES[i] if 0 <= i < len(STATES) else f"state {i}"
+
+
+def _status_row(m, log_utime):
+    row = {"time_s": m.sim_time, "state": text(m.state_name), "faults": m.faults}
+    for f in range(4):
+        for j in range(6):
+            row[f"q{f + 1}_{j + 1}_rad"] = m.joints[f][j]
+    for f in range(4):
+        for j in range(6):
+            row[f"counts{f + 1}_{j + 1}"] = m.motor_counts[f][j]
+    for f in range(4):
+        for k in range(6):
+            row[f"pad{f + 1}_{k + 1}_v"] = m.pad_volts[f][k]
+    for f in range(4):
+        row[f"max_force{f + 1}_n"] = m.max_force[f]
+        row[f"in_contact{f + 1}"] = bool(m.in_contact[f])
+    row.update(utime=m.utime, log_utime=log_utime, tick=m.tick, fault_text=text(m.fault_text),
+               lease_client=m.lease_client, loop_ticks=m.loop_ticks,
+               loop_overruns=m.loop_overruns, wake_p99_ns=m.wake_p99_ns,
+               compute_p99_ns=m.compute_p99_ns)
+    return row
+
+
+def _kind(i):
+    return COMMAND_KINDS[i] if 0 <= i < len(COMMAND_KINDS) else str(i)
+
+
+def read_log(path, prefix=""):
+    """Reads an .lcmlog (lcm-logger) of a tactus session on channel prefix `prefix`."""
+    path = pathlib.Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no such log")
+    ch = channels(prefix)
+    rows = {"status": [], "events": [], "acks": [], "commands": []}
+    other = {}
+    log = lcm.EventLog(str(path), "r")
+    try:
+        for e in log:
+            if e.channel == ch["status"]:
+                rows["status"].append(_status_row(types.status_t.decode(e.data), e.timestamp))
+            elif e.channel == ch["event"]:
+                m = types.event_t.decode(e.data)
+                rows["events"].append({"time_s": m.sim_time, "seq": m.seq,
+                                       "from_state": _state(m.from_state),
+                                       "to_state": _state(m.to_state), "text": text(m.text),
+                                       "utime": m.utime, "log_utime": e.timestamp})
+            elif e.channel == ch["command_ack"]:
+                m = types.command_ack_t.decode(e.data)
+                rows["acks"].append({"client_id": m.client_id, "seq": m.seq, "kind": _kind(m.kind),
+                                     "accepted": bool(m.accepted), "code": m.code,
+                                     "reason": text(m.reason), "utime": m.utime,
+                                     "log_utime": e.timestamp})
+            elif e.channel == ch["command"]:
+                try:
+                    m = types.command_t.decode(e.data)
+                except ValueError:  # garbage on the command channel is logged too
+                    other["undecodable " + e.channel] = other.get("undecodable " + e.channel, 0) + 1
+                    continue
+                rows["commands"].append({"client_id": m.client_id, "seq": m.seq,
+                                         "kind": _kind(m.kind), "utime": m.utime,
+                                         "log_utime": e.timestamp})
+            else:
+                other[e.channel] = other.get(e.channel, 0) + 1
+    finally:
+        log.close()
+    return LogFrames(**{k: pd.DataFrame(v) for k, v in rows.items()}, other=other)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="tactus-log", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("log")
+    ap.add_argument("--prefix", default="")
+    ap.add_argument("--out", help="write status.csv, events.csv, acks.csv, commands.csv here")
+    a = ap.parse_args(argv)
+    try:
+        frames = read_log(a.log, a.prefix)
+    except (OSError, ValueError) as e:
+        print(f"tactus-log: {e}", file=sys.stderr)
+        return 1
+    for name, df in frames:
+        print(f"{name}: {len(df)} rows")
+    for channel, n in sorted(frames.other.items()):
+        print(f"{channel}: {n} messages (not read)")
+    if a.out:
+        out = pathlib.Path(a.out)
+        out.mkdir(parents=True, exist_ok=True)
+        for name, df in frames:
+            df.to_csv(out / f"{name}.csv", index=False)
+        print(f"tactus-log: CSVs in {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
