@@ -229,6 +229,12 @@ BoardResult GalilTcpBoard::Begin(AxisSet axes) {
 
 BoardResult GalilTcpBoard::ContourMode(AxisSet axes) {
   if (axes.Empty()) return BoardResult::Rejected(TcCode::kOperandError);
+  // _TC keeps the last error until TC reads it: an earlier contour's underrun (TC 42) would
+  // latch this one at its first record, and every contour after it (the soak: after one
+  // real underrun, every motion on that board failed at once until a restart). TC 0 reads
+  // and clears it first.
+  if (const BoardResult clear = Simple(MakeScalarCommand(DmcOpcode::kTellCode, 0)); !clear.ok())
+    return clear;
   const BoardResult r = Simple(MakeAxisCommand(DmcOpcode::kContourMode, axes));
   if (r.ok()) underrun_latched_ = false;
   return r;

@@ -115,6 +115,24 @@ TEST(GalilTcpBoardTest, DataRecordCarriesEveryFieldOverTheWire) {
   EXPECT_TRUE(r.axes[0].in_motion());
 }
 
+// An underrun leaves the board's _TC at 42 until TC reads it: the next contour must not be
+// reported dry at its first record. (Found by the soak: after one real underrun, every motion
+// on that board failed at once, "ran dry", until the daemon was restarted.)
+TEST(GalilTcpBoardTest, AContourAfterAnUnderrunIsNotReportedDry) {
+  ServerHarness h(false);
+  GalilTcpBoard tcp(Config(h.port()));
+  for (int contour = 0; contour < 3; ++contour) {
+    ASSERT_TRUE(tcp.ContourMode(AxisSet::Of(Axis::kA)).ok());
+    EXPECT_FALSE(Read(tcp).contour_underrun) << contour;
+    ASSERT_TRUE(tcp.SetContourTime(1).ok());
+    ASSERT_TRUE(tcp.ContourData(Inc(2, 0)).ok());
+    h.Run([](FakeBoard& b, DmcServer&) { b.Step(5); });  // 2 samples of data, then dry
+    EXPECT_TRUE(Read(tcp).contour_underrun) << contour;
+    ASSERT_TRUE(tcp.EndContour().ok());
+    h.Run([](FakeBoard& b, DmcServer&) { b.Step(1); });
+  }
+}
+
 TEST(GalilTcpBoardTest, RejectionsComeBackWithTheBoardsCode) {
   ServerHarness h(false);
   GalilTcpBoard tcp(Config(h.port()));
