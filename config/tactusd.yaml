@@ -122,6 +122,7 @@ lcm:
   url: "udpm://239.255.76.67:7667?ttl=0"  # ttl=0: never leaves this host (LCM has no authentication)
   channel_prefix: ""
   status_rate_hz: 100      # TACTUS_STATUS on a fixed schedule (0.1-1000 Hz; docs/interfaces.md)
+  publish_trajectories: true  # each released plan on TACTUS_TRAJECTORY, in chunks of at most 60 KiB (docs/interfaces.md)
 
 commands:
   max_translation_m: 0.2    # 7.9 in: the seed commanded 6 in (Table 6.1)

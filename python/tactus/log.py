@@ -4,7 +4,10 @@
     frames.status[["time_s", "state", "q1_1_rad"]]
     frames.events.text
 
-One DataFrame per channel kind: `status`, `events`, `acks`, `commands`. The status columns
+One DataFrame per channel kind: `status`, `events`, `acks`, `commands`, and
+`trajectories`: every released plan, reassembled from its chunks, a row per sample
+(`plan_id`, `kind`, `t_s` from the plan's start, `q{f}_{j}_rad`); a plan with a chunk
+missing is left out and counted in `other`. The status columns
 use the names of a scenario's trajectory.csv where the two carry the same thing (`time_s`,
 `state`, `faults`, `q{f}_{j}_rad`, `counts{f}_{j}`, `pad{f}_{k}_v`; docs/scenarios.md), then
 what only status has. `log_utime` is when lcm-logger received the message [µs].
@@ -29,11 +32,12 @@ class LogFrames:
     events: pd.DataFrame
     acks: pd.DataFrame
     commands: pd.DataFrame
+    trajectories: pd.DataFrame
     other: dict  # channel -> message count, for channels that are not tactus's
 
     def __iter__(self):
         return iter([("status", self.status), ("events", self.events), ("acks", self.acks),
-                     ("commands", self.commands)])
+                     ("commands", self.commands), ("trajectories", self.trajectories)])
 
 
 def _state(i):
@@ -73,6 +77,7 @@ def read_log(path, prefix=""):
     ch = channels(prefix)
     rows = {"status": [], "events": [], "acks": [], "commands": []}
     other = {}
+    plans = {}  # plan_id -> {chunk: message}
     log = lcm.EventLog(str(path), "r")
     try:
         for e in log:
@@ -99,11 +104,35 @@ def read_log(path, prefix=""):
                 rows["commands"].append({"client_id": m.client_id, "seq": m.seq,
                                          "kind": _kind(m.kind), "utime": m.utime,
                                          "log_utime": e.timestamp})
+            elif e.channel == ch["trajectory"]:
+                m = types.trajectory_t.decode(e.data)
+                plans.setdefault(m.plan_id, {})[m.chunk] = m
             else:
                 other[e.channel] = other.get(e.channel, 0) + 1
     finally:
         log.close()
-    return LogFrames(**{k: pd.DataFrame(v) for k, v in rows.items()}, other=other)
+    return LogFrames(**{k: pd.DataFrame(v) for k, v in rows.items()},
+                     trajectories=_plans_frame(plans, other), other=other)
+
+
+def _plans_frame(plans, other):
+    rows = []
+    for plan_id, chunks in sorted(plans.items()):
+        first = next(iter(chunks.values()))
+        if len(chunks) != first.chunks:
+            other["incomplete plans"] = other.get("incomplete plans", 0) + 1
+            continue
+        kind = text(first.kind)
+        for c in range(first.chunks):
+            m = chunks[c]
+            for k in range(m.num_samples):
+                row = {"plan_id": plan_id, "kind": kind, "sample": m.first_sample + k,
+                       "t_s": m.time[k]}
+                for f in range(4):
+                    for j in range(6):
+                        row[f"q{f + 1}_{j + 1}_rad"] = m.joints[k][f * 6 + j]
+                rows.append(row)
+    return pd.DataFrame(rows)
 
 
 def main(argv=None):

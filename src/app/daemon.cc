@@ -292,9 +292,31 @@ void Daemon::PlannerStep() {
                                          ? planner_service_->Serve(req, CalibrationTouches())
                                          : planner_service_->Serve(req);
     while (!plan_replies_.TryPush(reply)) std::this_thread::yield();
+    // The supervisor has it; this thread alone frees it (Retire, below), so it is read here
+    // safely while it streams.
+    if (reply.trajectory != nullptr && config_.lcm.publish_trajectories)
+      PublishPlan(req, *reply.trajectory);
   }
   const control::BenchTrajectory* done = nullptr;
   while (retired_plans_->TryPop(&done)) planner_service_->Retire(done);
+}
+
+// Planner thread: a released plan on TACTUS_TRAJECTORY, chunked under the message cap. It
+// encodes into its own buffer (LcmNode::Publish's is the comms thread's); LCM's publish
+// itself is thread-safe. In real time the chunks are paced, one a millisecond, so that a
+// receiver's socket buffer drains between them (a burst of a 2 MB plan overflows the
+// default 208 KiB; docs/interfaces.md).
+void Daemon::PublishPlan(const control::PlanRequest& req, const control::BenchTrajectory& plan) {
+  const char* kind = req.roll_mask != 0 ? "reconfigure" : control::CommandKindName(req.kind);
+  std::vector<unsigned char> bytes;
+  for (const tactus_lcm::trajectory_t& m :
+       comms::TrajectoryChunks(req.id, kind, plan, WallMicros())) {
+    bytes.resize(static_cast<std::size_t>(m.getEncodedSize()));
+    m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    node_->PublishBytes(channels_.trajectory, bytes.data(), bytes.size());
+    if (config_.mode == RunMode::kRealtime && m.chunk + 1 < m.chunks)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 std::vector<kinematics::SphereTouch> Daemon::CalibrationTouches() const {

@@ -296,6 +296,7 @@ void VisitFields(V& v, LcmSettings& l) {
   v.Text("url", l.url);
   v.Text("channel_prefix", l.channel_prefix);
   v.Number("status_rate_hz", l.status_rate_hz, {0.1, 1000.0});
+  v.Flag("publish_trajectories", l.publish_trajectories, Presence::kOptional);
 }
 
 template <class V>

@@ -1,5 +1,6 @@
 #include "tactus/comms/command_codec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -44,8 +45,9 @@ const char* DecodeStatusName(DecodeStatus s) {
 
 DecodeStatus DecodeTrajectory(const void* data, std::size_t size, int max_samples,
                               tactus_lcm::trajectory_t* out) noexcept {
-  // Layout: hash(8) utime(8) plan_id(8) kind(24) num_samples(4) time(8n) joints(8·24n).
-  constexpr std::size_t kHeader = 8 + 8 + 8 + 24 + 4;
+  // Layout: hash(8) utime(8) plan_id(8) kind(24) chunk, chunks, first_sample,
+  // total_samples (4 each) segment_time(8) num_samples(4) time(8n) joints(8·24n).
+  constexpr std::size_t kHeader = kTrajectoryHeaderBytes;
   if (data == nullptr || size < kHeader) return DecodeStatus::kWrongSize;
   const auto* bytes = static_cast<const unsigned char*>(data);
   if (detail::ReadBigEndian64(bytes) != tactus_lcm::trajectory_t::getHash())
@@ -54,6 +56,39 @@ DecodeStatus DecodeTrajectory(const void* data, std::size_t size, int max_sample
   if (n < 0 || n > max_samples) return DecodeStatus::kBadLength;
   if (size != kHeader + static_cast<std::size_t>(n) * 8u * 25u) return DecodeStatus::kBadLength;
   return detail::DecodeChecked(data, size, out);
+}
+
+std::vector<tactus_lcm::trajectory_t> TrajectoryChunks(std::int64_t plan_id, const char* kind,
+                                                        const control::BenchTrajectory& plan,
+                                                        std::int64_t utime,
+                                                        std::size_t max_bytes) {
+  const std::size_t per_chunk = std::max<std::size_t>(
+      1, (max_bytes - std::min(max_bytes, kTrajectoryHeaderBytes)) / kTrajectorySampleBytes);
+  const std::size_t n = plan.time_s.size();
+  const std::size_t chunks = std::max<std::size_t>(1, (n + per_chunk - 1) / per_chunk);
+  std::vector<tactus_lcm::trajectory_t> out(chunks);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    tactus_lcm::trajectory_t& m = out[c];
+    m.utime = utime;
+    m.plan_id = plan_id;
+    SetText(m.kind, kind);
+    m.chunk = static_cast<std::int32_t>(c);
+    m.chunks = static_cast<std::int32_t>(chunks);
+    const std::size_t first = c * per_chunk, last = std::min(n, first + per_chunk);
+    m.first_sample = static_cast<std::int32_t>(first);
+    m.total_samples = static_cast<std::int32_t>(n);
+    m.segment_time = plan.segment_time_s;
+    m.num_samples = static_cast<std::int32_t>(last - first);
+    m.time.assign(plan.time_s.begin() + static_cast<std::ptrdiff_t>(first),
+                  plan.time_s.begin() + static_cast<std::ptrdiff_t>(last));
+    m.joints.resize(last - first);
+    for (std::size_t k = first; k < last; ++k) {
+      m.joints[k - first].resize(24);
+      for (std::size_t f = 0; f < control::kFingers; ++f)
+        for (int j = 0; j < 6; ++j) m.joints[k - first][f * 6 + static_cast<std::size_t>(j)] = plan.q[k][f][j];
+    }
+  }
+  return out;
 }
 
 Verdict CheckCommand(const tactus_lcm::command_t& w, const CommandLimits& lim,

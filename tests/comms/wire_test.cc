@@ -69,7 +69,7 @@ TEST(WireTest, CraftedTrajectoryLengthsAreRefusedWithoutAllocating) {
   tactus_lcm::trajectory_t out;
   ASSERT_EQ(DecodeTrajectory(bytes.data(), bytes.size(), 100, &out), DecodeStatus::kOk);
   EXPECT_EQ(out.num_samples, 2);
-  const std::size_t n_offset = 8 + 8 + 8 + 24;
+  const std::size_t n_offset = kTrajectoryHeaderBytes - 4;
   for (std::int32_t claim : {-1, 50'000'000, 3}) {
     auto evil = bytes;
     for (int i = 0; i < 4; ++i)
@@ -82,6 +82,51 @@ TEST(WireTest, CraftedTrajectoryLengthsAreRefusedWithoutAllocating) {
   }
   EXPECT_EQ(DecodeTrajectory(bytes.data(), bytes.size(), 1, &out),
             DecodeStatus::kBadLength);  // over the cap
+}
+
+// A released plan goes out in chunks of at most 60 KiB (one datagram each), every sample kept
+// in order: a plan of 3,000 samples (600 KB, a 30 deg step's size class) is ten messages that
+// reassemble to it, each of them decodable under a cap a client would set.
+TEST(WireTest, APlanComesInChunksUnderTheCapThatReassembleToIt) {
+  control::BenchTrajectory plan;
+  plan.segment_time_s = 0.008;
+  for (int k = 0; k < 3000; ++k) {
+    plan.time_s.push_back(0.008 * k);
+    control::BenchJoints q;
+    for (std::size_t f = 0; f < 4; ++f)
+      for (int j = 0; j < 6; ++j) q[f][j] = 1e-4 * k + 0.01 * static_cast<double>(f * 6 + j);
+    plan.q.push_back(q);
+  }
+  const auto chunks = TrajectoryChunks(42, "rotate", plan, 1234);
+  ASSERT_EQ(chunks.size(), 10u);  // 306 samples of 200 B in each 60 KiB
+  std::vector<double> time;
+  std::vector<std::vector<double>> joints;
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    const auto bytes = Encode(chunks[c]);
+    EXPECT_LE(bytes.size(), kMaxTrajectoryMessageBytes);
+    tactus_lcm::trajectory_t out;
+    ASSERT_EQ(DecodeTrajectory(bytes.data(), bytes.size(), 400, &out), DecodeStatus::kOk);
+    EXPECT_EQ(out.plan_id, 42);
+    EXPECT_EQ(out.chunk, static_cast<std::int32_t>(c));
+    EXPECT_EQ(out.chunks, 10);
+    EXPECT_EQ(out.total_samples, 3000);
+    EXPECT_EQ(out.first_sample, static_cast<std::int32_t>(time.size()));
+    EXPECT_EQ(out.segment_time, 0.008);
+    EXPECT_STREQ(reinterpret_cast<const char*>(out.kind), "rotate");
+    time.insert(time.end(), out.time.begin(), out.time.end());
+    joints.insert(joints.end(), out.joints.begin(), out.joints.end());
+  }
+  ASSERT_EQ(time, plan.time_s);
+  for (std::size_t k = 0; k < plan.q.size(); k += 997)
+    for (std::size_t f = 0; f < 4; ++f)
+      for (int j = 0; j < 6; ++j) EXPECT_EQ(joints[k][f * 6 + static_cast<std::size_t>(j)], plan.q[k][f][j]);
+  // A plan of one sample, and none, are one message each.
+  plan.time_s.resize(1);
+  plan.q.resize(1);
+  EXPECT_EQ(TrajectoryChunks(1, "move", plan, 0).size(), 1u);
+  plan.time_s.clear();
+  plan.q.clear();
+  EXPECT_EQ(TrajectoryChunks(1, "move", plan, 0).at(0).num_samples, 0);
 }
 
 TEST(WireTest, SetTextPadsAndTruncates) {

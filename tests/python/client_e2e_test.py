@@ -95,6 +95,24 @@ class TheLogReadsBack(unittest.TestCase):
         self.assertTrue((frames.events.text == "idle -> moving: rotate").any())
         self.assertTrue(((frames.acks.kind == "move") & (frames.acks.code == 4)).any())
         self.assertGreater(len(frames.commands), len(frames.acks) / 2)
+        # Every released plan on TACTUS_TRAJECTORY, whole: the 30 deg rotation's samples span
+        # what the daemon took to stream it (from its events), each message under 60 KiB.
+        plans = frames.trajectories
+        self.assertNotIn("incomplete plans", frames.other)
+        rotate = plans[plans.kind == "rotate"]
+        self.assertGreaterEqual(rotate.plan_id.nunique(), 1)
+        for _, plan in rotate.groupby("plan_id"):
+            self.assertEqual(list(plan["sample"]), list(range(len(plan))))
+        streamed = rotate.groupby("plan_id").t_s.max().sum()
+        start = frames.events[frames.events.text == "idle -> moving: rotate"].time_s.iloc[0]
+        end = frames.events[frames.events.text == "moving -> idle: rotation complete"].time_s.iloc[0]
+        self.assertLessEqual(streamed, end - start + 0.5)
+        self.assertGreater(streamed, 0.5 * (end - start))
+        self.assertTrue({"acquire", "release"} <= set(plans.kind), set(plans.kind))
+        sizes = [len(e.data) for e in lcm.EventLog(LCMLOG, "r") if e.channel == "TACTUS_TRAJECTORY"]
+        self.assertLessEqual(max(sizes), 60 * 1024)
+        print(f"log: {plans.plan_id.nunique()} plans in {len(sizes)} messages (largest "
+              f"{max(sizes)} B), the rotation {len(rotate)} samples over {streamed:.1f} s")
         print(f"log: {len(status)} status rows over {span_s:.1f} s ({rate_hz:.2f} Hz), {len(frames.events)} events, "
               f"{len(frames.acks)} acks, {len(frames.commands)} commands")
 

@@ -174,6 +174,7 @@ class Daemon {
   void PublishAck(std::int64_t client, std::int64_t seq, std::int8_t kind, const comms::Verdict& v);
   void PublishEvents();
   void PublishStatus(const StatusPod& pod);
+  void PublishPlan(const control::PlanRequest& req, const control::BenchTrajectory& plan);
   // Construction.
   void PrimeSupervisor();
 

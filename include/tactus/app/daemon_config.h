@@ -142,7 +142,9 @@ struct AcquireSettings {
 struct LcmSettings {
   std::string url;
   std::string channel_prefix;
-  double status_rate_hz = 20.0;
+  double status_rate_hz = 100.0;
+  /// Each released plan on TACTUS_TRAJECTORY, in chunks of at most 60 KiB, paced.
+  bool publish_trajectories = true;
 };
 
 /// Section `systemd`.

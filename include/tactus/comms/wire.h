@@ -7,8 +7,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include <tactus_lcm/trajectory_t.hpp>
+
+#include "tactus/control/trajectory.h"
 
 namespace tactus::comms {
 
@@ -60,6 +63,20 @@ DecodeStatus DecodeFixed(const void* data, std::size_t size, T* out) noexcept {
 /// Decodes a trajectory with at most `max_samples` samples.
 DecodeStatus DecodeTrajectory(const void* data, std::size_t size, int max_samples,
                               tactus_lcm::trajectory_t* out) noexcept;
+
+/// A trajectory_t message's fixed part and one sample's share of it [bytes].
+inline constexpr std::size_t kTrajectoryHeaderBytes = 8 + 8 + 8 + 24 + 4 * 4 + 8 + 4;
+inline constexpr std::size_t kTrajectorySampleBytes = 8 * 25;
+/// The cap of one TACTUS_TRAJECTORY message: under LCM's largest unfragmented message, so
+/// each chunk is one UDP datagram (a 2 MB plan in 256 KiB messages lost its later chunks to
+/// a receiver's default 208 KiB socket buffer; paced datagrams do not).
+inline constexpr std::size_t kMaxTrajectoryMessageBytes = 60 * 1024;
+
+/// A released plan as trajectory_t messages of at most `max_bytes` each: consecutive
+/// samples, every one kept, in order (chunk 0..chunks-1). Allocates: the planner thread's.
+std::vector<tactus_lcm::trajectory_t> TrajectoryChunks(
+    std::int64_t plan_id, const char* kind, const control::BenchTrajectory& plan,
+    std::int64_t utime, std::size_t max_bytes = kMaxTrajectoryMessageBytes);
 
 /// Copies a NUL-padded int8 text field into a std::string-free buffer.
 template <std::size_t N>
