@@ -108,7 +108,7 @@ class TheLogReadsBack(unittest.TestCase):
         end = frames.events[frames.events.text == "moving -> idle: rotation complete"].time_s.iloc[0]
         self.assertLessEqual(streamed, end - start + 0.5)
         self.assertGreater(streamed, 0.5 * (end - start))
-        self.assertTrue({"acquire", "release"} <= set(plans.kind), set(plans.kind))
+        self.assertTrue({"acquire", "move"} <= set(plans.kind), set(plans.kind))  # release plans moves
         sizes = [len(e.data) for e in lcm.EventLog(LCMLOG, "r") if e.channel == "TACTUS_TRAJECTORY"]
         self.assertLessEqual(max(sizes), 60 * 1024)
         print(f"log: {plans.plan_id.nunique()} plans in {len(sizes)} messages (largest "
