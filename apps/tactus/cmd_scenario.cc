@@ -25,6 +25,7 @@ namespace {
 struct ScenarioArgs {
   std::string file;
   std::string csv;
+  std::string lcmlog;
   std::string out;
   std::string render_dir;
   std::string report_dir;
@@ -92,6 +93,8 @@ void PrintText(const app::ScenarioResult& r) {
             << control::SupervisorStateName(r.final_state) << "; sim " << r.sim_time_s << " s in "
             << r.wall_time_s << " s wall\n";
   if (!r.csv_file.empty()) std::cout << "trajectory: " << r.csv_file << '\n';
+  if (!r.lcmlog_file.empty())
+    std::cout << "LCM log: " << r.lcmlog_file << " (" << r.lcmlog_messages << " messages)\n";
 }
 
 void RunScenarioCommand(const GlobalOptions& g, const ScenarioArgs& a) {
@@ -119,6 +122,7 @@ void RunScenarioCommand(const GlobalOptions& g, const ScenarioArgs& a) {
   app::ScenarioOptions opt;
   opt.progress = a.quiet ? nullptr : &std::cerr;
   opt.csv_path = a.csv;
+  opt.lcmlog_path = a.lcmlog;
   std::filesystem::path out;
   if (!a.out.empty()) {
     out = a.out;
@@ -143,6 +147,9 @@ void RunScenarioCommand(const GlobalOptions& g, const ScenarioArgs& a) {
     opt.frame_period_s = a.frame_period_s;
   }
   const app::ScenarioResult r = app::RunScenario(sc, opt);
+  if (!r.lcmlog_file.empty())
+    log::kProgram.Logf(log::Level::kInfo, "scenario: LCM log %s, %llu messages",
+                       r.lcmlog_file.c_str(), static_cast<unsigned long long>(r.lcmlog_messages));
   if (frames)
     log::kProgram.Logf(log::Level::kInfo, "scenario: %zu frames in %s", frames->files().size(),
                        render_dir.c_str());
@@ -189,6 +196,8 @@ void RegisterScenarioCommands(CLI::App& app, GlobalOptions& g) {
       "run a scenario file headless (lockstep, in-process daemon) and print its summary");
   cmd->add_option("file", a->file, "scenario YAML (docs/scenarios.md)")->required();
   cmd->add_option("--csv", a->csv, "write the trajectory CSV here");
+  cmd->add_option("--lcmlog", a->lcmlog,
+                  "record the run's LCM messages here (lcm-logger's format, sim-time stamps)");
   cmd->add_option("--out", a->out,
                   "write summary.json (and trajectory.csv unless --csv) into this directory");
   cmd->add_option("--render", a->render_dir,

@@ -5,9 +5,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
 
+#include <lcm/lcm-cpp.hpp>
+
 #include "scenario_run.h"
+#include "tactus/core/error.h"
 
 namespace tactus::app {
 namespace {
@@ -33,6 +37,37 @@ void CollectDaemonReport(const ScenarioRig& rig, ScenarioResult* r) {
   r->compliance_seed_index_per_v = fit.seed_index_per_v();
 }
 
+// `--lcmlog FILE`: every message on the run's channels, written as lcm-logger writes what it
+// hears on udpm (a lockstep run talks over memq://, which no logger can hear), each stamped
+// with the run's sim time in µs (lockstep has no wall clock). The handlers own the file, so
+// the messages of the rig's last steps are written too; it closes with the node.
+struct LcmLogRecorder {
+  struct File {
+    explicit File(const std::string& path) : log(path, "w") {}
+    lcm::LogFile log;
+    std::uint64_t messages = 0;
+  };
+  std::shared_ptr<File> file;
+
+  LcmLogRecorder(const std::string& path, ScenarioRig& rig) {
+    if (path.empty()) return;
+    file = std::make_shared<File>(path);
+    if (!file->log.good()) throw Error("cannot write the LCM log " + path);
+    const comms::Channels& ch = rig.daemon().channels();
+    const Daemon* daemon = &rig.daemon();
+    for (const std::string& name : {ch.command, ch.ack, ch.status, ch.event, ch.trajectory})
+      rig.node().Subscribe(name, [f = file, name, daemon](const void* data, std::size_t size) {
+        lcm::LogEvent e{};
+        e.timestamp = std::llround(daemon->time_s() * 1e6);
+        e.channel = name;
+        e.datalen = static_cast<std::int32_t>(size);
+        e.data = const_cast<void*>(data);
+        if (f->log.writeEvent(&e) == 0) ++f->messages;
+      });
+  }
+  std::uint64_t messages() const { return file ? file->messages : 0; }
+};
+
 }  // namespace
 
 void JudgeSuccess(const Scenario& sc, ScenarioResult* r) {
@@ -55,6 +90,7 @@ void JudgeSuccess(const Scenario& sc, ScenarioResult* r) {
 ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   ScenarioRig rig(sc);
+  const LcmLogRecorder lcmlog(options.lcmlog_path, rig);
   ScenarioDriver driver(sc, options, &rig);
   TrajectoryCsv csv(options.csv_path, sc.csv_period_s, rig.period_s());
   ScenarioProbes probes(sc, rig.model(), rig.bench().truth(), rig.period_s());
@@ -74,6 +110,8 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   r.seed = rig.config().seed;
   r.zero_offsets_rad = rig.zero_offsets_rad();
   r.csv_file = csv.file();
+  r.lcmlog_file = options.lcmlog_path;
+  r.lcmlog_messages = lcmlog.messages();
   driver.Finish(&r);
   probes.Finish(sc, rig.daemon(), rig.bench().truth(), &r);
   JudgeSuccess(sc, &r);

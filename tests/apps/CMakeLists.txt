@@ -34,6 +34,11 @@ set_tests_properties(PythonClientEndToEnd PROPERTIES LABELS "e2e;python" SKIP_RE
 # `pip install ./python` into a fresh venv, without the build folder.
 add_test(NAME PythonPackageInstalls COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_install_test.sh)
 set_tests_properties(PythonPackageInstalls PROPERTIES LABELS "python" TIMEOUT 300)
+# `tactus scenario --lcmlog`: a lockstep run as an LCM log, read back with tactus.log.
+add_test(NAME ScenarioLcmlogReadsBack
+  COMMAND ${TACTUS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/scenario_lcmlog_test.py
+          $<TARGET_FILE:tactus_cli> ${PROJECT_SOURCE_DIR}/config/scenarios/acquire_ball.yaml)
+set_tests_properties(ScenarioLcmlogReadsBack PROPERTIES LABELS "python" TIMEOUT 120)
 # The soak, short (scripts/soak.sh runs the hour): labelled slow and soak, outside the default run.
 add_test(NAME DaemonSoakShort
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/soak.sh --duration-s 120 --build ${PROJECT_BINARY_DIR}

@@ -245,12 +245,17 @@ struct ScenarioResult {
 
   std::uint64_t seed = 0;
   std::string csv_file;  ///< empty: none written
+  std::string lcmlog_file;  ///< empty: none written
+  std::uint64_t lcmlog_messages = 0;
   /// The whole summary as one JSON object (docs/scenarios.md "Summary").
   std::string json;
 };
 
 struct ScenarioOptions {
   std::string csv_path;              ///< empty: no CSV
+  /// Every message of the run's channels as an LCM log (lcm-logger's format), stamped with
+  /// the run's sim time; empty: none.
+  std::string lcmlog_path;
   std::ostream* progress = nullptr;  ///< state changes and percentage; null: quiet
   /// Called at the key moments of a run — "start", after each step completes
   /// ("step03_acquire"), and "end" — with the daemon, whose `sim()` gives the
