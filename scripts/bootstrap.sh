@@ -3,9 +3,11 @@
 # project's one Python environment, .venv (the tactus package from python/ and
 # what every script and Python test needs; Debian 12 refuses system-wide pip).
 # Idempotent: installs only what is missing or changed, and says what. Works as
-# root (no sudo needed) or through sudo. Usage: scripts/bootstrap.sh [--slurm] [--check]
+# root (no sudo needed) or through sudo. Usage: scripts/bootstrap.sh [--slurm] [--java] [--check]
 #   --slurm   also the single-node Slurm of the sweep test (ctest -L slurm);
 #             not needed to build or for the default test run.
+#   --java    also a headless JDK and Debian's LCM Java library, for the Java types that
+#             let lcm-spy decode every channel (scripts/lcm-spy.sh); not needed otherwise.
 #   --check   only report what is missing; exit 1 if anything is.
 set -euo pipefail
 
@@ -54,12 +56,20 @@ SLURM_PACKAGES=(
   "munge               Slurm's authentication (the Slurm sweep test)"
 )
 
+# With --java only: what builds build/generated/java/tactus_lcm.jar and runs lcm-spy.
+JAVA_PACKAGES=(
+  "default-jdk-headless javac and jar for the Java LCM types (lcm-spy)"
+  "liblcm-java         LCM's Java library and lcm-spy (/usr/share/java/lcm.jar)"
+  "libjchart2d-java    lcm-spy's charts"
+)
+
 check_only=0
 for arg in "$@"; do
   case "$arg" in
     --check) check_only=1 ;;
     --slurm) PACKAGES+=("${SLURM_PACKAGES[@]}") ;;
-    *) echo "usage: $0 [--slurm] [--check]" >&2; exit 2 ;;
+    --java) PACKAGES+=("${JAVA_PACKAGES[@]}") ;;
+    *) echo "usage: $0 [--slurm] [--java] [--check]" >&2; exit 2 ;;
   esac
 done
 

@@ -39,6 +39,13 @@ add_test(NAME ScenarioLcmlogReadsBack
   COMMAND ${TACTUS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/scenario_lcmlog_test.py
           $<TARGET_FILE:tactus_cli> ${PROJECT_SOURCE_DIR}/config/scenarios/acquire_ball.yaml)
 set_tests_properties(ScenarioLcmlogReadsBack PROPERTIES LABELS "python" TIMEOUT 120)
+# The Java types of lcm-spy match: only where they are built (a JDK and liblcm-java).
+get_property(TACTUS_LCM_TYPES_JAR GLOBAL PROPERTY TACTUS_LCM_TYPES_JAR)
+if(TACTUS_LCM_TYPES_JAR)
+  add_test(NAME JavaTypesMatch
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/java_types_test.sh ${TACTUS_LCM_TYPES_JAR} ${TACTUS_PYTHON})
+  set_tests_properties(JavaTypesMatch PROPERTIES LABELS "java" TIMEOUT 120)
+endif()
 # The soak, short (scripts/soak.sh runs the hour): labelled slow and soak, outside the default run.
 add_test(NAME DaemonSoakShort
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/soak.sh --duration-s 120 --build ${PROJECT_BINARY_DIR}
