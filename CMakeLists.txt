@@ -42,9 +42,6 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 
-add_subdirectory(src)
-add_subdirectory(apps)
-
 # The project's one Python environment (scripts/bootstrap.sh makes .venv), for every Python
 # test and tool; python3 where it has not been made (those tests then say so).
 if(EXISTS ${PROJECT_SOURCE_DIR}/.venv/bin/python)
@@ -52,6 +49,13 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 else()
   find_program(TACTUS_PYTHON python3 REQUIRED)
 endif()
+
+# The layers are static libraries that the Python bindings (apps/python) link into a shared
+# module, so their code is position-independent (on x86-64 the cost is within noise).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+add_subdirectory(src)
+add_subdirectory(apps)
 
 if(TACTUS_BUILD_TESTS)
   enable_testing()

@@ -41,6 +41,8 @@ PACKAGES=(
   "libpng-dev          PNG output (render)"
   "python3             the base of the project's Python environment (.venv)"
   "python3-venv        makes .venv (with pip) on Debian's Python"
+  "python3-dev         Python headers for the in-process bindings (apps/python)"
+  "pybind11-dev        the in-process Python bindings (tactus_native)"
   "iproute2            network namespaces for the UDP multicast end-to-end test"
   "rt-tests            cyclictest, for scripts/latency_vs_cyclictest.sh"
   "python3-matplotlib  the plots of scenario reports (scripts/tactus_report.py)"
@@ -112,6 +114,10 @@ python_env() {
     echo "bootstrap: pip install into .venv failed (see above)" >&2
     exit 1
   fi
+  # The compiled bindings (tactus_native) are the CMake build's: build/python on the path.
+  local site
+  site=$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+  echo "$ROOT/build/python" > "$site/tactus-build.pth"
   echo "$want" > "$stamp"
 }
 

@@ -46,6 +46,15 @@ if(TACTUS_LCM_TYPES_JAR)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/java_types_test.sh ${TACTUS_LCM_TYPES_JAR} ${TACTUS_PYTHON})
   set_tests_properties(JavaTypesMatch PROPERTIES LABELS "java" TIMEOUT 120)
 endif()
+# The in-process bindings (apps/python): where they are built.
+get_property(TACTUS_NATIVE_DIR GLOBAL PROPERTY TACTUS_NATIVE_DIR)
+if(TACTUS_NATIVE_DIR)
+  add_test(NAME PythonNativeBindings
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${TACTUS_NATIVE_DIR}
+            ${TACTUS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/native_test.py
+            $<TARGET_FILE:tactus_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(PythonNativeBindings PROPERTIES LABELS "python" TIMEOUT 120)
+endif()
 # The soak, short (scripts/soak.sh runs the hour): labelled slow and soak, outside the default run.
 add_test(NAME DaemonSoakShort
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/soak.sh --duration-s 120 --build ${PROJECT_BINARY_DIR}
