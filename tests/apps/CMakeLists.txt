@@ -91,3 +91,11 @@ endif()
 add_test(NAME SlurmSweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:tactus_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(SlurmSweep PROPERTIES LABELS "slurm" SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The tests' own helper scripts (dmc_proxy.py, lcm_flood.py, the Slurm test's JSON checks)
+# run `python3`: the project's environment, where it is made.
+get_filename_component(TACTUS_PYTHON_BIN ${TACTUS_PYTHON} DIRECTORY)
+get_property(tactus_apps_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${tactus_apps_tests})
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "PATH=${TACTUS_PYTHON_BIN}:$ENV{PATH}")
+endforeach()
