@@ -12,11 +12,20 @@ use the names of a scenario's trajectory.csv where the two carry the same thing 
 `state`, `faults`, `q{f}_{j}_rad`, `counts{f}_{j}`, `pad{f}_{k}_v`; docs/scenarios.md), then
 what only status has. `log_utime` is when lcm-logger received the message [µs].
 
-  tactus-log FILE [--prefix P] [--out DIR]    the frames' sizes, or CSVs in DIR
+  tactus-log FILE [--prefix P] [--out DIR] [--report DIR]
+                   the frames' sizes; CSVs in --out; a report folder in --report
+
+`write_report(frames, DIR)` makes the report folder `tactus scenario --report` makes from a
+run (tactus.report), from what the log holds: trajectory.csv with the status columns of the
+same names, summary.json (the final state and faults, the loop's timing, each command as a
+step with its answer), and the plots of the pads, joints, states and timing; there is no
+ground truth in a log, so no object or fingertip plots.
 """
 import argparse
 import dataclasses
+import json
 import pathlib
+import re
 import sys
 
 import lcm
@@ -135,12 +144,51 @@ def _plans_frame(plans, other):
     return pd.DataFrame(rows)
 
 
+_CSV_COLUMN = re.compile(r"q\d_\d_rad|counts\d_\d|pad\d_\d_v")  # as trajectory.csv names them
+
+
+def write_report(frames, out_dir, title="recorded session"):
+    """The report folder of a logged session in `out_dir` (see the module's text); returns
+    the path of its index.html."""
+    from . import report  # matplotlib, only here
+
+    status = frames.status
+    if status.empty:
+        raise ValueError("the log has no status messages: nothing to report")
+    out = pathlib.Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    columns = ["time_s", "state", "faults"] + [c for c in status.columns if _CSV_COLUMN.fullmatch(c)]
+    status[columns].to_csv(out / "trajectory.csv", index=False)
+    last = status.iloc[-1]
+    acks = frames.acks
+    steps = []
+    for i, a in enumerate(acks[acks.kind != "heartbeat"].itertuples()):
+        sent = status.time_s[(status.log_utime <= a.log_utime)]
+        steps.append({"index": i, "name": a.kind,
+                      "result": "accepted" if a.accepted else f"refused ({a.code})",
+                      "sent_s": float(sent.iloc[-1]) if len(sent) else None,
+                      "completed_s": None, "detail": a.reason})
+    from .types import FAULT_BITS
+    summary = {"scenario": title, "outcome": "recorded",
+               "reason": "an LCM log, not a scenario run",
+               "final_state": last.state,
+               "faults": [name for bit, name in FAULT_BITS.items() if int(last.faults) & bit],
+               "sim_time_s": float(last.time_s), "ticks": int(last.tick), "steps": steps,
+               "loop": {"ticks": int(last.loop_ticks), "overruns": int(last.loop_overruns),
+                        "compute_p99_us": float(last.compute_p99_ns) / 1e3}}
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    if report.main([str(out)]) != 0:
+        raise RuntimeError(f"tactus.report failed on {out}")
+    return out / "index.html"
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="tactus-log", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("log")
     ap.add_argument("--prefix", default="")
     ap.add_argument("--out", help="write status.csv, events.csv, acks.csv, commands.csv here")
+    ap.add_argument("--report", help="write a report folder here (as tactus scenario --report)")
     a = ap.parse_args(argv)
     try:
         frames = read_log(a.log, a.prefix)
@@ -157,6 +205,12 @@ def main(argv=None):
         for name, df in frames:
             df.to_csv(out / f"{name}.csv", index=False)
         print(f"tactus-log: CSVs in {out}")
+    if a.report:
+        try:
+            print(f"tactus-log: report {write_report(frames, a.report, pathlib.Path(a.log).name)}")
+        except (ValueError, RuntimeError) as e:
+            print(f"tactus-log: {e}", file=sys.stderr)
+            return 1
     return 0
 
 

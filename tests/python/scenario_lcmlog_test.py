@@ -39,6 +39,17 @@ class ScenarioLcmlog(unittest.TestCase):
         self.assertGreater(len(frames.commands), 0)
         self.assertNotIn("incomplete plans", frames.other)
         self.assertIn("acquire", set(frames.trajectories.kind))
+        # The same log as a report folder (as --report makes from a run): pads, joints, states.
+        with tempfile.TemporaryDirectory() as tmp:
+            index = tactus.log.write_report(frames, tmp, "acquire_ball")
+            page = index.read_text()
+            self.assertIn("recorded", page)
+            self.assertIn("Pad voltages", page)
+            for png in ("pads.png", "joints.png", "states.png", "timing.png"):
+                self.assertGreater((pathlib.Path(tmp) / png).stat().st_size, 5000, png)
+            self.assertFalse((pathlib.Path(tmp) / "object.png").exists())  # no ground truth
+            self.assertEqual(sum(1 for _ in open(pathlib.Path(tmp) / "trajectory.csv")) - 1,
+                             len(status))
         print(f"{len(status)} status rows over {sim_s:.2f} s of sim time, {len(frames.events)} "
               f"events, {frames.trajectories.plan_id.nunique()} plans, {len(stamps)} messages")
 
