@@ -13,13 +13,17 @@ BASE=/usr/bin/python3
 "$BASE" -m venv "$WORK/venv" || fail "python3 -m venv (Debian: python3-venv)"
 cp -r "$SRC/python" "$WORK/python"  # a copy: no build folder of the tree is reachable from it
 rm -rf "$WORK/python/build" "$WORK/python"/*.egg-info
-TACTUS_LCM_TYPES="$SRC/src/comms/lcmtypes" "$WORK/venv/bin/pip" install -q \
+# Debian's lcm-gen (1.3.1), as the bootstrap meets it, not one a venv on PATH may bring.
+PATH=/usr/bin:/bin TACTUS_LCM_TYPES="$SRC/src/comms/lcmtypes" "$WORK/venv/bin/pip" install -q \
   --disable-pip-version-check "$WORK/python" || fail "pip install ./python"
 "$WORK/venv/bin/python" - <<'PY' || fail "import tactus"
 import tactus, tactus.log, tactus.types as t
 m = t.command_t(); m.kind = t.COMMAND_KINDS.index("rotate"); m.angle = 0.5
 assert t.command_t.decode(m.encode()).angle == 0.5
 assert "tactus_lcm" in t.status_t.__module__
+s = t.status_t(); s.in_contact = [True, False, True, False]
+got = t.status_t.decode(s.encode()).in_contact  # lcm-gen 1.3.1 made this a map (setup.py)
+assert got == [True, False, True, False], got
 print("import tactus", tactus.__version__, "with", len(t.COMMAND_KINDS), "command kinds")
 PY
 "$WORK/venv/bin/tactus-client" --help > /dev/null || fail "tactus-client --help"
