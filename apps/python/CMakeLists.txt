@@ -8,7 +8,7 @@ if(NOT pybind11_FOUND)
   return()
 endif()
 pybind11_add_module(tactus_native tactus_native.cc)
-target_link_libraries(tactus_native PRIVATE tactus::app tactus::kinematics tactus::fuzzy
+target_link_libraries(tactus_native PRIVATE tactus::app tactus::kinematics tactus::planning tactus::fuzzy
                                             tactus::config)
 target_compile_definitions(tactus_native PRIVATE
   TACTUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -80,19 +80,7 @@ json CheckJson(const PlanCheck& c) {
 
 void Print(const GlobalOptions& g, const Loaded& l, const ManipulationPlan& p, json extra) {
   const PlanCheck check = CheckPlan(l.bench, l.grasp, p, l.options.checks);
-  // Contact held, measured through FK: finger centre move in the object frame and depth error.
-  double centre = 0.0, depth = 0.0;
-  for (const FingerTrajectory& tr : p.fingers) {
-    if (!tr.moving || p.kind != PlanKind::kFixedPoint || tr.q.empty()) continue;
-    const MeasuredContact m0 =
-        ContactFromJoints(l.bench, tr.finger, tr.q.front(), p.X_PO.front(), l.grasp.object);
-    for (std::size_t k = 0; k < tr.q.size(); ++k) {
-      const MeasuredContact m =
-          ContactFromJoints(l.bench, tr.finger, tr.q[k], p.X_PO[k], l.grasp.object);
-      centre = std::max(centre, (m.p_OF - m0.p_OF).norm());
-      depth = std::max(depth, std::abs(m.depth_m - l.grasp.squeeze_m));
-    }
-  }
+  const HeldContactError held = MeasureHeldContacts(l.bench, l.grasp, p);
   json fingers = json::array();
   for (const FingerTrajectory& tr : p.fingers)
     fingers.push_back({{"finger", tr.finger + 1},
@@ -108,7 +96,7 @@ void Print(const GlobalOptions& g, const Loaded& l, const ManipulationPlan& p, j
            {"check", CheckJson(check)},
            {"released", check.ok()}};
   if (p.kind == PlanKind::kFixedPoint) {
-    out["contact_error"] = {{"centre_m", centre}, {"depth_m", depth}};
+    out["contact_error"] = {{"centre_m", held.centre_m}, {"depth_m", held.depth_m}};
   } else {
     out["final_contact_error"] = p.final_contact_error;
     out["interpolation_error_m"] = p.interpolation_error_m;

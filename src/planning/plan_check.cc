@@ -197,6 +197,24 @@ double ArmClearance(const BenchKinematics& bench, const ArmGeometry& geometry, i
                           ArmCapsules(bench, geometry, finger_b, q_b));
 }
 
+HeldContactError MeasureHeldContacts(const BenchKinematics& bench, const Grasp& grasp,
+                                     const ManipulationPlan& plan) {
+  HeldContactError e;
+  if (plan.kind != PlanKind::kFixedPoint) return e;
+  for (const FingerTrajectory& tr : plan.fingers) {
+    if (!tr.moving || tr.q.empty()) continue;
+    const MeasuredContact m0 =
+        ContactFromJoints(bench, tr.finger, tr.q.front(), plan.X_PO.front(), grasp.object);
+    for (std::size_t k = 0; k < tr.q.size(); ++k) {
+      const MeasuredContact m =
+          ContactFromJoints(bench, tr.finger, tr.q[k], plan.X_PO[k], grasp.object);
+      e.centre_m = std::max(e.centre_m, (m.p_OF - m0.p_OF).norm());
+      e.depth_m = std::max(e.depth_m, std::abs(m.depth_m - grasp.squeeze_m));
+    }
+  }
+  return e;
+}
+
 PlanCheck CheckPlan(const BenchKinematics& bench, const Grasp& grasp, const ManipulationPlan& plan,
                     const PlanCheckOptions& o) {
   const int samples = plan.samples();

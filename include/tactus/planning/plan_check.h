@@ -17,6 +17,18 @@ namespace tactus::planning {
 PlanCheck CheckPlan(const kinematics::BenchKinematics& bench, const Grasp& grasp,
                     const ManipulationPlan& plan, const PlanCheckOptions& options);
 
+/// How well a fixed-point plan keeps its contacts, measured through FK: the
+/// largest move of a moving finger's centre in the object frame from its
+/// first sample, and the largest error of its depth against the grasp's
+/// squeeze [m]. Zero for other plans (a reconfiguration reports
+/// final_contact_error instead).
+struct HeldContactError {
+  double centre_m = 0.0;
+  double depth_m = 0.0;
+};
+HeldContactError MeasureHeldContacts(const kinematics::BenchKinematics& bench, const Grasp& grasp,
+                                     const ManipulationPlan& plan);
+
 /// Smallest distance between the capsules of two arms at joints q_a, q_b
 /// (surfaces; negative = overlap) [m]. Exposed for tests.
 double ArmClearance(const kinematics::BenchKinematics& bench, const ArmGeometry& geometry,
