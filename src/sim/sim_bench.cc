@@ -630,8 +630,13 @@ void SimBench::Impl::ReadContacts(double weight) {
       // From the object's side (always dynamic): the tip gets the opposite.
       W.head<3>() = -f2;
       W.tail<3>() = -(r.c2.cross(f2) + t2);
+      // The point: the contact pressing hardest, else (none presses: a
+      // contact ODE found as the tip leaves) the first one found, so a
+      // touching finger always has a point on the object.
+      const bool first = !ft.touching_object;
       ft.touching_object = true;
       const double fn = W.head<3>().dot(r.normal);
+      if (first) ft.p_contact_P = r.pos;
       if (fn > 0.0) {
         if (fn > ft.normal_force_n) ft.p_contact_P = r.pos;
         ft.normal_force_n += weight * fn;

@@ -20,6 +20,8 @@ struct FingerContactTruth {
   bool touching_object = false;  ///< an ODE contact with the object
   bool touching_static = false;  ///< contact with platform or support
   double normal_force_n = 0.0;   ///< object's normal force on the tip
+  /// Where the tip touches the object (palm frame): the contact pressing
+  /// hardest, or the first found where none presses; zero when not touching.
   Vector3 p_contact_P = Vector3::Zero();
   /// Total wrench on the fingertip from every contact, [f; τ] in palm
   /// coordinates, τ about the palm origin [N, N m].
