@@ -4,10 +4,15 @@
     frames.status[["time_s", "state", "q1_1_rad"]]
     frames.events.text
 
-One DataFrame per channel kind: `status`, `events`, `acks`, `commands`, and
-`trajectories`: every released plan, reassembled from its chunks, a row per sample
-(`plan_id`, `kind`, `t_s` from the plan's start, `q{f}_{j}_rad`); a plan with a chunk
-missing is left out and counted in `other`. The status columns
+One DataFrame per channel kind: `status`, `events`, `acks`, `commands`, `trajectories`:
+every released plan, reassembled from its chunks, a row per sample (`plan_id`, `kind`, `t_s`
+from the plan's start, `q{f}_{j}_rad`; a plan with a chunk missing is left out and counted
+in `other`), and what comes with every status (docs/interfaces.md, "What the hand is
+doing"): `objects`, the controller's estimate (`obj_x_m`.., `obj_qw`.., per finger
+`tip{f}_*_m`, `in_contact{f}`, `contact{f}_*_m`, `normal{f}_*`, `force{f}_n`), `skills`
+(`skill`, `phase`, `progress`, `plan_progress`, `steps`, `rotated_rad`, `regrasps`) and, from
+the simulator only, `truth` (the same object and fingertip names, `touching{f}`,
+`normal_force{f}_n`). The status columns
 use the names of a scenario's trajectory.csv where the two carry the same thing (`time_s`,
 `state`, `faults`, `q{f}_{j}_rad`, `counts{f}_{j}`, `pad{f}_{k}_v`; docs/scenarios.md), then
 what only status has. `log_utime` is when lcm-logger received the message [µs].
@@ -43,10 +48,14 @@ class LogFrames:
     commands: pd.DataFrame
     trajectories: pd.DataFrame
     other: dict  # channel -> message count, for channels that are not tactus's
+    objects: pd.DataFrame = dataclasses.field(default_factory=pd.DataFrame)
+    skills: pd.DataFrame = dataclasses.field(default_factory=pd.DataFrame)
+    truth: pd.DataFrame = dataclasses.field(default_factory=pd.DataFrame)
 
     def __iter__(self):
         return iter([("status", self.status), ("events", self.events), ("acks", self.acks),
-                     ("commands", self.commands), ("trajectories", self.trajectories)])
+                     ("commands", self.commands), ("trajectories", self.trajectories),
+                     ("objects", self.objects), ("skills", self.skills), ("truth", self.truth)])
 
 
 def _state(i):
@@ -74,6 +83,50 @@ def _status_row(m, log_utime):
     return row
 
 
+def _xyz(row, name, v):
+    for axis, x in zip("xyz", v):
+        row[f"{name}_{axis}_m"] = x
+
+
+def _pose_row(m, log_utime):
+    row = {"time_s": m.sim_time, "tick": m.tick}
+    _xyz(row, "obj", m.position)
+    for c, q in zip("wxyz", m.orientation):
+        row[f"obj_q{c}"] = q
+    for f in range(4):
+        _xyz(row, f"tip{f + 1}", m.fingertip[f])
+        _xyz(row, f"contact{f + 1}", m.contact_point[f])
+    row.update(utime=m.utime, log_utime=log_utime)
+    return row
+
+
+def _object_row(m, log_utime):
+    row = _pose_row(m, log_utime)
+    row.update(holding=bool(m.holding), object=text(m.object), size_m=m.size)
+    for f in range(4):
+        row[f"in_contact{f + 1}"] = bool(m.in_contact[f])
+        for axis, x in zip("xyz", m.contact_normal[f]):
+            row[f"normal{f + 1}_{axis}"] = x
+        row[f"force{f + 1}_n"] = m.force[f]
+    return row
+
+
+def _truth_row(m, log_utime):
+    row = _pose_row(m, log_utime)
+    for f in range(4):
+        row[f"touching{f + 1}"] = bool(m.touching[f])
+        row[f"normal_force{f + 1}_n"] = m.normal_force[f]
+    row["support_contacts"] = m.support_contacts
+    return row
+
+
+def _skill_row(m, log_utime):
+    return {"time_s": m.sim_time, "tick": m.tick, "state": _state(m.state),
+            "skill": text(m.skill), "phase": text(m.phase), "progress": m.progress,
+            "plan_progress": m.plan_progress, "steps": m.steps, "rotated_rad": m.rotated,
+            "regrasps": m.regrasps, "utime": m.utime, "log_utime": log_utime}
+
+
 def _kind(i):
     return COMMAND_KINDS[i] if 0 <= i < len(COMMAND_KINDS) else str(i)
 
@@ -84,7 +137,8 @@ def read_log(path, prefix=""):
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such log")
     ch = channels(prefix)
-    rows = {"status": [], "events": [], "acks": [], "commands": []}
+    rows = {"status": [], "events": [], "acks": [], "commands": [], "objects": [], "skills": [],
+            "truth": []}
     other = {}
     plans = {}  # plan_id -> {chunk: message}
     log = lcm.EventLog(str(path), "r")
@@ -113,6 +167,13 @@ def read_log(path, prefix=""):
                 rows["commands"].append({"client_id": m.client_id, "seq": m.seq,
                                          "kind": _kind(m.kind), "utime": m.utime,
                                          "log_utime": e.timestamp})
+            elif e.channel == ch["object"]:
+                rows["objects"].append(_object_row(types.object_estimate_t.decode(e.data),
+                                                   e.timestamp))
+            elif e.channel == ch["skill"]:
+                rows["skills"].append(_skill_row(types.skill_t.decode(e.data), e.timestamp))
+            elif e.channel == ch["sim_truth"]:
+                rows["truth"].append(_truth_row(types.sim_truth_t.decode(e.data), e.timestamp))
             elif e.channel == ch["trajectory"]:
                 m = types.trajectory_t.decode(e.data)
                 plans.setdefault(m.plan_id, {})[m.chunk] = m

@@ -5,6 +5,7 @@ tactus_add_layer(app
           scenario_csv.cc scenario_driver.cc scenario_probes.cc scenario_setup.cc
           scenario_summary.cc sha256.cc sweep.cc board_backend.cc calibration_estimator.cc
           cube_planner.cc daemon_build.cc held_object.cc object_planner.cc planner_service.cc
+          status_channels.cc
   PUBLIC_DEPS tactus::comms tactus::control tactus::kinematics tactus::board tactus::sim tactus::haptics tactus::fuzzy tactus::planning
   PRIVATE_DEPS tactus::config PkgConfig::SYSTEMD nlohmann_json::nlohmann_json)
 

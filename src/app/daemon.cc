@@ -163,6 +163,7 @@ void Daemon::ControlTick() {
   lease_client_.store(pod.lease_client, std::memory_order_relaxed);
   std::memcpy(pod.fault_text, supervisor_->fault_text(), sizeof pod.fault_text);
   ObservePads(records, lost, now, &pod);
+  ObserveActivity(&pod);
   if (tick_ % 100 == 0)
     loop_summary_ = control::Summarize(loop_stats_);  // a few µs: not every tick
   pod.loop = loop_summary_;
@@ -376,6 +377,7 @@ void Daemon::PublishStatus(const StatusPod& pod) {
   s.compute_p99_ns = pod.loop.compute_p99_ns;
   s.compute_max_ns = pod.loop.compute_max_ns;
   node_->Publish(channels_.status, s);
+  PublishStatusCompanions(pod, s.utime);
 }
 
 void Daemon::PublishEvents() {

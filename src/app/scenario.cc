@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -55,7 +56,8 @@ struct LcmLogRecorder {
     if (!file->log.good()) throw Error("cannot write the LCM log " + path);
     const comms::Channels& ch = rig.daemon().channels();
     const Daemon* daemon = &rig.daemon();
-    for (const std::string& name : {ch.command, ch.ack, ch.status, ch.event, ch.trajectory})
+    for (const std::string& name : {ch.command, ch.ack, ch.status, ch.event, ch.trajectory,
+                                    ch.object, ch.skill, ch.sim_truth})
       rig.node().Subscribe(name, [f = file, name, daemon](const void* data, std::size_t size) {
         lcm::LogEvent e{};
         e.timestamp = std::llround(daemon->time_s() * 1e6);
@@ -66,6 +68,38 @@ struct LcmLogRecorder {
       });
   }
   std::uint64_t messages() const { return file ? file->messages : 0; }
+};
+
+// `--live URL`: every message on the run's channels republished on a second LCM (UDP
+// multicast, for tactus-view and lcm-spy), and the lockstep run held back to `rate` times
+// real time: the run itself stays the lockstep run, tick for tick (a viewer only listens).
+class LiveRelay {
+ public:
+  LiveRelay(const std::string& url, double rate, ScenarioRig& rig) : rate_(rate) {
+    if (url.empty()) return;
+    if (!(rate > 0.0) || !std::isfinite(rate))
+      throw InvalidArgument("--live-rate must be > 0, got " + std::to_string(rate));
+    lcm_ = std::make_shared<lcm::LCM>(url);
+    if (!lcm_->good()) throw Error("cannot start LCM on " + url + " for --live");
+    const comms::Channels& ch = rig.daemon().channels();
+    for (const std::string& name : {ch.command, ch.ack, ch.status, ch.event, ch.trajectory,
+                                    ch.object, ch.skill, ch.sim_truth})
+      rig.node().Subscribe(name, [out = lcm_, name](const void* data, std::size_t size) {
+        out->publish(name, data, static_cast<unsigned>(size));
+      });
+    start_ = std::chrono::steady_clock::now();
+  }
+  // After a tick at sim time t_s: wait until the wall clock has caught up with it.
+  void Pace(double t_s) const {
+    if (!lcm_) return;
+    std::this_thread::sleep_until(start_ + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                               std::chrono::duration<double>(t_s / rate_)));
+  }
+
+ private:
+  std::shared_ptr<lcm::LCM> lcm_;
+  double rate_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 }  // namespace
@@ -91,6 +125,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   ScenarioRig rig(sc);
   const LcmLogRecorder lcmlog(options.lcmlog_path, rig);
+  const LiveRelay live(options.live_url, options.live_rate, rig);
   ScenarioDriver driver(sc, options, &rig);
   TrajectoryCsv csv(options.csv_path, sc.csv_period_s, rig.period_s());
   ScenarioProbes probes(sc, rig.model(), rig.bench().truth(), rig.period_s());
@@ -104,6 +139,7 @@ ScenarioResult RunScenario(const Scenario& sc, const ScenarioOptions& options) {
     if (probes.Observe(sc, t_s, rig.bench().truth(), rig.daemon(), driver))
       driver.Progress(t_s, "object dropped: " + probes.drop().result().reason);
     csv.Observe(rig.daemon());
+    live.Pace(t_s);
   }
 
   ScenarioResult r;

@@ -58,7 +58,7 @@ void WritePadColumns(std::ostream& out, const sim::SimBench& bench) {
 }
 
 // One row: time, state, faults, 24 joints, 24 counts, 24 pad volts, object
-// pose, fingertips.
+// pose, fingertips, the active skill and its phase.
 void WriteCsvRow(std::ostream& out, double t, const Daemon& d, const sim::SimBench& bench) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6f,%s,%u", t, control::SupervisorStateName(d.state()),
@@ -77,7 +77,8 @@ void WriteCsvRow(std::ostream& out, double t, const Daemon& d, const sim::SimBen
   PutNumbers(out, {X_PO.translation().x(), X_PO.translation().y(), X_PO.translation().z(), q.w(),
                    q.x(), q.y(), q.z()});
   WriteFingertipColumns(out, bench.truth());
-  out << '\n';
+  const control::Supervisor::Activity a = d.supervisor().activity();
+  out << ',' << a.skill << ',' << a.of.phase << '\n';
 }
 
 }  // namespace
@@ -100,6 +101,7 @@ std::string TrajectoryCsvHeader() {
     const std::string c = ",contact" + std::to_string(f);
     h += c + c + "_ox_m" + c + "_oy_m" + c + "_oz_m";
   }
+  h += ",skill,phase";  // what the supervisor is doing (Supervisor::activity)
   return h;
 }
 

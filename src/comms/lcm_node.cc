@@ -13,7 +13,8 @@ namespace tactus::comms {
 
 Channels Channels::WithPrefix(const std::string& prefix) {
   return {prefix + "TACTUS_COMMAND", prefix + "TACTUS_COMMAND_ACK", prefix + "TACTUS_STATUS",
-          prefix + "TACTUS_TRAJECTORY", prefix + "TACTUS_EVENT"};
+          prefix + "TACTUS_TRAJECTORY", prefix + "TACTUS_EVENT",     prefix + "TACTUS_OBJECT",
+          prefix + "TACTUS_SKILL",      prefix + "TACTUS_SIM_TRUTH"};
 }
 
 struct LcmNode::Subscription {

@@ -1,5 +1,6 @@
 #include "tactus/control/supervisor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -229,6 +230,7 @@ RejectCode Supervisor::StartSkill(Skill* skill, const Command& c) {
   const SkillStart start = skill->Start(c, ctx);
   if (start.reject != RejectCode::kNone) return start.reject;
   skill_ = skill;
+  motion_name_ = CommandKindName(c.kind);
   if (start.outcome.kind == SkillOutcome::Kind::kFault) {
     Apply(start.outcome);  // latched; the event says why
     return RejectCode::kNone;
@@ -238,6 +240,23 @@ RejectCode Supervisor::StartSkill(Skill* skill, const Command& c) {
   SkillContext moving = Context();
   skill->Announce(moving);
   return RejectCode::kNone;
+}
+
+Supervisor::Activity Supervisor::activity() const {
+  Activity a;
+  const bool in_motion = state_ == SupervisorState::kMoving ||
+                         state_ == SupervisorState::kStopping ||
+                         state_ == SupervisorState::kHolding;
+  if (skill_ == nullptr || !in_motion) return a;
+  a.skill = motion_name_;
+  a.of = skill_->activity();
+  const StreamState stream = streamer_->state();
+  if (active_plan_ != nullptr && stream == StreamState::kStreaming) {
+    const double duration = active_plan_->duration();
+    a.plan_progress =
+        duration > 0.0 ? std::clamp(streamer_->sent_time_s() / duration, 0.0, 1.0) : 1.0;
+  }
+  return a;
 }
 
 RejectCode Supervisor::SetParameter(const Command& c) {

@@ -2,12 +2,19 @@
 // daemon runs in lockstep; everything goes through the real command path.
 #include "tactus/app/daemon.h"
 
+#include <algorithm>
 #include <cmath>
+#include <set>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <tactus_lcm/command_ack_t.hpp>
 #include <tactus_lcm/event_t.hpp>
+#include <tactus_lcm/object_estimate_t.hpp>
+#include <tactus_lcm/sim_truth_t.hpp>
+#include <tactus_lcm/skill_t.hpp>
 #include <tactus_lcm/status_t.hpp>
 
 #include "command_sender.h"
@@ -42,6 +49,20 @@ class DaemonE2E : public ::testing::Test {
       ASSERT_EQ(comms::DecodeFixed(d, n, &s), comms::DecodeStatus::kOk);
       status_ = s;
       ++statuses_;
+    });
+    node_->Subscribe(ch.object, [this](const void* d, std::size_t n) {
+      ASSERT_EQ(comms::DecodeFixed(d, n, &object_), comms::DecodeStatus::kOk);
+      ++objects_;
+    });
+    node_->Subscribe(ch.skill, [this](const void* d, std::size_t n) {
+      ASSERT_EQ(comms::DecodeFixed(d, n, &skill_), comms::DecodeStatus::kOk);
+      ++skills_;
+      phases_.insert({reinterpret_cast<const char*>(skill_.skill),
+                      reinterpret_cast<const char*>(skill_.phase)});
+    });
+    node_->Subscribe(ch.sim_truth, [this](const void* d, std::size_t n) {
+      ASSERT_EQ(comms::DecodeFixed(d, n, &truth_), comms::DecodeStatus::kOk);
+      ++truths_;
     });
     node_->Subscribe(ch.event, [this](const void* d, std::size_t n) {
       tactus_lcm::event_t e{};
@@ -108,6 +129,11 @@ class DaemonE2E : public ::testing::Test {
   std::vector<std::string> events_;
   tactus_lcm::status_t status_{};
   int statuses_ = 0;
+  tactus_lcm::object_estimate_t object_{};
+  tactus_lcm::skill_t skill_{};
+  tactus_lcm::sim_truth_t truth_{};
+  int objects_ = 0, skills_ = 0, truths_ = 0;
+  std::set<std::pair<std::string, std::string>> phases_;  // (skill, phase) seen on TACTUS_SKILL
   std::int64_t seq_ = 0;
 };
 
@@ -163,6 +189,83 @@ TEST_F(DaemonE2E, AcquireClosesUnderTheSlipControllerAndLiftsTheBall) {
   bool closed = false;
   for (const auto& e : events_) closed |= e.find("below tolerance") != std::string::npos;
   EXPECT_TRUE(closed) << "the slip controller converged";
+}
+
+// With every status come the controller's object estimate, the active skill and, on the
+// simulator, the ground truth: same tick; contact points only where the pads feel contact,
+// near the true ones; the skill's phases and progress as the acquire and a rotation run.
+TEST_F(DaemonE2E, StatusComesWithTheObjectEstimateTheSkillAndTheSimulatorsTruth) {
+  Send(CommandKind::kEnable);
+  Send(CommandKind::kAcquire);
+  Run(100, true);
+  RunWhileMoving(60000);
+  ASSERT_EQ(daemon_->state(), SupervisorState::kIdle);
+  Run(500);
+  EXPECT_GT(statuses_, 100);
+  EXPECT_EQ(objects_, statuses_);
+  EXPECT_EQ(skills_, statuses_);
+  EXPECT_EQ(truths_, statuses_);
+  EXPECT_EQ(object_.tick, status_.tick);
+  EXPECT_EQ(truth_.tick, status_.tick);
+  for (const char* phase : {"approach", "close", "lift"})
+    EXPECT_EQ(phases_.count({"acquire", phase}), 1u) << phase;
+  EXPECT_STREQ(reinterpret_cast<const char*>(skill_.skill), "");  // idle: no skill
+  EXPECT_STREQ(reinterpret_cast<const char*>(object_.object), "ball");
+  ASSERT_TRUE(object_.holding);
+  const Vector3 c_est(object_.position[0], object_.position[1], object_.position[2]);
+  const Vector3 c_true(truth_.position[0], truth_.position[1], truth_.position[2]);
+  EXPECT_LT((c_est - c_true).norm(), 0.01) << "the hand's centre estimate, 1 cm";
+  for (int f = 0; f < 4; ++f) {
+    ASSERT_TRUE(object_.in_contact[f]) << f;
+    ASSERT_TRUE(truth_.touching[f]) << f;
+    const Vector3 p(object_.contact_point[f][0], object_.contact_point[f][1],
+                    object_.contact_point[f][2]);
+    const Vector3 p_true(truth_.contact_point[f][0], truth_.contact_point[f][1],
+                         truth_.contact_point[f][2]);
+    EXPECT_LT((p - p_true).norm(), 0.01) << "finger " << f + 1;
+    EXPECT_NEAR((p - c_est).norm(), object_.size, 0.01) << "on the ball, finger " << f + 1;
+    const Vector3 n(object_.contact_normal[f][0], object_.contact_normal[f][1],
+                    object_.contact_normal[f][2]);
+    EXPECT_NEAR(n.norm(), 1.0, 1e-9);
+    EXPECT_GT(n.dot((p - c_est).normalized()), 0.999) << "outward, finger " << f + 1;
+    EXPECT_GT(truth_.normal_force[f], 0.0);
+  }
+
+  // A 20-degree rotation in two steps: progress through 0.5 to 1, the plan's own progress
+  // within [0, 1], and the dead-reckoned orientation the turn.
+  phases_.clear();
+  double max_progress = -1.0, max_plan = -1.0, min_plan = 2.0;
+  SendRotateZ(20, 10);
+  Run(100, true);
+  ASSERT_EQ(daemon_->state(), SupervisorState::kMoving);
+  std::set<double> progress;
+  for (int k = 0; k < 200000 && daemon_->state() == SupervisorState::kMoving; k += 10) {
+    Run(10, k % 100 == 0);
+    if (std::string(reinterpret_cast<const char*>(skill_.skill)) != "rotate") continue;
+    progress.insert(skill_.progress);
+    max_progress = std::max(max_progress, skill_.progress);
+    if (skill_.plan_progress >= 0.0) {
+      max_plan = std::max(max_plan, skill_.plan_progress);
+      min_plan = std::min(min_plan, skill_.plan_progress);
+    }
+  }
+  ASSERT_EQ(daemon_->state(), SupervisorState::kIdle);
+  EXPECT_EQ(phases_.count({"rotate", "step"}), 1u);
+  EXPECT_EQ(phases_.count({"rotate", "regrasp back-off"}), 1u);
+  EXPECT_EQ(progress.count(0.0), 1u);
+  EXPECT_EQ(progress.count(0.5), 1u) << "one step of two done";
+  EXPECT_LE(max_progress, 1.0);
+  EXPECT_GE(min_plan, 0.0);
+  EXPECT_LE(max_plan, 1.0);
+  EXPECT_GT(max_plan, 0.9) << "a plan streamed to its end";
+  Run(100);
+  const Eigen::Quaterniond q(object_.orientation[0], object_.orientation[1],
+                             object_.orientation[2], object_.orientation[3]);
+  const Eigen::AngleAxisd turned(q);
+  EXPECT_NEAR(units::RadiansToDegrees(turned.angle() * turned.axis().z()), 20.0, 1e-6)
+      << "dead reckoning: the steps as planned";
+  EXPECT_EQ(skill_.steps, 2);
+  EXPECT_NEAR(units::RadiansToDegrees(skill_.rotated), 20.0, 1e-9);
 }
 
 // Fixed-point rotation of the held ball (Table 6.1's experiment, one step):

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <gmock/gmock.h>
@@ -118,11 +119,19 @@ TEST(ScenarioTest, DefaultScenarioAcquiresAndLiftsTheBall) {
 // object-frame tip is the palm-frame tip moved rigidly, and once the ball is
 // held every finger touches it at a point on its surface, the tip ball's
 // centre about r_o + r_f from the ball's.
-TEST(ScenarioTest, CsvFingertipsSitOnTheBallOnceItIsHeld) {
-  const std::string csv = ::testing::TempDir() + "/fingertips.csv";
-  const ScenarioResult r =
-      RunScenario(LoadScenario(Source("config/scenarios/acquire_ball.yaml")), CsvOnly(csv));
-  ASSERT_EQ(r.outcome, "completed") << r.reason;
+// What CsvContactsSitOnTheBall saw: rows, rows with all four touching, the (skill, phase) pairs.
+struct CsvContacts {
+  int rows = 0;
+  int held_rows = 0;
+  std::set<std::pair<std::string, std::string>> phases;
+};
+
+// Every row of a ball run's trajectory CSV: the object-frame tip is the palm-frame tip moved
+// rigidly; a touching finger's contact point lies on the ball's surface, between its centre
+// and the tip ball's (never at the palm origin, as a separating contact once put it); a finger
+// not touching has no contact point.
+CsvContacts CsvContactsSitOnTheBall(const std::string& csv) {
+  CsvContacts out;
   std::ifstream in(csv);
   std::string line;
   std::getline(in, line);
@@ -133,36 +142,51 @@ TEST(ScenarioTest, CsvFingertipsSitOnTheBallOnceItIsHeld) {
     for (std::string name; std::getline(h, name, ',');) col[name] = k++;
   }
   const double r_o = 4.25 * 0.0254, r_f = 1.375 * 0.0254;  // testbed.yaml: ball, tip balls
-  std::vector<double> v;
-  int rows = 0, held_rows = 0;
+  std::vector<std::string> cells;
   while (std::getline(in, line)) {
-    ++rows;
-    v.clear();
+    const int row = ++out.rows;
+    cells.clear();
     std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');)
-      v.push_back(std::strtod(cell.c_str(), nullptr));
-    auto at = [&](const std::string& name) { return v.at(col.at(name)); };
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();  // an empty phase
+    auto at = [&](const std::string& name) {
+      return std::strtod(cells.at(col.at(name)).c_str(), nullptr);
+    };
+    out.phases.insert({cells.at(col.at("skill")), cells.at(col.at("phase"))});
     const Vector3 p_PoOo(at("obj_x_m"), at("obj_y_m"), at("obj_z_m"));
     int touching = 0;
     for (int f = 1; f <= 4; ++f) {
       const std::string t = "tip" + std::to_string(f), c = "contact" + std::to_string(f);
       const Vector3 p_P(at(t + "_x_m"), at(t + "_y_m"), at(t + "_z_m"));
       const Vector3 p_O(at(t + "_ox_m"), at(t + "_oy_m"), at(t + "_oz_m"));
-      ASSERT_NEAR(p_O.norm(), (p_P - p_PoOo).norm(), 1e-6) << "row " << rows << " finger " << f;
+      EXPECT_NEAR(p_O.norm(), (p_P - p_PoOo).norm(), 1e-6) << "row " << row << " finger " << f;
       if (at(c) == 1.0) {
         ++touching;
         const Vector3 c_O(at(c + "_ox_m"), at(c + "_oy_m"), at(c + "_oz_m"));
-        EXPECT_NEAR(c_O.norm(), r_o, 0.005) << "row " << rows << " finger " << f;
-        EXPECT_NEAR(p_O.norm(), r_o + r_f, 0.01) << "row " << rows << " finger " << f;
-        EXPECT_GT(c_O.normalized().dot(p_O.normalized()), 0.99) << "row " << rows;
+        EXPECT_NEAR(c_O.norm(), r_o, 0.005) << "row " << row << " finger " << f;
+        EXPECT_NEAR(p_O.norm(), r_o + r_f, 0.01) << "row " << row << " finger " << f;
+        EXPECT_GT(c_O.normalized().dot(p_O.normalized()), 0.99) << "row " << row;
       } else {
-        EXPECT_TRUE(std::isnan(at(c + "_ox_m"))) << "row " << rows << " finger " << f;
+        EXPECT_TRUE(std::isnan(at(c + "_ox_m"))) << "row " << row << " finger " << f;
       }
     }
-    if (touching == 4) ++held_rows;
+    if (touching == 4) ++out.held_rows;
   }
-  EXPECT_GT(rows, 100);
-  EXPECT_GT(held_rows, 50);  // the lift and the hold in the air: ≥ 0.5 s with all four on
+  return out;
+}
+
+TEST(ScenarioTest, CsvFingertipsSitOnTheBallOnceItIsHeld) {
+  const std::string csv = ::testing::TempDir() + "/fingertips.csv";
+  const ScenarioResult r =
+      RunScenario(LoadScenario(Source("config/scenarios/acquire_ball.yaml")), CsvOnly(csv));
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  const CsvContacts seen = CsvContactsSitOnTheBall(csv);
+  EXPECT_GT(seen.rows, 100);
+  EXPECT_GT(seen.held_rows, 50);  // the lift and the hold in the air: ≥ 0.5 s with all four on
+  // The phase column follows the acquire through its phases.
+  for (const char* phase : {"approach", "close", "lift"})
+    EXPECT_EQ(seen.phases.count({"acquire", phase}), 1u) << phase;
+  EXPECT_EQ(seen.phases.count({"", ""}), 1u);  // before the acquire and after
 }
 
 TEST(ScenarioTest, KeyFramesComeAtTheStartAfterEachStepAndAtTheEnd) {
@@ -233,7 +257,8 @@ class ShortManipulationTest : public ::testing::TestWithParam<ShortManipulation>
 
 TEST_P(ShortManipulationTest, ReachesTheCommandWithoutDroppingTheBall) {
   const ShortManipulation& p = GetParam();
-  const ScenarioResult r = RunScenario(LoadScenario(Source(p.file)), {});
+  const std::string csv = ::testing::TempDir() + "/short_" + p.name + ".csv";
+  const ScenarioResult r = RunScenario(LoadScenario(Source(p.file)), CsvOnly(csv));
   ASSERT_EQ(r.outcome, "completed") << r.reason;
   EXPECT_FALSE(r.dropped) << r.drop_reason;
   ASSERT_TRUE(r.rotation_about_axis_rad.has_value());
@@ -246,6 +271,12 @@ TEST_P(ShortManipulationTest, ReachesTheCommandWithoutDroppingTheBall) {
     EXPECT_EQ(r.steps.back().name, "release");
     EXPECT_EQ(r.steps.back().result, "completed");
   }
+  // Through the steps and regrasps, every contact point on the ball (no spike to the palm
+  // origin at a back-off), and the phases in the CSV.
+  const CsvContacts seen = CsvContactsSitOnTheBall(csv);
+  EXPECT_EQ(seen.phases.count({"rotate", "step"}), 1u);
+  if (r.reconfigurations.regrasped > 0)
+    EXPECT_EQ(seen.phases.count({"rotate", "regrasp back-off"}), 1u);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -749,11 +780,11 @@ TEST(ScenarioTest, CsvHasTheDocumentedColumnsOnEveryRow) {
   EXPECT_THAT(header, HasSubstr(",tip4_z_m,tip1_ox_m,tip1_oy_m,tip1_oz_m,"));
   EXPECT_THAT(header, HasSubstr(",tip4_oz_m,contact1,contact1_ox_m,contact1_oy_m,contact1_oz_m,"
                                 "contact2,"));
-  EXPECT_EQ(header.substr(header.size() - 14), ",contact4_oz_m");
+  EXPECT_EQ(header.substr(header.size() - 26), ",contact4_oz_m,skill,phase");
   const auto columns = [](const std::string& line) {
     return std::count(line.begin(), line.end(), ',') + 1;
   };
-  EXPECT_EQ(columns(header), 3 + 24 + 24 + 24 + 7 + 4 * (3 + 3 + 1 + 3));
+  EXPECT_EQ(columns(header), 3 + 24 + 24 + 24 + 7 + 4 * (3 + 3 + 1 + 3) + 2);
 
   const std::string csv = ::testing::TempDir() + "/columns.csv";
   const ScenarioResult r =

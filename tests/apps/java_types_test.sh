@@ -12,7 +12,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$PYTHON" - "$WORK/status.bin" > "$WORK/python.txt" <<'PY' || fail "python side"
 import sys
 import tactus.types as t
-for name in ("command_t", "command_ack_t", "status_t", "event_t", "trajectory_t"):
+for name in ("command_t", "command_ack_t", "status_t", "event_t", "trajectory_t",
+             "object_estimate_t", "skill_t", "sim_truth_t"):
     fp = getattr(t, name)._get_packed_fingerprint()
     print(name, int.from_bytes(fp, "big", signed=True))
 s = t.status_t(); s.tick = 4242; s.joints[3][5] = -0.125; s.loop_overruns = 7

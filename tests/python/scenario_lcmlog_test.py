@@ -39,6 +39,21 @@ class ScenarioLcmlog(unittest.TestCase):
         self.assertGreater(len(frames.commands), 0)
         self.assertNotIn("incomplete plans", frames.other)
         self.assertIn("acquire", set(frames.trajectories.kind))
+        # With every status: the estimate, the skill, the simulator's truth, tick for tick.
+        for name in ("objects", "skills", "truth"):
+            frame = getattr(frames, name)
+            self.assertEqual(list(frame.tick), list(status.tick), name)
+        self.assertEqual(frames.other, {})
+        self.assertTrue({"approach", "close", "lift"} <=
+                        set(frames.skills.phase[frames.skills.skill == "acquire"]))
+        held = frames.objects[frames.objects.holding]
+        self.assertGreater(len(held), 0)
+        last_est, last_true = frames.objects.iloc[-1], frames.truth.iloc[-1]
+        for axis in "xyz":  # the hand's centre estimate against the truth, 1 cm
+            self.assertAlmostEqual(last_est[f"obj_{axis}_m"], last_true[f"obj_{axis}_m"], delta=0.01)
+        for f in range(1, 5):  # no contact point where the pads feel nothing
+            off = frames.objects[~frames.objects[f"in_contact{f}"]]
+            self.assertTrue(off[f"contact{f}_x_m"].isna().all(), f)
         # The same log as a report folder (as --report makes from a run): pads, joints, states.
         with tempfile.TemporaryDirectory() as tmp:
             index = tactus.log.write_report(frames, tmp, "acquire_ball")

@@ -38,6 +38,20 @@
 
 namespace tactus::app {
 
+/// The simulator's ground truth as the control thread copies it with the
+/// status (trivially copyable; TACTUS_SIM_TRUTH).
+struct SimTruthPod {
+  double position_m[3] = {};
+  double orientation_wxyz[4] = {1.0, 0.0, 0.0, 0.0};
+  double velocity_m_s[3] = {};
+  double angular_velocity_rad_s[3] = {};
+  double fingertip_m[control::kFingers][3] = {};
+  bool touching[control::kFingers] = {};
+  double contact_point_m[control::kFingers][3] = {};
+  double normal_force_n[control::kFingers] = {};
+  int support_contacts = 0;
+};
+
 /// What the control thread publishes every tick (trivially copyable).
 struct StatusPod {
   std::int64_t tick = 0;
@@ -53,6 +67,21 @@ struct StatusPod {
   bool in_contact[control::kFingers] = {};
   double centroid_m[control::kFingers][2] = {};  ///< pad centroid (u, v) on the fingertip [m]
   control::LoopSummary loop;
+  // What the hand is doing (TACTUS_SKILL): static strings of the supervisor's.
+  const char* skill = "";
+  const char* phase = "";
+  double progress = -1.0;
+  double plan_progress = -1.0;
+  int rotation_steps = 0;
+  double rotated_rad = 0.0;
+  int regrasps = 0;
+  // What the controller believes of the object (TACTUS_OBJECT).
+  bool holding = false;
+  std::uint8_t hand_mask = 0;      ///< the fingers that acquired it (finger 1 = bit 0)
+  double object_centre_m[3] = {};  ///< the supervisor's expected centre, palm frame
+  double object_turn_wxyz[4] = {1.0, 0.0, 0.0, 0.0};  ///< turn since the acquire, palm frame
+  bool has_truth = false;  ///< on the simulator: `truth` is filled
+  SimTruthPod truth;
 };
 
 /// The supervisor's calibration touches, as the control thread publishes
@@ -174,6 +203,11 @@ class Daemon {
   void PublishAck(std::int64_t client, std::int64_t seq, std::int8_t kind, const comms::Verdict& v);
   void PublishEvents();
   void PublishStatus(const StatusPod& pod);
+  // The status's companions (status_channels.cc): what the supervisor does and believes of
+  // the object, and the simulator's truth, copied on the control thread (allocation-free)...
+  void ObserveActivity(StatusPod* pod) const;
+  // ... and published with the status on TACTUS_SKILL, TACTUS_OBJECT, TACTUS_SIM_TRUTH.
+  void PublishStatusCompanions(const StatusPod& pod, std::int64_t utime);
   void PublishPlan(const control::PlanRequest& req, const control::BenchTrajectory& plan);
   // Construction.
   void PrimeSupervisor();

@@ -146,6 +146,7 @@ struct ScenarioResult {
   Vector3 translation_m = Vector3::Zero();        ///< centre displacement
   double rotation_angle_rad = 0.0;                ///< net rotation angle, [0, π]
   std::optional<double> rotation_about_axis_rad;  ///< ∫ ω·axis dt, unwrapped
+  std::optional<Vector3> rotation_axis_P;         ///< that axis (unit, palm frame)
   std::optional<double> rotation_commanded_rad;   ///< Σ rotate angle × (its axis · axis)
   std::optional<double> rotation_error_rad;       ///< about_axis − commanded
   double off_axis_rotation_rad = 0.0;             ///< |∫ (ω − (ω·a)a) dt|
@@ -256,6 +257,10 @@ struct ScenarioOptions {
   /// Every message of the run's channels as an LCM log (lcm-logger's format), stamped with
   /// the run's sim time; empty: none.
   std::string lcmlog_path;
+  /// Every message of the run's channels republished on this LCM URL too (udpm: for
+  /// tactus-view), the run held to `live_rate` times real time; empty: neither.
+  std::string live_url;
+  double live_rate = 1.0;
   std::ostream* progress = nullptr;  ///< state changes and percentage; null: quiet
   /// Called at the key moments of a run — "start", after each step completes
   /// ("step03_acquire"), and "end" — with the daemon, whose `sim()` gives the

@@ -22,6 +22,8 @@ namespace tactus::comms {
 /// Channel names with the configured prefix (several daemons can share a network).
 struct Channels {
   std::string command, ack, status, trajectory, event;
+  /// With every status: the object estimate, the skill, and (simulator only) the ground truth.
+  std::string object, skill, sim_truth;
   static Channels WithPrefix(const std::string& prefix);
 };
 

@@ -192,6 +192,14 @@ enum class Admission : std::uint8_t {
 /// OnMotionDone each time a streamed plan finishes, OnReply for each plan
 /// the planner answers, and Poll every tick while no plan is in flight.
 /// Interrupt ends it (a stop, a fault, or its own end). Real-time safe.
+/// What a skill is doing: its phase (a static name, "" when it has none) and
+/// how far its command is, 0..1 (negative: the skill cannot tell). Read for
+/// the status (TACTUS_SKILL) and the trajectory CSV's phase bands.
+struct SkillActivity {
+  const char* phase = "";
+  double progress = -1.0;
+};
+
 class Skill {
  public:
   virtual ~Skill() = default;
@@ -225,6 +233,8 @@ class Skill {
   virtual void Interrupt() {}
   virtual DropWatch drop_watch() const { return {}; }
   virtual bool wants_encoder_joints() const { return false; }
+  /// The phase and progress of the current (or last) command. Real-time safe.
+  virtual SkillActivity activity() const { return {}; }
 };
 
 }  // namespace tactus::control

@@ -128,6 +128,18 @@ class Supervisor {
   /// The face switch's Lie-bracket motion in flight: 1 on the first face, 2
   /// on the new face, 0 none (for ground-truth measurement in scenarios).
   int face_bracket_in_flight() const { return skills_.face_switch.bracket_in_flight(); }
+  /// What the hand is doing (status, TACTUS_SKILL): the command of the motion
+  /// in progress, held or stopping ("" when none), its skill's phase and
+  /// progress, and how much of the plan streaming now is sent (−1: none).
+  struct Activity {
+    const char* skill = "";
+    SkillActivity of;
+    double plan_progress = -1.0;
+  };
+  Activity activity() const;
+  /// The held object's turn since the acquire, as dead-reckoned from the
+  /// completed steps (palm frame).
+  const Matrix3& object_turn_since_acquire() const { return grasp_.turn_since_acquire; }
   /// The fingers that acquired (and hold) the object, as bits (finger 1 = bit 0).
   std::uint8_t hand() const { return grasp_.hand_mask; }
   /// Joint angles from the latest records [rad].
@@ -189,6 +201,7 @@ class Supervisor {
   PadMonitor pad_health_;
   SkillTable skills_;
   Skill* skill_ = nullptr;  // the skill of the current (or last) motion
+  const char* motion_name_ = "";  // its command (CommandKindName)
   const BenchTrajectory* active_plan_ = nullptr;
   bool hold_after_stop_ = false;  // stopping because of hold / lease, not e-stop
   std::int64_t awaited_plan_ = 0;  // the request GiveUpOnALatePlan times, since awaited_since_s_

@@ -30,6 +30,20 @@ SkillOutcome CalibrateSkill::Move(const BenchJoints& target, Phase next, SkillCo
   return MoveThen(ctx, target, &phase_, next, "calibrate: plan queue full");
 }
 
+SkillActivity CalibrateSkill::activity() const {
+  switch (phase_) {
+    case Phase::kTransit: return {"transit"};
+    case Phase::kStart: return {"touch start"};
+    case Phase::kProbe: return {"probe"};
+    case Phase::kSettle: return {"settle"};
+    case Phase::kBack: return {"back"};
+    case Phase::kHome: return {"home"};
+    case Phase::kSolve: return {"solve"};
+    case Phase::kNone: break;
+  }
+  return {};
+}
+
 SkillOutcome CalibrateSkill::OnMotionDone(SkillContext& ctx) {
   switch (phase_) {
     case Phase::kTransit: {  // at the transit point: on to the start

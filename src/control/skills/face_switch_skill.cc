@@ -54,6 +54,22 @@ SkillOutcome FaceSwitchSkill::StartLegs(SkillContext& ctx) {
   return has_bracket() ? Leg(4, Phase::kBracketBefore, ctx) : Leg(0, Phase::kPlace, ctx);
 }
 
+SkillActivity FaceSwitchSkill::activity() const {
+  switch (phase_) {
+    case Phase::kSqueeze: return {"squeeze"};
+    case Phase::kBracketBefore: return {"bracket before"};
+    case Phase::kPlace: return {"place"};
+    case Phase::kToEdge: return {"roll to edge"};
+    case Phase::kPivot: return {"pivot"};
+    case Phase::kRollOn: return {"roll on"};
+    case Phase::kOppositePress: return {"opposite press"};
+    case Phase::kBracketAfter: return {"bracket after"};
+    case Phase::kRelax: return {"relax"};
+    case Phase::kNone: break;
+  }
+  return {};
+}
+
 SkillOutcome FaceSwitchSkill::OnMotionDone(SkillContext& ctx) {
   const unsigned finger = static_cast<unsigned>(finger_ + 1);
   switch (phase_) {

@@ -58,6 +58,16 @@ SkillStart AcquireSkill::Start(const Command& c, SkillContext& ctx) {
   return SkillStart::Accept();
 }
 
+SkillActivity AcquireSkill::activity() const {
+  switch (phase_) {
+    case Phase::kApproach: return {"approach"};
+    case Phase::kClose: return {"close"};
+    case Phase::kLift: return {"lift"};
+    case Phase::kNone: break;
+  }
+  return {};
+}
+
 SkillOutcome AcquireSkill::OnMotionDone(SkillContext& ctx) {
   const AcquireConfig& acquire = ctx.acquire;
   HeldGrasp& grasp = ctx.grasp;

@@ -42,6 +42,15 @@ SkillStart ReleaseSkill::Start(const Command&, SkillContext& ctx) {
   return SkillStart::Accept();
 }
 
+SkillActivity ReleaseSkill::activity() const {
+  switch (phase_) {
+    case Phase::kLower: return {"lower"};
+    case Phase::kOpen: return {"open"};
+    case Phase::kNone: break;
+  }
+  return {};
+}
+
 SkillOutcome ReleaseSkill::OnMotionDone(SkillContext& ctx) {
   if (phase_ == Phase::kLower) {
     BenchJoints target = ctx.obs.joints;

@@ -61,6 +61,24 @@ SkillOutcome RotateSkill::OnReply(const PlanReply& reply, SkillContext& ctx) {
   return Skill::OnReply(reply, ctx);
 }
 
+SkillActivity RotateSkill::activity() const {
+  // Of the commanded angle: the completed steps over those and what remains.
+  const double total = std::abs(rotated_rad_) + std::abs(remaining_rad_);
+  const double progress = total > 0.0 ? std::abs(rotated_rad_) / total : -1.0;
+  switch (phase_) {
+    case Phase::kStep: return {"step", progress};
+    case Phase::kSlipCheck: return {"slip check", progress};
+    case Phase::kSecure: return {"secure", progress};
+    case Phase::kRetract: return {"regrasp back-off", progress};
+    case Phase::kReturn: return {"regrasp return", progress};
+    case Phase::kRegraspClose: return {"regrasp close", progress};
+    case Phase::kRelax: return {"relax", progress};
+    case Phase::kRoll: return {"roll", progress};
+    case Phase::kNone: break;
+  }
+  return {"", progress};
+}
+
 SkillOutcome RotateSkill::OnMotionDone(SkillContext& ctx) {
   switch (phase_) {
     case Phase::kStep:

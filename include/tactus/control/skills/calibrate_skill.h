@@ -21,6 +21,7 @@ class CalibrateSkill : public Skill {
     return "calibrate: touching the ball on its stand";
   }
   SkillOutcome OnMotionDone(SkillContext& ctx) override;
+  SkillActivity activity() const override;
   SkillOutcome OnReply(const PlanReply& reply, SkillContext& ctx) override;
   SkillOutcome Poll(SkillContext& ctx) override;
   void Interrupt() override { phase_ = Phase::kNone; }

@@ -20,6 +20,7 @@ class FaceSwitchSkill : public Skill {
   SkillStart Start(const Command& c, SkillContext& ctx) override;
   void Announce(SkillContext& ctx) override;
   SkillOutcome OnMotionDone(SkillContext& ctx) override;
+  SkillActivity activity() const override;
   bool ObserveEdges(const std::array<bool, kFingers>& at_edge,
                     const std::array<bool, kFingers>& on_face, double now_s,
                     SkillContext& ctx) override;

@@ -35,6 +35,7 @@ class AcquireSkill : public MoveSkill {
  public:
   SkillStart Start(const Command& c, SkillContext& ctx) override;
   SkillOutcome OnMotionDone(SkillContext& ctx) override;
+  SkillActivity activity() const override;
 
  private:
   enum class Phase : std::uint8_t { kNone, kApproach, kClose, kLift };

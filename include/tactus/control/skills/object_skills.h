@@ -30,6 +30,7 @@ class ReleaseSkill : public Skill {
   Admission admission() const override { return Admission::kHeldObject; }
   SkillStart Start(const Command& c, SkillContext& ctx) override;
   SkillOutcome OnMotionDone(SkillContext& ctx) override;
+  SkillActivity activity() const override;
   void Interrupt() override { phase_ = Phase::kNone; }
   DropWatch drop_watch() const override;
 

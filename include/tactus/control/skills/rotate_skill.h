@@ -27,6 +27,7 @@ class RotateSkill : public Skill {
   Admission admission() const override { return Admission::kHeldObject; }
   SkillStart Start(const Command& c, SkillContext& ctx) override;
   SkillOutcome OnMotionDone(SkillContext& ctx) override;
+  SkillActivity activity() const override;
   SkillOutcome OnReply(const PlanReply& reply, SkillContext& ctx) override;
   void Interrupt() override { phase_ = Phase::kNone; }
   DropWatch drop_watch() const override;
