@@ -32,6 +32,7 @@ struct SweepArgs {
   double timeout_s = 0.0;
   bool csv = false;
   bool quiet = false;
+  bool report = false;
   std::optional<double> zero_offset_deg;
   std::optional<double> pad_noise_sigma_v;
 };
@@ -105,6 +106,10 @@ void RunSweepCommand(const GlobalOptions& g, const SweepArgs& a) {
   opt.progress = a.quiet ? nullptr : &std::cerr;
   opt.stop = &g_stop;
   const app::SweepResult r = app::RunSweep(spec, opt);
+  // The aggregate figure and page (tactus.report on sweep.json), before Print may throw for
+  // seeds that did not run: they are part of what the page shows.
+  if (a.report && !spec.sharded && RunReportTool(g, a.out) && !a.quiet)
+    log::kProgram.Logf(log::Level::kInfo, "sweep: report %s/index.html", a.out.c_str());
   Print(g, r, a.quiet);
 }
 
@@ -133,6 +138,9 @@ void RegisterSweepCommands(CLI::App& app, GlobalOptions& g) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--csv", a->csv, "keep each seed's trajectory.csv");
   cmd->add_flag("--quiet", a->quiet, "no progress and no log lines but errors on stderr");
+  cmd->add_flag("--report", a->report,
+                "an aggregate figure and index.html in --out (error histogram, success by "
+                "seed, time per run)");
   cmd->add_option(
       "--zero-offset-deg", a->zero_offset_deg,
       "random joint zero offsets within ±this for every seed (perturb.zero_offset_deg)");

@@ -8,6 +8,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -42,6 +43,15 @@ void QuietLog();
 
 /// Default path of a file under the data dir (config/testbed.yaml, ...).
 std::string DataPath(const GlobalOptions& g, const std::string& relative);
+
+/// The project's Python: $TACTUS_PYTHON, else .venv (scripts/bootstrap.sh), else python3.
+std::string ProjectPython(const GlobalOptions& g);
+/// Runs it with `args` (stdout discarded); false, after a warning naming `what` and the
+/// Python, when it failed.
+bool RunProjectPython(const GlobalOptions& g, const std::vector<std::string>& args,
+                      const std::string& what);
+/// The report tool (scripts/tactus_report.py: plots and index.html) on a folder.
+bool RunReportTool(const GlobalOptions& g, const std::string& dir);
 
 void RegisterKinematicsCommands(CLI::App& app, GlobalOptions& g);
 void RegisterPlanningCommands(CLI::App& app, GlobalOptions& g);

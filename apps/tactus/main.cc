@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +22,36 @@ std::string DataPath(const GlobalOptions& g, const std::string& relative) {
 }
 
 void QuietLog() { log::SetThreshold(log::Level::kError); }
+
+std::string ProjectPython(const GlobalOptions& g) {
+  const char* env_python = std::getenv("TACTUS_PYTHON");
+  if (env_python != nullptr && *env_python != '\0') return env_python;
+  const std::string venv = DataPath(g, ".venv/bin/python");
+  return std::filesystem::exists(venv) ? venv : "python3";
+}
+
+bool RunProjectPython(const GlobalOptions& g, const std::vector<std::string>& args,
+                      const std::string& what) {
+  const std::string python = ProjectPython(g);
+  const auto quote = [](const std::string& s) {
+    std::string q = "'";
+    for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+  };
+  std::string cmd = quote(python);
+  for (const std::string& a : args) cmd += " " + quote(a);
+  if (std::system((cmd + " > /dev/null").c_str()) == 0) return true;
+  log::kProgram.Logf(log::Level::kWarning,
+                     "%s failed: it needs %s with the tactus package (scripts/bootstrap.sh makes "
+                     ".venv)",
+                     what.c_str(), python.c_str());
+  return false;
+}
+
+bool RunReportTool(const GlobalOptions& g, const std::string& dir) {
+  return RunProjectPython(g, {DataPath(g, "scripts/tactus_report.py"), dir},
+                          "the report tool on " + dir);
+}
 
 }  // namespace tactus::cli
 

@@ -2,18 +2,24 @@
 
   scripts/tactus_report.py DIR        (or: python -m tactus.report DIR)
 
-DIR holds what `tactus scenario FILE --out DIR --render DIR/frames` wrote:
+A sweep's folder (sweep.json, from `tactus sweep ... --report` or sweep-merge) gets
+sweep.png — the rotation error's histogram, success by seed, wall time per run — and an
+index.html with the aggregate and every run.
+
+Otherwise DIR holds what `tactus scenario FILE --out DIR --render DIR/frames` wrote:
 summary.json, trajectory.csv and frames/*.png. This adds plots as PNG and an
 index.html that shows the summary, the key frames and the plots together:
   fingertips.png  fingertip paths in the palm frame, top and side (seed Fig. 6.14)
   contacts.png    each finger's contact point on the object, object frame (Fig. 6.15)
-  pads.png        pad voltages over time, one panel per finger (seed Fig. 6.18)
+  pads.png        pad voltages over time, a panel per finger where the fingers differ
+                  (seed Fig. 6.18)
   object.png      the object's height, and its rotation about the scenario axis
                   against the commanded rotation (rotate steps of the summary)
-  joints.png      joint angles of every finger
+  joints.png      joint angles, a panel per finger where the fingers differ
   states.png      the supervisor's state over time
   timing.png      histogram of control-tick compute time (summary loop.compute_histogram)
-Everything plotted is ground truth from the simulator except the pad volts and
+The time plots are banded by the skills' phases (approach, close, lift, step, regrasp,
+roll, ...: trajectory.csv `phase`) where the CSV has them. Everything plotted is ground truth from the simulator except the pad volts and
 joints (what the boards report). Older CSVs without the fingertip columns get
 no fingertips.png / contacts.png, and a folder made from an LCM log (tactus.log.write_report:
 no ground truth) no object.png either. Needs only matplotlib.
@@ -36,11 +42,96 @@ STATES = ["disabled", "idle", "moving", "holding", "stopping", "fault", "aborted
 FINGER_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red"]
 
 
+TEXT_COLUMNS = {"state", "skill", "phase"}
+
+
 def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
-    cols = {k: [float(r[k]) if k != "state" else r[k] for r in rows] for k in rows[0]} if rows else {}
+    cols = {k: [float(r[k]) if k not in TEXT_COLUMNS else (r[k] or "") for r in rows]
+            for k in rows[0]} if rows else {}
     return cols
+
+
+# Phase bands: one colour per phase of the skills (trajectory.csv `skill`, `phase`).
+PHASE_COLOURS = {"approach": "#dbe9f6", "close": "#c6dbef", "lift": "#9ecae1",
+                 "step": "#fdd0a2", "slip check": "#fee6ce", "secure": "#fde0dd",
+                 "regrasp back-off": "#e5f5e0", "regrasp return": "#c7e9c0",
+                 "regrasp close": "#a1d99b", "relax": "#f2f0f7", "roll": "#dadaeb",
+                 "lower": "#fcbba1", "open": "#fc9272"}
+
+
+def phase_spans(c):
+    """The runs of one (skill, phase) in the CSV as (start_s, end_s, label), phases only."""
+    if "phase" not in c:
+        return []
+    t, skill, phase = c["time_s"], c["skill"], c["phase"]
+    spans, start = [], 0
+    for i in range(1, len(t) + 1):
+        if i == len(t) or (skill[i], phase[i]) != (skill[start], phase[start]):
+            if phase[start]:
+                spans.append((t[start], t[i - 1], phase[start]))
+            start = i
+    return spans
+
+
+def shade_phases(axes, spans, legend_ax=None):
+    """Phase bands behind every axis; a legend of the phases on `legend_ax`."""
+    seen = {}
+    for ax in axes:
+        for t0, t1, label in spans:
+            colour = PHASE_COLOURS.get(label, "#eeeeee")
+            patch = ax.axvspan(t0, t1, color=colour, alpha=0.6, lw=0, zorder=0)
+            seen.setdefault(label, patch)
+    if legend_ax is not None and seen:
+        legend_ax.legend(seen.values(), seen.keys(), fontsize=6, ncol=min(len(seen), 7),
+                         loc="lower left", bbox_to_anchor=(0, 1.02), frameon=False)
+
+
+def finger_groups(c, column, tolerance):
+    """Fingers whose traces of `column` (a format of f and k, over k = 1..6) stay within
+    `tolerance` of each other, as lists of 1-based fingers: one panel per group."""
+    def trace(f):
+        return [c[column.format(f=f, k=k)] for k in range(1, 7)]
+
+    groups = []
+    for f in range(1, 5):
+        for g in groups:
+            if all(abs(a - b) <= tolerance for ta, tb in zip(trace(g[0]), trace(f))
+                   for a, b in zip(ta, tb)):
+                g.append(f)
+                break
+        else:
+            groups.append([f])
+    return groups
+
+
+def fingers_label(group):
+    return ("finger " if len(group) == 1 else "fingers ") + ", ".join(map(str, group))
+
+
+def plot_per_finger(c, column, tolerance, ylabel, label, scale, title, out):
+    """One panel per group of fingers that differ (finger_groups), six traces each with
+    their own style, phase bands behind."""
+    groups = finger_groups(c, column, tolerance)
+    fig, axes = plt.subplots(len(groups), 1, figsize=(8, 1.2 + 1.9 * len(groups)), sharex=True,
+                             squeeze=False)
+    axes = [a[0] for a in axes]
+    styles = ["-", "--", "-.", ":", "-", "--"]
+    for ax, g in zip(axes, groups):
+        for k in range(1, 7):
+            ax.plot(c["time_s"], [scale * v for v in c[column.format(f=g[0], k=k)]],
+                    ls=styles[k - 1], lw=1.0, label=label.format(k=k), zorder=2)
+        ax.set_ylabel(f"{fingers_label(g)}\n{ylabel}", fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[0].legend(ncol=6, fontsize=7, loc="upper left")
+    shade_phases(axes, phase_spans(c), legend_ax=axes[0] if len(groups) > 0 else None)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle(title + ("" if len(groups) == 4 else " (identical fingers share a panel)"),
+                 y=0.995, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
 
 
 def quat_mul(a, b):
@@ -148,6 +239,7 @@ def plot_contacts(c, out):
     sph.set(xlabel="longitude atan2(y, x) [deg]", ylabel="latitude [deg]", xlim=(-195, 195), ylim=(-95, 95),
             title="contact point, object frame (o first, x last)")
     sph.set_xticks(range(-180, 181, 90))
+    shade_phases([dist], phase_spans(c))
     dist.set(xlabel="time [s]", ylabel="distance from first contact [mm]",
              title="contact point travel on the object")
     for ax in (sph, dist):
@@ -163,18 +255,7 @@ def plot_contacts(c, out):
 
 
 def plot_pads(c, out):
-    fig, axes = plt.subplots(4, 1, figsize=(8, 8), sharex=True)
-    for f in range(4):
-        for p in range(6):
-            axes[f].plot(c["time_s"], c[f"pad{f + 1}_{p + 1}_v"], label=f"pad {p + 1}")
-        axes[f].set_ylabel(f"finger {f + 1} [V]")
-        axes[f].grid(alpha=0.3)
-    axes[0].legend(ncol=6, fontsize=7, loc="upper left")
-    axes[-1].set_xlabel("time [s]")
-    fig.suptitle("Fingertip pad voltages")
-    fig.tight_layout()
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
+    plot_per_finger(c, "pad{f}_{k}_v", 0.05, "[V]", "pad {k}", 1.0, "Fingertip pad voltages", out)
 
 
 def plot_object(c, summary, out):
@@ -210,6 +291,7 @@ def plot_object(c, summary, out):
         title += f": {math.degrees(about):.2f}° about {axis_text}"
         if cmds:
             title += f" for {math.degrees(cmds[-1][2]):.2f}° commanded"
+    shade_phases([a, b], phase_spans(c), legend_ax=a)
     b.set_ylabel("rotation [deg]")
     b.set_xlabel("time [s]")
     b.grid(alpha=0.3)
@@ -221,17 +303,8 @@ def plot_object(c, summary, out):
 
 
 def plot_joints(c, out):
-    fig, axes = plt.subplots(4, 1, figsize=(8, 8), sharex=True)
-    for f in range(4):
-        for j in range(6):
-            axes[f].plot(c["time_s"], [math.degrees(v) for v in c[f"q{f + 1}_{j + 1}_rad"]], label=f"θ{j + 1}")
-        axes[f].set_ylabel(f"finger {f + 1} [deg]")
-        axes[f].grid(alpha=0.3)
-    axes[0].legend(ncol=6, fontsize=7, loc="upper left")
-    axes[-1].set_xlabel("time [s]")
-    fig.tight_layout()
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
+    plot_per_finger(c, "q{f}_{k}_rad", math.radians(0.5), "[deg]", "θ{k}", 180.0 / math.pi,
+                    "Joint angles", out)
 
 
 def plot_states(c, out):
@@ -240,6 +313,7 @@ def plot_states(c, out):
     ax.step(c["time_s"], idx, where="post")
     ax.set_yticks(range(len(STATES)))
     ax.set_yticklabels(STATES)
+    shade_phases([ax], phase_spans(c), legend_ax=ax)
     ax.set_xlabel("time [s]")
     ax.grid(alpha=0.3)
     fig.tight_layout()
@@ -280,6 +354,21 @@ def plot_timing(summary, out):
     plt.close(fig)
 
 
+def key_frames(frames_dir):
+    """The key frames in the order they were drawn: frames.json where the run wrote it,
+    else start first, end last and the rest by name (stepNN_..., frameNNNN)."""
+    if not os.path.isdir(frames_dir):
+        return []
+    pngs = {f for f in os.listdir(frames_dir) if f.endswith(".png")}
+    index = os.path.join(frames_dir, "frames.json")
+    if os.path.exists(index):
+        with open(index) as f:
+            listed = [e["file"] for e in json.load(f) if e.get("file") in pngs]
+        return listed + sorted(pngs - set(listed))
+    rank = {"start.png": 0, "end.png": 2}
+    return sorted(pngs, key=lambda f: (rank.get(f, 1), f))
+
+
 def fmt(v):
     if v is None:
         return "—"
@@ -296,12 +385,84 @@ def deg(v):
     return None if v is None else round(math.degrees(v), 3)
 
 
+def plot_sweep(sweep, out):
+    """A sweep at a glance: the rotation error's histogram, success by seed, wall time per run."""
+    runs = sweep.get("runs", [])
+    seeds = [r.get("seed") for r in runs]
+    errors = [math.degrees(r["rotation_error_rad"]) for r in runs
+              if isinstance(r.get("rotation_error_rad"), (int, float))]
+    fig, (hist, ok, wall) = plt.subplots(3, 1, figsize=(8, 8.5))
+    if errors:
+        hist.hist(errors, bins=min(30, max(5, len(errors) // 2)), color="tab:blue")
+        mean = sum(errors) / len(errors)
+        hist.axvline(mean, color="k", ls="--", lw=0.8, label=f"mean {mean:.2f}°")
+        hist.legend(fontsize=8)
+    else:
+        hist.text(0.5, 0.5, "no rotation error measured (no rotate steps with an axis)",
+                  ha="center", transform=hist.transAxes)
+    hist.set(xlabel="rotation error about the axis [deg]", ylabel="runs",
+             title="Rotation error (measured − commanded, ground truth)")
+    colours = ["tab:green" if r.get("success") else "tab:red" for r in runs]
+    x = list(range(len(runs)))
+    ok.bar(x, [1] * len(runs), color=colours, width=0.9)
+    ok.set_yticks([])
+    ok.set_xticks(x if len(x) <= 40 else x[::max(1, len(x) // 20)])
+    ok.set_xticklabels([str(seeds[i]) for i in ok.get_xticks()], fontsize=7, rotation=90)
+    n_ok = sum(1 for r in runs if r.get("success"))
+    ok.set(xlabel="seed", title=f"Success by seed: {n_ok} of {len(runs)} (green: success, "
+                                "red: not)")
+    wall.bar(x, [r.get("wall_time_s") or 0.0 for r in runs], color="tab:gray", width=0.9)
+    wall.set_xticks(ok.get_xticks())
+    wall.set_xticklabels([str(seeds[i]) for i in ok.get_xticks()], fontsize=7, rotation=90)
+    wall.set(xlabel="seed", ylabel="wall time [s]", title="Time per run (this machine)")
+    for ax in (hist, wall):
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+
+
+def sweep_report(d):
+    """sweep.json's folder: sweep.png and an index.html with the aggregate and the runs."""
+    with open(os.path.join(d, "sweep.json")) as f:
+        sweep = json.load(f)
+    plot_sweep(sweep, os.path.join(d, "sweep.png"))
+    head = sweep.get("sweep", {})
+    agg = sweep.get("aggregate", {})
+    name = html.escape(str(head.get("scenario", "?")))
+    rows = "".join(
+        f"<tr><td>{html.escape(str(r.get('seed')))}</td><td>{html.escape(str(r.get('status')))}"
+        f"</td><td>{html.escape(str(r.get('outcome')))}</td><td>{fmt(r.get('success'))}</td>"
+        f"<td>{fmt(deg(r.get('rotation_error_rad')))}</td><td>{fmt(r.get('wall_time_s'))}</td>"
+        + (f"<td><a href='{html.escape(r['summary'])}'>summary</a></td>" if r.get("summary")
+           else "<td></td>") + "</tr>"
+        for r in sweep.get("runs", []))
+    page = ["<!doctype html><html><head><meta charset='utf-8'><title>tactus sweep: "
+            f"{name}</title><style>body{{font-family:sans-serif;max-width:1000px;margin:auto}} "
+            "td,th{padding:2px 8px;border-bottom:1px solid #ddd;text-align:left} "
+            "img{max-width:100%}</style></head><body>",
+            f"<h1>Sweep {name}</h1><table>"]
+    page += [f"<tr><th>{html.escape(str(k))}</th><td>{html.escape(fmt(v))}</td></tr>"
+             for k, v in agg.items() if not isinstance(v, dict)]
+    page.append("</table><img src='sweep.png'><h2>Runs</h2><table><tr><th>seed</th>"
+                "<th>status</th><th>outcome</th><th>success</th><th>error [deg]</th>"
+                "<th>wall [s]</th><th></th></tr>" + rows + "</table>"
+                "<p><a href='sweep.json'>sweep.json</a></p></body></html>")
+    with open(os.path.join(d, "index.html"), "w") as f:
+        f.write("\n".join(page))
+    print(os.path.join(d, "index.html"))
+    return 0
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if len(argv) != 1 or argv[0] in ("-h", "--help"):
         print(__doc__)
         return 2
     d = argv[0]
+    if os.path.exists(os.path.join(d, "sweep.json")) and not os.path.exists(
+            os.path.join(d, "summary.json")):
+        return sweep_report(d)
     summary_path, csv_path = os.path.join(d, "summary.json"), os.path.join(d, "trajectory.csv")
     for p in (summary_path, csv_path):
         if not os.path.exists(p):
@@ -336,7 +497,7 @@ def main(argv=None):
     make("timing.png", "Loop timing", "Compute time of each control tick on this machine (machine-dependent).",
          plot_timing, summary)
     frames_dir = os.path.join(d, "frames")
-    frames = sorted(f for f in os.listdir(frames_dir) if f.endswith(".png")) if os.path.isdir(frames_dir) else []
+    frames = key_frames(frames_dir)
     obj = summary.get("object", {})
     loop = summary.get("loop", {})
     axis = obj.get("rotation_axis") or [0.0, 0.0, 1.0]

@@ -2,7 +2,10 @@
 // while a motion holds the lease, and each step judged from its ack, the
 // supervisor's state and its timeout (docs/scenarios.md "Format").
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ostream>
 
 #include <tactus_lcm/command_ack_t.hpp>
@@ -105,12 +108,46 @@ std::int64_t ScenarioDriver::Publish(control::Command c) {
   return c.seq;
 }
 
+// How far the run is, 0..1, by simulated time against the steps' budgets (a wait's
+// duration, a command's timeout): a finished step counts whole, a step in flight by the
+// skill's own progress where it tells (rotate: the completed steps' angle), else by the time
+// since it was sent over its timeout.
+double ScenarioDriver::Fraction(double now) const {
+  const control::Supervisor::Activity a = rig_->daemon().supervisor().activity();
+  double total = 0.0, done = 0.0;
+  for (std::size_t i = 0; i < run_.size(); ++i) {
+    const ScenarioStep& st = sc_->steps[i];
+    double budget = st.is_wait ? st.duration_s : st.timeout_s;
+    if (!(budget > 0.0) || !std::isfinite(budget)) budget = 1.0;
+    total += budget;
+    if (run_[i].finished) {
+      done += budget;
+    } else if (run_[i].sent) {
+      double f = std::clamp((now - reports_[i].sent_s) / budget, 0.0, 1.0);
+      if (!st.is_wait && a.of.progress >= 0.0 &&
+          std::strcmp(a.skill, control::CommandKindName(st.command.kind)) == 0)
+        f = std::min(a.of.progress, 1.0);
+      done += f * budget;
+    }
+  }
+  return total > 0.0 ? done / total : 1.0;
+}
+
 void ScenarioDriver::Progress(double t_s, const std::string& text) const {
   if (options_->progress == nullptr) return;
-  std::size_t done = 0;
-  for (const auto& s : run_) done += s.finished;
-  char head[64];
-  std::snprintf(head, sizeof head, "scenario: [%8.3f s] %3zu%% ", t_s, 100 * done / run_.size());
+  const double p = Fraction(t_s);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  char head[96];
+  int n = std::snprintf(head, sizeof head, "scenario: [%8.3f s] %3d%% ", t_s,
+                        static_cast<int>(std::floor(100.0 * p)));
+  // The time left at the wall-clock rate so far (an estimate: steps often end before
+  // their timeouts).
+  if (p > 0.01 && p < 1.0 && wall_s > 1.0 && n > 0) {
+    const int eta_s = static_cast<int>(std::lround(wall_s * (1.0 - p) / p));
+    std::snprintf(head + n, sizeof head - static_cast<std::size_t>(n), "(ETA %dm%02ds) ",
+                  eta_s / 60, eta_s % 60);
+  }
   *options_->progress << head << text << '\n';
 }
 
@@ -119,6 +156,8 @@ void ScenarioDriver::KeyFrame(const std::string& label) const {
 }
 
 void ScenarioDriver::Start() {
+  wall_start_ = std::chrono::steady_clock::now();
+  last_line_ = wall_start_;
   Progress(0.0, "'" + sc_->name + "': " + std::to_string(sc_->steps.size()) + " steps, seed " +
                     std::to_string(rig_->config().seed) + ", object " +
                     AcquireObjectName(sc_->object));
@@ -133,6 +172,16 @@ bool ScenarioDriver::BeforeTick() {
   if (state != last_state_) {
     Progress(now, std::string("state ") + StateName(last_state_) + " -> " + StateName(state));
     last_state_ = state;
+    last_line_ = std::chrono::steady_clock::now();
+  } else if (options_->progress != nullptr) {
+    // A long motion is one state: a line every few seconds of wall time says what it does.
+    const auto wall = std::chrono::steady_clock::now();
+    if (wall - last_line_ >= std::chrono::seconds(5)) {
+      const control::Supervisor::Activity a = daemon.supervisor().activity();
+      Progress(now, std::string(*a.skill != '\0' ? a.skill : StateName(state)) +
+                        (*a.of.phase != '\0' ? std::string(": ") + a.of.phase : ""));
+      last_line_ = wall;
+    }
   }
   JudgeInFlight(now, state);
   // Steps interrupted by a later one no longer block "after previous".

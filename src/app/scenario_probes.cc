@@ -258,6 +258,7 @@ void ScenarioProbes::Finish(const Scenario& sc, const Daemon& daemon, const sim:
   r->rotation_commanded_rad = axis_.commanded_rad;
   if (rotation_) {
     r->rotation_about_axis_rad = rotation_->about_axis_rad();
+    r->rotation_axis_P = axis_.axis_P;
     r->off_axis_rotation_rad = rotation_->off_axis_rad();
   }
   if (r->rotation_commanded_rad)  // only with an axis, so with a rotation probe

@@ -8,6 +8,7 @@
 //     tactus/app/scenario_probes.h, fed after each tick;
 //   - TrajectoryCsv (scenario_csv.cc) and BuildSummaryJson (scenario_summary.cc).
 // All on the runner's thread, between lockstep ticks; docs/scenarios.md.
+#include <chrono>
 #include <cstddef>
 #include <fstream>
 #include <memory>
@@ -79,8 +80,11 @@ class ScenarioDriver {
   void AfterTick();
   /// The first step of `kind` (not a wait) sent and not finished, if any.
   std::optional<std::size_t> InFlight(control::CommandKind kind) const;
-  /// One progress line at sim time `t_s` (nothing when quiet).
+  /// One progress line at sim time `t_s` (nothing when quiet): the percentage by
+  /// simulated time (Fraction) and the time left at the wall-clock rate so far.
   void Progress(double t_s, const std::string& text) const;
+  /// How far the run is at sim time `now`, 0..1 (docs/scenarios.md, "Progress").
+  double Fraction(double now) const;
   /// Ends the run ("completed" unless a step failed, the "end" key frame)
   /// and moves the steps, the outcome and the heartbeats into `r`.
   void Finish(ScenarioResult* r);
@@ -122,6 +126,7 @@ class ScenarioDriver {
   double end_at_s_ = -1.0;  // set when the steps are over: run settle_s more
   double next_frame_s_;
   int frame_index_ = 0;
+  std::chrono::steady_clock::time_point wall_start_, last_line_;  // progress lines
 };
 
 /// Every ground-truth probe of a run, fed after each tick.
