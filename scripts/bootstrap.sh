@@ -47,6 +47,8 @@ PACKAGES=(
   "rt-tests            cyclictest, for scripts/latency_vs_cyclictest.sh"
   "python3-matplotlib  the plots of scenario reports (scripts/tactus_report.py)"
   "python3-yaml        results/families.yaml (scripts/results.py, make results)"
+  "chromium            headless browser of tactus-view's test (software WebGL)"
+  "chromium-driver     drives it (the test's selenium)"
 )
 
 # With --slurm only: a Slurm controller, node daemon and client, and munge
@@ -108,8 +110,8 @@ python_env() {
     echo "bootstrap: python3 -m venv .venv"
     "$base" -m venv "$VENV"
   fi
-  echo "bootstrap: pip install ./python[plot] ${PIP_EXTRA[*]} into .venv"
-  if ! "$VENV/bin/python" -m pip install -q --disable-pip-version-check "$ROOT/python[plot]" \
+  echo "bootstrap: pip install ./python[plot,view,record,test] ${PIP_EXTRA[*]} into .venv"
+  if ! "$VENV/bin/python" -m pip install -q --disable-pip-version-check "$ROOT/python[plot,view,record,test]" \
        "${PIP_EXTRA[@]}"; then
     echo "bootstrap: pip install into .venv failed (see above)" >&2
     exit 1

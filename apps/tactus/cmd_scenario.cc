@@ -5,14 +5,19 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <cstdio>
 #include <iostream>
+#include <numbers>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.h"
 #include "tactus/app/daemon.h"
 #include "tactus/app/scenario.h"
+#include "tactus/comms/lcm_node.h"
 #include "tactus/core/error.h"
 #include "tactus/core/log.h"
 #include "tactus/render/image.h"
@@ -26,10 +31,14 @@ struct ScenarioArgs {
   std::string file;
   std::string csv;
   std::string lcmlog;
+  std::string mcap;
+  bool live = false;
+  std::string live_url = comms::kDefaultLcmUrl;
+  double live_rate = 1.0;
   std::string out;
   std::string render_dir;
   std::string report_dir;
-  std::string camera = "perspective";
+  std::string camera = "finger1";  // close on the grasp (perspective: the whole bench)
   double frame_period_s = 0.0;
   bool quiet = false;
   bool no_csv = false;
@@ -70,6 +79,11 @@ class KeyFrameWriter {
     const std::string file = (dir_ / (label + ".png")).string();
     render::WritePng(image, file);
     files_.push_back(file);
+    // frames.json: the frames in the order they were drawn, with their sim time (the
+    // report shows them so; file names alone sort "end" first).
+    index_.push_back(
+        nlohmann::json{{"label", label}, {"file", label + ".png"}, {"time_s", daemon.time_s()}});
+    std::ofstream(dir_ / "frames.json") << nlohmann::json(index_).dump(1) << '\n';
   }
   const std::vector<std::string>& files() const { return files_; }
 
@@ -79,6 +93,7 @@ class KeyFrameWriter {
   render::BenchScene scene_;
   render::Renderer renderer_;
   std::vector<std::string> files_;
+  std::vector<nlohmann::json> index_;
 };
 
 void PrintText(const app::ScenarioResult& r) {
@@ -86,8 +101,18 @@ void PrintText(const app::ScenarioResult& r) {
   if (!r.reason.empty()) std::cout << " — " << r.reason;
   std::cout << "\nsteps:";
   for (const auto& s : r.steps) std::cout << ' ' << s.name << '=' << s.result;
-  std::cout << "\nobject: translation " << r.translation_m.norm() << " m, rotation "
-            << r.rotation_angle_rad << " rad"
+  // The rotation about the commanded axis, unwrapped (a full turn reads 360°, not its net
+  // angle), with the net rotation beside it.
+  char rotation[160];
+  const double deg = 180.0 / std::numbers::pi;
+  if (r.rotation_about_axis_rad && r.rotation_axis_P)
+    std::snprintf(rotation, sizeof rotation, "%.2f° about (%.3g, %.3g, %.3g) (net %.2f°)",
+                  *r.rotation_about_axis_rad * deg, r.rotation_axis_P->x(),
+                  r.rotation_axis_P->y(), r.rotation_axis_P->z(), r.rotation_angle_rad * deg);
+  else
+    std::snprintf(rotation, sizeof rotation, "%.2f°", r.rotation_angle_rad * deg);
+  std::cout << "\nobject: translation " << 1000.0 * r.translation_m.norm() << " mm, rotation "
+            << rotation
             << (r.dropped ? ", DROPPED: " + r.drop_reason : ", not dropped") << "\nmax pad force "
             << r.max_pad_force_n << " N; final state "
             << control::SupervisorStateName(r.final_state) << "; sim " << r.sim_time_s << " s in "
@@ -123,6 +148,15 @@ void RunScenarioCommand(const GlobalOptions& g, const ScenarioArgs& a) {
   opt.progress = a.quiet ? nullptr : &std::cerr;
   opt.csv_path = a.csv;
   opt.lcmlog_path = a.lcmlog;
+  if (a.live) opt.live_url = a.live_url;
+  opt.live_rate = a.live_rate;
+  // --mcap: the run as an LCM log first (beside the MCAP file unless --lcmlog names one),
+  // converted by the Python package's recorder once the run is over.
+  std::string mcap_log;
+  if (!a.mcap.empty()) {
+    if (opt.lcmlog_path.empty()) opt.lcmlog_path = a.mcap + ".lcmlog";
+    mcap_log = opt.lcmlog_path;
+  }
   std::filesystem::path out;
   if (!a.out.empty()) {
     out = a.out;
@@ -146,7 +180,18 @@ void RunScenarioCommand(const GlobalOptions& g, const ScenarioArgs& a) {
     };
     opt.frame_period_s = a.frame_period_s;
   }
-  const app::ScenarioResult r = app::RunScenario(sc, opt);
+  app::ScenarioResult r = app::RunScenario(sc, opt);
+  if (!a.mcap.empty()) {
+    const bool ok = RunProjectPython(
+        g, {"-m", "tactus.record", "--from-log", mcap_log, "--out", a.mcap, "--data-dir",
+            DataPath(g, ".")},
+        "tactus.record (--mcap " + a.mcap + ")");
+    if (a.lcmlog.empty()) {  // only the MCAP was asked for
+      std::filesystem::remove(mcap_log);
+      r.lcmlog_file.clear();
+    }
+    if (ok) log::kProgram.Logf(log::Level::kInfo, "scenario: MCAP %s", a.mcap.c_str());
+  }
   if (!r.lcmlog_file.empty())
     log::kProgram.Logf(log::Level::kInfo, "scenario: LCM log %s, %llu messages",
                        r.lcmlog_file.c_str(), static_cast<unsigned long long>(r.lcmlog_messages));
@@ -159,25 +204,14 @@ void RunScenarioCommand(const GlobalOptions& g, const ScenarioArgs& a) {
     if (!f) throw Error("cannot write " + (out / "summary.json").string());
   }
   if (!a.report_dir.empty()) {
-    // Plots and the page come from a small matplotlib tool, on the project's Python: .venv
-    // (scripts/bootstrap.sh), else $TACTUS_PYTHON, else python3.
-    const std::string tool = DataPath(g, "scripts/tactus_report.py");
-    const char* env_python = std::getenv("TACTUS_PYTHON");
-    const std::string venv = DataPath(g, ".venv/bin/python");
-    const std::string python = env_python != nullptr && *env_python != '\0' ? env_python
-                               : std::filesystem::exists(venv)             ? venv
-                                                                           : "python3";
-    const std::string cmd =
-        "'" + python + "' '" + tool + "' '" + out.string() + "' > /dev/null";
-    if (std::system(cmd.c_str()) != 0)
-      log::kProgram.Logf(log::Level::kWarning,
-                         "the report's plots were not made (%s needs %s with matplotlib: "
-                         "scripts/bootstrap.sh makes .venv); summary, trajectory and frames are "
-                         "in %s",
-                         tool.c_str(), python.c_str(), out.string().c_str());
-    else
+    if (RunReportTool(g, out.string()))
       log::kProgram.Logf(log::Level::kInfo, "scenario: report %s",
                          (out / "index.html").string().c_str());
+    else
+      log::kProgram.Logf(log::Level::kWarning,
+                         "the report's plots were not made; summary, trajectory and frames are "
+                         "in %s",
+                         out.string().c_str());
   }
   if (g.json) {
     std::cout << r.json << '\n';
@@ -196,6 +230,15 @@ void RegisterScenarioCommands(CLI::App& app, GlobalOptions& g) {
       "run a scenario file headless (lockstep, in-process daemon) and print its summary");
   cmd->add_option("file", a->file, "scenario YAML (docs/scenarios.md)")->required();
   cmd->add_option("--csv", a->csv, "write the trajectory CSV here");
+  cmd->add_option("--mcap", a->mcap,
+                  "record the run as MCAP with Foxglove schemas here (tactus.record, .venv)");
+  cmd->add_flag("--live", a->live,
+                "also publish the run's LCM messages on --live-url, run at real time: watch it "
+                "with tactus-view");
+  cmd->add_option("--live-url", a->live_url, "with --live: the LCM URL (default tactus's, ttl=0)");
+  cmd->add_option("--live-rate", a->live_rate,
+                  "with --live: run at this many times real time (default 1)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--lcmlog", a->lcmlog,
                   "record the run's LCM messages here (lcm-logger's format, sim-time stamps)");
   cmd->add_option("--out", a->out,
@@ -205,7 +248,8 @@ void RegisterScenarioCommands(CLI::App& app, GlobalOptions& g) {
   cmd->add_option("--report", a->report_dir,
                   "write a report folder: summary, trajectory, key frames, plots, index.html");
   cmd->add_option("--camera", a->camera,
-                  "camera preset for --render (perspective, top, finger1..4)");
+                  "camera preset for --render (finger1..4, perspective, top; default finger1, "
+                  "close on the grasp)");
   cmd->add_option("--frame-period", a->frame_period_s,
                   "with --render: also a frame every this many seconds of sim time")
       ->check(CLI::NonNegativeNumber);

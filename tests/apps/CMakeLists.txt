@@ -39,6 +39,24 @@ add_test(NAME ScenarioLcmlogReadsBack
   COMMAND ${TACTUS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/scenario_lcmlog_test.py
           $<TARGET_FILE:tactus_cli> ${PROJECT_SOURCE_DIR}/config/scenarios/acquire_ball.yaml)
 set_tests_properties(ScenarioLcmlogReadsBack PROPERTIES LABELS "python" TIMEOUT 120)
+# tactus-view in headless Chromium against a scenario run live: the bench drawn, the hand
+# moving (the screenshots stay in build/view).
+add_test(NAME ViewInTheBrowser
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.sh $<TARGET_FILE:tactus_cli> ${TACTUS_PYTHON}
+          ${PROJECT_BINARY_DIR}/view)
+set_tests_properties(ViewInTheBrowser PROPERTIES LABELS "e2e;python" SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+# `tactus scenario --mcap`: the run as MCAP with Foxglove schemas, read back.
+add_test(NAME ScenarioMcapReadsBack
+  COMMAND ${TACTUS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/mcap_test.py
+          $<TARGET_FILE:tactus_cli> ${PROJECT_SOURCE_DIR}/config/scenarios/acquire_ball.yaml)
+set_tests_properties(ScenarioMcapReadsBack PROPERTIES LABELS "python" TIMEOUT 180)
+# The report a person reads (docs/scenarios.md, "Reports"): a short rotation with regrasps.
+add_test(NAME ScenarioReportReadsAtAGlance
+  COMMAND ${TACTUS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/report_test.py
+          $<TARGET_FILE:tactus_cli>
+          ${PROJECT_SOURCE_DIR}/config/scenarios/ci/rotate_ball_z_30_open_loop.yaml
+          ${PROJECT_SOURCE_DIR}/config/scenarios/acquire_ball.yaml)
+set_tests_properties(ScenarioReportReadsAtAGlance PROPERTIES LABELS "python" TIMEOUT 300)
 # The Java types of lcm-spy match: only where they are built (a JDK and liblcm-java).
 get_property(TACTUS_LCM_TYPES_JAR GLOBAL PROPERTY TACTUS_LCM_TYPES_JAR)
 if(TACTUS_LCM_TYPES_JAR)
