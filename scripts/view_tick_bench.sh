@@ -27,23 +27,26 @@ netns_up "tactus-viewbench-$$"
 
 run() {  # run NAME WITH_VIEW
   local log; log=$(mktemp)
-  in_ns "$BUILD/apps/tactusd/tactusd" --lcm-url "$URL" > "$log" 2>&1 &
+  # ip netns exec itself, not the in_ns function: $! must be the process, not a subshell.
+  ip netns exec "$NS" "$BUILD/apps/tactusd/tactusd" --lcm-url "$URL" > "$log" 2>&1 &
   local daemon=$!
   sleep 1
   in_ns "$BUILD/apps/tactus/tactus" send enable --lcm-url "$URL" > /dev/null
   local extra=()
   if [ "$2" = 1 ]; then
-    in_ns "$ROOT/.venv/bin/tactus-view" --lcm-url "$URL" --port 8767 --data-dir "$ROOT" \
+    ip netns exec "$NS" "$ROOT/.venv/bin/tactus-view" --lcm-url "$URL" --port 8767 --data-dir "$ROOT" \
       --exit-after-s $((DURATION + 30)) > /dev/null 2>&1 &
     extra+=($!)
     sleep 2
-    in_ns "$PY" - "$DURATION" <<'PYEOF' &
+    ip netns exec "$NS" "$PY" - "$DURATION" <<'PYEOF' &
 import sys, time
+duration = float(sys.argv[1])
+sys.argv = ["view_tick_bench", "http://127.0.0.1:8767", "/tmp"]  # what the test module reads
 sys.path.insert(0, "tests/python")
 from view_browser_test import browser
 d = browser()
 d.get("http://127.0.0.1:8767")
-time.sleep(float(sys.argv[1]))
+time.sleep(duration)
 d.quit()
 PYEOF
     extra+=($!)
