@@ -82,7 +82,8 @@ class KeyFrameWriter {
     // frames.json: the frames in the order they were drawn, with their sim time (the
     // report shows them so; file names alone sort "end" first).
     index_.push_back(
-        nlohmann::json{{"label", label}, {"file", label + ".png"}, {"time_s", daemon.time_s()}});
+        nlohmann::json{{"label", label}, {"file", label + ".png"}, {"time_s", daemon.time_s()},
+                       {"camera", camera_}});
     std::ofstream(dir_ / "frames.json") << nlohmann::json(index_).dump(1) << '\n';
   }
   const std::vector<std::string>& files() const { return files_; }

@@ -5,8 +5,9 @@
     tactus-view --log session.lcmlog     # a recorded session, with a time slider
     then open http://127.0.0.1:8080
 
-It draws the four PUMAs from models/ with their meshes at the joints status reports, each
-fingertip ball coloured by its largest pad force, the object where the controller believes
+It draws the four PUMAs from models/ with their meshes at the joints status reports, the six
+pads of every fingertip coloured by their force (config/haptics.yaml's layout and curve) and
+each fingertip ball by its largest, the object where the controller believes
 it is (TACTUS_OBJECT) and, on the simulator, where it really is (TACTUS_SIM_TRUTH, drawn as a
 wireframe), the contact points and normals the controller computes, and the planned
 fingertip paths of the latest plan (TACTUS_TRAJECTORY); an overlay gives the supervisor's
@@ -61,6 +62,34 @@ class Bench:
             self.stations.append(X)
         self.tip_radius = [float(_length(f, "tip_radius", f"{testbed}: fingers[{i}]"))
                            for i, f in enumerate(cfg["fingers"])]
+        # The pads on each tip ball (config/haptics.yaml: (u, v) arc lengths on its chart) and
+        # the sensors' curve, V = s (F / 1 N)^p up to saturation (docs/haptics.md).
+        haptics = self.data_dir / "config" / "haptics.yaml"
+        with open(haptics) as f:
+            h = yaml.safe_load(f)
+        self.pads = [(float(_length(p, "u", f"{haptics}: pads[{k}]")),
+                      float(_length(p, "v", f"{haptics}: pads[{k}]")))
+                     for k, p in enumerate(h["pads"])]
+        cal = h["calibration"]
+        self.pad_sensitivity_v = float(cal.get("sensitivity_v", 1.0))
+        self.pad_exponent = float(cal.get("exponent", 1.0))
+
+    def pad_force_n(self, volts):
+        """A pad's force from its volts, by the sensors' curve [N]."""
+        return (max(volts, 0.0) / self.pad_sensitivity_v) ** (1.0 / self.pad_exponent)
+
+    def pad_points(self, X_Pf, finger):
+        """The pads' centres on finger `finger`'s tip ball, palm frame, from its fingertip
+        pose X_Pf: F = f − r_f x, p = F + r_f (cos u cos v, cos u sin v, sin u), with u, v
+        the pads' arc lengths over r_f."""
+        r = self.tip_radius[finger]
+        F = X_Pf[:3, 3] - r * X_Pf[:3, 0]
+        out = []
+        for u_m, v_m in self.pads:
+            u, v = u_m / r, v_m / r
+            local = r * np.array([math.cos(u) * math.cos(v), math.cos(u) * math.sin(v), math.sin(u)])
+            out.append(F + X_Pf[:3, :3] @ local)
+        return out
 
 
 def _length(d, key, where):
@@ -238,13 +267,16 @@ class View:
         self.truth = None
         self.contacts = scene.add_point_cloud("/contacts", np.zeros((0, 3)), (255, 0, 255),
                                               point_size=0.012, point_shape="circle")
+        self.pads = scene.add_point_cloud("/pads", np.zeros((0, 3)), (0, 200, 0),
+                                          point_size=0.006, point_shape="circle")
         self.normals = None
         self.plan_id = None
         self.plan_lines = None
         gui = server.gui
         self.overlay = gui.add_markdown("waiting for the daemon's status ...")
         self.plot = None
-        self.drawn_version = -1
+        self._plotted_at = 0.0
+        self.drawn_version = None
 
     def _object(self, o, name, colour, wireframe, opacity):
         scene = self.server.scene
@@ -257,14 +289,23 @@ class View:
 
     def draw(self, bus):
         with bus.lock:
-            if bus.version == self.drawn_version:
+            if (id(bus), bus.version) == self.drawn_version:  # a log seeks back with a new bus
                 return
-            self.drawn_version = bus.version
+            self.drawn_version = (id(bus), bus.version)
             status, obj, skill, truth, plan = bus.status, bus.object, bus.skill, bus.truth, bus.plan
             history = {k: list(v) for k, v in bus.history.items()}
         if status is not None:
+            points, colours = [], []
             for f, arm in enumerate(self.arms):
-                arm.update_cfg(np.asarray(status.joints[f]))
+                q = np.asarray(status.joints[f])
+                arm.update_cfg(q)
+                self.fk.update_cfg(q)
+                X_Pf = self.bench.stations[f] @ self.fk.get_transform(self.bench.tip_link,
+                                                                       self.bench.base_link)
+                points += self.bench.pad_points(X_Pf, f)
+                colours += [force_colour(self.bench.pad_force_n(v)) for v in status.pad_volts[f]]
+            self.pads.points = np.asarray(points)
+            self.pads.colors = np.asarray(colours, dtype=np.uint8)
         if obj is not None:
             if self.estimate is None:
                 self.estimate = self._object(obj, "/object/estimate", (90, 140, 230), False, 0.55)
@@ -319,8 +360,11 @@ class View:
                 "/plan", np.asarray(segs), (255, 140, 0), thickness=2.0, thickness_units="screen")
 
     def _draw_plot(self, h):
-        if len(h["t"]) < 2:
+        # Twice a second: the whole history goes to the browser with each update.
+        now = time.monotonic()
+        if len(h["t"]) < 2 or now - self._plotted_at < 0.5:
             return
+        self._plotted_at = now
         from viser import uplot
 
         estimate = np.degrees(np.unwrap(np.radians(np.asarray(h["estimate"], dtype=float))))

@@ -45,6 +45,12 @@ add_test(NAME ViewInTheBrowser
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.sh $<TARGET_FILE:tactus_cli> ${TACTUS_PYTHON}
           ${PROJECT_BINARY_DIR}/view)
 set_tests_properties(ViewInTheBrowser PROPERTIES LABELS "e2e;python" SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+# tactus-view's log source (--log): seeking a lockstep run's log, the pads' geometry.
+add_test(NAME ViewReplaysALog
+  COMMAND ${TACTUS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/view_log_test.py
+          $<TARGET_FILE:tactus_cli> ${PROJECT_SOURCE_DIR}/config/scenarios/acquire_ball.yaml
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(ViewReplaysALog PROPERTIES LABELS "python" TIMEOUT 120)
 # `tactus scenario --mcap`: the run as MCAP with Foxglove schemas, read back.
 add_test(NAME ScenarioMcapReadsBack
   COMMAND ${TACTUS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/mcap_test.py

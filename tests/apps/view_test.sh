@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tactus-view against a lockstep scenario run live (tactus scenario --live, real time) over
+# tactus-view against a lockstep scenario run live (tactus scenario --live, slowed) over
 # UDP multicast, in a network namespace the test creates, watched by headless Chromium:
 # tests/python/view_browser_test.py. The screenshots stay in OUT. Exits 77 (skipped) without
 # root, Chromium or the view's Python packages, 1 instead under TACTUS_REQUIRE_NETNS=1.
@@ -32,7 +32,8 @@ PID=$!
 for _ in $(seq 1 100); do grep -q "tactus-view: http" "$LOG" && break; sleep 0.2; done
 grep -q "tactus-view: http" "$LOG" || fail "tactus-view did not start"
 in_ns "$PYTHON" "$HERE/../python/view_browser_test.py" "http://127.0.0.1:$PORT" "$OUT" \
-  "$TACTUS" scenario "$SRC/config/scenarios/acquire_ball.yaml" --live --live-url "$URL" --quiet ||
+  "$TACTUS" scenario "$SRC/config/scenarios/acquire_ball.yaml" --live --live-url "$URL" \
+  --live-rate 0.2 --quiet ||
   fail "the view in the browser"
 kill "$PID"; wait "$PID" 2>/dev/null; PID=""
 echo "1 passed, 0 failed"

@@ -60,6 +60,7 @@ class Report(unittest.TestCase):
         index = json.loads((self.dir / "frames" / "frames.json").read_text())
         self.assertEqual(index[0]["label"], "start")
         self.assertEqual(index[-1]["label"], "end")
+        self.assertEqual({e["camera"] for e in index}, {"finger1"})  # the close view by default
         times = [e["time_s"] for e in index]
         self.assertEqual(times, sorted(times))
         page = (self.dir / "index.html").read_text()
