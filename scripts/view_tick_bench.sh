@@ -46,15 +46,19 @@ sys.path.insert(0, "tests/python")
 from view_browser_test import browser
 d = browser()
 d.get("http://127.0.0.1:8767")
-time.sleep(duration)
-d.quit()
+try:
+    time.sleep(duration - 3)  # quits before the daemon stops
+finally:
+    d.quit()
 PYEOF
     extra+=($!)
   fi
   PIDS=("$daemon" "${extra[@]:-}")
   sleep "$DURATION"
+  # The browser's script quits Chromium itself when its time is up: wait for it (killing
+  # it first would leave Chromium running), then stop the viewer and the daemon.
+  if [ "$2" = 1 ]; then wait "${extra[1]}" 2>/dev/null || true; kill "${extra[0]}" 2>/dev/null || true; fi
   kill -TERM "$daemon"; wait "$daemon" || true
-  for p in "${extra[@]:-}"; do [ -n "$p" ] && { kill "$p" 2>/dev/null || true; wait "$p" 2>/dev/null || true; }; done
   PIDS=()
   echo "$1: $(grep -o 'loop: .*' "$log")"
   rm -f "$log"

@@ -40,11 +40,12 @@ add_test(NAME ScenarioLcmlogReadsBack
           $<TARGET_FILE:tactus_cli> ${PROJECT_SOURCE_DIR}/config/scenarios/acquire_ball.yaml)
 set_tests_properties(ScenarioLcmlogReadsBack PROPERTIES LABELS "python" TIMEOUT 120)
 # tactus-view in headless Chromium against a scenario run live: the bench drawn, the hand
-# moving (the screenshots stay in build/view).
+# moving (the screenshots stay in build/view). Not serial: its own namespace and port, and it
+# takes screenshots until the hand has moved, however loaded the machine.
 add_test(NAME ViewInTheBrowser
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.sh $<TARGET_FILE:tactus_cli> ${TACTUS_PYTHON}
           ${PROJECT_BINARY_DIR}/view)
-set_tests_properties(ViewInTheBrowser PROPERTIES LABELS "e2e;python" SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+set_tests_properties(ViewInTheBrowser PROPERTIES LABELS "e2e;python" SKIP_RETURN_CODE 77 TIMEOUT 300)
 # tactus-view's log source (--log): seeking a lockstep run's log, the pads' geometry.
 add_test(NAME ViewReplaysALog
   COMMAND ${TACTUS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/view_log_test.py

@@ -27,7 +27,9 @@ VIEW=$(dirname "$PYTHON")/tactus-view
 [ -x /usr/bin/chromium ] && [ -x /usr/bin/chromedriver ] ||
   skip "no /usr/bin/chromium and chromedriver (scripts/bootstrap.sh installs chromium, chromium-driver)"
 netns_up "tactus-view-$$"
-in_ns "$VIEW" --lcm-url "$URL" --port "$PORT" --data-dir "$SRC" --exit-after-s 240 > "$LOG" 2>&1 &
+# ip netns exec itself, not the in_ns function: $! must be tactus-view, not a subshell.
+ip netns exec "$NS" "$VIEW" --lcm-url "$URL" --port "$PORT" --data-dir "$SRC" --exit-after-s 240 \
+  > "$LOG" 2>&1 &
 PID=$!
 for _ in $(seq 1 100); do grep -q "tactus-view: http" "$LOG" && break; sleep 0.2; done
 grep -q "tactus-view: http" "$LOG" || fail "tactus-view did not start"
