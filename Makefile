@@ -4,7 +4,8 @@
 #   make tsan    the real-time daemon test on a ThreadSanitizer build of tactusd
 #   make results [FAMILY="f1 f2"]   rerun what is stale of the published results and
 #                render docs/results.md and the README from results/data (hours; resumable)
-# Both configure and build as needed; BUILD_DIR and JOBS may be overridden.
+# Both configure and build as needed; BUILD_DIR, JOBS and CMAKE_ARGS (extra configure
+# arguments, used when build/ is first configured) may be overridden.
 
 BUILD_DIR ?= build
 BUILD_TYPE ?= RelWithDebInfo
@@ -17,7 +18,7 @@ bootstrap:
 	@scripts/bootstrap.sh
 
 $(BUILD_DIR)/build.ninja: | bootstrap
-	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE)
+	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_ARGS)
 
 configure: $(BUILD_DIR)/build.ninja
 
