@@ -140,7 +140,7 @@ def read_log(path, prefix=""):
     rows = {"status": [], "events": [], "acks": [], "commands": [], "objects": [], "skills": [],
             "truth": []}
     other = {}
-    plans = {}  # plan_id -> {chunk: message}
+    plans, whole = types.PlanChunks(), []  # the plans with every chunk, in arrival order
     log = lcm.EventLog(str(path), "r")
     try:
         for e in log:
@@ -176,27 +176,26 @@ def read_log(path, prefix=""):
                 rows["truth"].append(_truth_row(types.sim_truth_t.decode(e.data), e.timestamp))
             elif e.channel == ch["trajectory"]:
                 m = types.trajectory_t.decode(e.data)
-                plans.setdefault(m.plan_id, {})[m.chunk] = m
+                chunks = plans.add(m)
+                if chunks is not None:
+                    whole.append(chunks)
             else:
                 other[e.channel] = other.get(e.channel, 0) + 1
     finally:
         log.close()
     return LogFrames(**{k: pd.DataFrame(v) for k, v in rows.items()},
-                     trajectories=_plans_frame(plans, other), other=other)
+                     trajectories=_plans_frame(whole, plans, other), other=other)
 
 
-def _plans_frame(plans, other):
+def _plans_frame(whole, plans, other):
+    if plans.pending:
+        other["incomplete plans"] = other.get("incomplete plans", 0) + len(plans.pending)
     rows = []
-    for plan_id, chunks in sorted(plans.items()):
-        first = next(iter(chunks.values()))
-        if len(chunks) != first.chunks:
-            other["incomplete plans"] = other.get("incomplete plans", 0) + 1
-            continue
-        kind = text(first.kind)
-        for c in range(first.chunks):
-            m = chunks[c]
+    for chunks in sorted(whole, key=lambda c: c[0].plan_id):
+        kind = text(chunks[0].kind)
+        for m in chunks:
             for k in range(m.num_samples):
-                row = {"plan_id": plan_id, "kind": kind, "sample": m.first_sample + k,
+                row = {"plan_id": m.plan_id, "kind": kind, "sample": m.first_sample + k,
                        "t_s": m.time[k]}
                 for f in range(4):
                     for j in range(6):

@@ -37,8 +37,9 @@ import lcm
 import numpy as np
 
 from . import types
-from .types import channels, text
-from .view import Bench, find_data_dir, force_colour, _wxyz
+from .geometry import ArmChain, planned_tip_paths, rotation_matrix, wxyz
+from .types import PlanChunks, channels, text
+from .view import Bench, find_data_dir, force_colour
 
 STATUS_SCHEMA = {
     "type": "object",
@@ -64,51 +65,6 @@ SKILL_SCHEMA = {
 }
 
 
-class ArmChain:
-    """The URDF's joints from station to fingertip (each joint's transform at q) and its
-    links' meshes (link, visual origin 4x4, the STL's bytes, RGBA)."""
-
-    def __init__(self, urdf_path):
-        import yourdfpy
-
-        u = yourdfpy.URDF.load(urdf_path, build_scene_graph=False, load_meshes=False)
-        self.meshes = []
-        colours = {m.name: m.color.rgba for m in u.robot.materials if m.color is not None}
-        for link in u.robot.links:
-            for v in link.visuals:
-                if v.geometry is None or v.geometry.mesh is None:
-                    continue
-                origin = np.eye(4) if v.origin is None else np.asarray(v.origin, dtype=float)
-                rgba = colours.get(v.material.name) if v.material is not None else None
-                data = (pathlib.Path(urdf_path).parent / v.geometry.mesh.filename).read_bytes()
-                self.meshes.append((link.name, origin, data,
-                                    tuple(rgba) if rgba is not None else (0.8, 0.8, 0.8, 1.0)))
-        self.joints = []  # (parent, child, origin 4x4, axis or None)
-        for j in u.robot.joints:
-            origin = np.eye(4) if j.origin is None else np.asarray(j.origin, dtype=float)
-            axis = None if j.type == "fixed" else np.asarray(j.axis, dtype=float)
-            self.joints.append((j.parent, j.child, origin, axis))
-
-    def transforms(self, q):
-        """(parent, child, 4x4) of every joint at the six joint angles q."""
-        out, k = [], 0
-        for parent, child, origin, axis in self.joints:
-            T = origin
-            if axis is not None:
-                T = origin @ _rotation(axis, q[k])
-                k += 1
-            out.append((parent, child, T))
-        return out
-
-
-def _rotation(axis, angle):
-    a = axis / np.linalg.norm(axis)
-    K = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
-    T = np.eye(4)
-    T[:3, :3] = np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
-    return T
-
-
 class McapRecorder:
     """Turns tactus's LCM messages into the MCAP topics above (foxglove-sdk's writer)."""
 
@@ -131,7 +87,7 @@ class McapRecorder:
         self.status = foxglove.Channel("/tactus/status", schema=STATUS_SCHEMA, context=ctx)
         self.skill = foxglove.Channel("/tactus/skill", schema=SKILL_SCHEMA, context=ctx)
         self.counts = {}
-        self._chunks = {}
+        self._plans = PlanChunks()
         self._object = None  # the latest estimate: its kind and size shape the truth's entity
 
     def close(self):
@@ -264,22 +220,12 @@ class McapRecorder:
         from foxglove.messages import (Color, LinePrimitive, LinePrimitiveLineType, Point3,
                                        SceneEntity, SceneUpdate)
 
-        chunks = self._chunks.setdefault(m.plan_id, {})
-        chunks[m.chunk] = m
-        if len(chunks) != m.chunks:
+        chunks = self._plans.add(m)
+        if chunks is None:
             return
-        del self._chunks[m.plan_id]
-        q = np.concatenate([np.asarray(chunks[c].joints).reshape(-1, 24) for c in range(m.chunks)])
-        step = max(1, len(q) // 200)
         lines = []
-        for f, X_PS in enumerate(self.bench.stations):
-            points = []
-            for k in range(0, len(q), step):
-                X = X_PS.copy()
-                for _, _, T in self.chain.transforms(q[k, 6 * f:6 * f + 6]):
-                    X = X @ T
-                c = X[:3, 3] - self.bench.tip_radius[f] * X[:3, 0]  # the tip ball's centre
-                points.append(Point3(x=c[0], y=c[1], z=c[2]))
+        for path in planned_tip_paths(self.bench, self.chain, PlanChunks.joints(chunks), 200):
+            points = [Point3(x=c[0], y=c[1], z=c[2]) for c in path]
             lines.append(LinePrimitive(type=LinePrimitiveLineType.LineStrip, thickness=3,
                                        scale_invariant=True, points=points,
                                        color=Color(r=1, g=0.55, b=0, a=1)))
@@ -293,11 +239,9 @@ def _stamp(t_ns):
     return Timestamp(t_ns // 1_000_000_000, t_ns % 1_000_000_000)
 
 
-def _pose_matrix(p, wxyz=(1.0, 0.0, 0.0, 0.0)):
-    from .view import _rot
-
+def _pose_matrix(p, q=(1.0, 0.0, 0.0, 0.0)):
     X = np.eye(4)
-    X[:3, :3] = _rot(wxyz)
+    X[:3, :3] = rotation_matrix(q)
     X[:3, 3] = p
     return X
 
@@ -317,7 +261,7 @@ def _arrow_pose(p, n):
 def _pose(X):
     from foxglove.messages import Pose, Quaternion, Vector3
 
-    w, x, y, z = _wxyz(X[:3, :3])
+    w, x, y, z = wxyz(X[:3, :3])
     return Pose(position=Vector3(x=X[0, 3], y=X[1, 3], z=X[2, 3]),
                 orientation=Quaternion(x=x, y=y, z=z, w=w))
 
@@ -325,7 +269,7 @@ def _pose(X):
 def _transform(FrameTransform, stamp, parent, child, X):
     from foxglove.messages import Quaternion, Vector3
 
-    w, x, y, z = _wxyz(X[:3, :3])
+    w, x, y, z = wxyz(X[:3, :3])
     return FrameTransform(timestamp=stamp, parent_frame_id=parent, child_frame_id=child,
                           translation=Vector3(x=X[0, 3], y=X[1, 3], z=X[2, 3]),
                           rotation=Quaternion(x=x, y=y, z=z, w=w))

@@ -36,6 +36,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from .geometry import rotation_step  # noqa: E402
+
 STATES = ["disabled", "idle", "moving", "holding", "stopping", "fault", "aborted"]
 
 
@@ -134,13 +136,6 @@ def plot_per_finger(c, column, tolerance, ylabel, label, scale, title, out):
     plt.close(fig)
 
 
-def quat_mul(a, b):
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return (aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw)
-
-
 def rotation_about(c, axis):
     """Unwrapped rotation of the object about a palm-frame axis [rad], per row:
     the sum of each row-to-row rotation vector (palm frame) dotted with the
@@ -150,13 +145,8 @@ def rotation_about(c, axis):
     q = list(zip(c["obj_qw"], c["obj_qx"], c["obj_qy"], c["obj_qz"]))
     out = [0.0]
     for prev, cur in zip(q, q[1:]):
-        w, x, y, z = quat_mul(cur, (prev[0], -prev[1], -prev[2], -prev[3]))  # ΔR = R_k R_(k-1)ᵀ
-        if w < 0:
-            w, x, y, z = -w, -x, -y, -z
-        s = math.sqrt(x * x + y * y + z * z)
-        angle = 2 * math.atan2(s, w)
-        dot = (x * a[0] + y * a[1] + z * a[2]) / s if s > 0 else 0.0
-        out.append(out[-1] + angle * dot)
+        v = rotation_step(prev, cur)  # ΔR = R_k R_(k-1)ᵀ
+        out.append(out[-1] + v[0] * a[0] + v[1] * a[1] + v[2] * a[2])
     return out
 
 

@@ -10,7 +10,7 @@ from tactus_lcm import (command_ack_t, command_t, event_t, object_estimate_t, si
 __all__ = ["command_t", "command_ack_t", "status_t", "event_t", "trajectory_t",
            "object_estimate_t", "skill_t", "sim_truth_t",
            "COMMAND_KINDS", "MOTION_KINDS", "STATES", "REJECT_CODES", "FINGER_MODELS",
-           "FAULT_BITS", "channels"]
+           "FAULT_BITS", "PlanChunks", "channels"]
 
 # CommandKind, by wire number (command_t.kind).
 COMMAND_KINDS = ["none", "enable", "home", "move", "acquire", "translate", "rotate", "release",
@@ -39,6 +39,30 @@ def channels(prefix=""):
     return {name: prefix + "TACTUS_" + name.upper()
             for name in ("command", "command_ack", "status", "event", "trajectory", "object",
                          "skill", "sim_truth")}
+
+
+class PlanChunks:
+    """Reassembles the chunks of TACTUS_TRAJECTORY (trajectory_t) into whole plans: add()
+    returns a plan's chunks in order once every one of them has come; `pending` holds the
+    plans still missing a chunk."""
+
+    def __init__(self):
+        self.pending = {}  # plan_id -> {chunk: message}
+
+    def add(self, m):
+        chunks = self.pending.setdefault(m.plan_id, {})
+        chunks[m.chunk] = m
+        if len(chunks) != m.chunks:
+            return None
+        del self.pending[m.plan_id]
+        return [chunks[c] for c in range(m.chunks)]
+
+    @staticmethod
+    def joints(chunks):
+        """The plan's joints, samples x 24 (finger-major), from its chunks in order."""
+        import numpy as np
+
+        return np.concatenate([np.asarray(c.joints, dtype=float).reshape(-1, 24) for c in chunks])
 
 
 def text(field):

@@ -31,7 +31,9 @@ import lcm
 import numpy as np
 
 from . import types
-from .types import STATES, channels, text
+from .geometry import (ArmChain, planned_tip_paths, rotation_matrix, rotation_step,
+                       tip_ball_centre, wxyz)
+from .types import PlanChunks, channels, text
 
 INCH = 0.0254
 SATURATION_N = 13.3  # the pads' saturation (docs/haptics.md): the colour scale's top
@@ -83,7 +85,7 @@ class Bench:
         pose X_Pf: F = f − r_f x, p = F + r_f (cos u cos v, cos u sin v, sin u), with u, v
         the pads' arc lengths over r_f."""
         r = self.tip_radius[finger]
-        F = X_Pf[:3, 3] - r * X_Pf[:3, 0]
+        F = tip_ball_centre(X_Pf, r)
         out = []
         for u_m, v_m in self.pads:
             u, v = u_m / r, v_m / r
@@ -129,7 +131,7 @@ class BusState:
         self.lock = threading.Lock()
         self.status = self.object = self.skill = self.truth = None
         self.plan = None          # (plan_id, kind, joints samples x 24)
-        self._chunks = {}
+        self._plans = PlanChunks()
         self.history = {"t": [], "truth": [], "estimate": [], "commanded": []}
         self._commanded = 0.0
         self._last_truth = None
@@ -167,19 +169,14 @@ class BusState:
     def _advance_truth(self, q):
         # Unwrapped rotation about palm z: the sum of each step's rotation vector's z.
         if self._last_truth is not None:
-            w, x, y, z = _quat_mul(q, _conj(self._last_truth))
-            if w < 0:
-                w, x, y, z = -w, -x, -y, -z
-            s = math.sqrt(x * x + y * y + z * z)
-            if s > 0:
-                self._truth_about_z += 2 * math.atan2(s, w) * z / s
+            self._truth_about_z += rotation_step(self._last_truth, q)[2]
         self._last_truth = tuple(q)
 
     def _record(self):
         o, h = self.object, self.history
         if h["t"] and o.sim_time <= h["t"][-1]:
             return
-        R = _rot(o.orientation)
+        R = rotation_matrix(o.orientation)
         h["t"].append(o.sim_time)
         h["estimate"].append(math.degrees(math.atan2(R[1, 0], R[0, 0])))
         h["truth"].append(math.degrees(self._truth_about_z) if self.truth is not None
@@ -189,39 +186,9 @@ class BusState:
             del h[k][:-6000]
 
     def _chunk(self, m):
-        chunks = self._chunks.setdefault(m.plan_id, {})
-        chunks[m.chunk] = m
-        if len(chunks) != m.chunks:
-            return
-        q = np.concatenate([np.asarray(chunks[c].joints).reshape(-1, 24) for c in range(m.chunks)])
-        self.plan = (m.plan_id, text(m.kind), q)
-        self._chunks = {}
-
-
-def _conj(q):
-    return (q[0], -q[1], -q[2], -q[3])
-
-
-def _quat_mul(a, b):
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return (aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw)
-
-
-def _rot(q):
-    w, x, y, z = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-
-
-def _wxyz(R):
-    w = math.sqrt(max(0.0, 1 + R[0, 0] + R[1, 1] + R[2, 2])) / 2
-    x = math.copysign(math.sqrt(max(0.0, 1 + R[0, 0] - R[1, 1] - R[2, 2])) / 2, R[2, 1] - R[1, 2])
-    y = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] + R[1, 1] - R[2, 2])) / 2, R[0, 2] - R[2, 0])
-    z = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] - R[1, 1] + R[2, 2])) / 2, R[1, 0] - R[0, 1])
-    return (w, x, y, z)
+        chunks = self._plans.add(m)
+        if chunks is not None:
+            self.plan = (m.plan_id, text(m.kind), PlanChunks.joints(chunks))
 
 
 def force_colour(f):
@@ -253,10 +220,10 @@ class View:
         self.urdf = yourdfpy.URDF.load(
             bench.urdf, build_scene_graph=True, load_meshes=True,
             filename_handler=lambda fname: str(bench.urdf.parent / fname))
-        self.fk = yourdfpy.URDF.load(bench.urdf, build_scene_graph=True, load_meshes=False)
+        self.chain = ArmChain(bench.urdf)  # the fingertips' poses, for the pads and plans
         self.arms, self.tips = [], []
         for i, X in enumerate(bench.stations):
-            scene.add_frame(f"/arm{i + 1}", show_axes=False, position=X[:3, 3], wxyz=_wxyz(X[:3, :3]))
+            scene.add_frame(f"/arm{i + 1}", show_axes=False, position=X[:3, 3], wxyz=wxyz(X[:3, :3]))
             arm = ViserUrdf(server, self.urdf, root_node_name=f"/arm{i + 1}")
             arm.update_cfg(np.zeros(6))
             self.arms.append(arm)
@@ -299,10 +266,7 @@ class View:
             for f, arm in enumerate(self.arms):
                 q = np.asarray(status.joints[f])
                 arm.update_cfg(q)
-                self.fk.update_cfg(q)
-                X_Pf = self.bench.stations[f] @ self.fk.get_transform(self.bench.tip_link,
-                                                                       self.bench.base_link)
-                points += self.bench.pad_points(X_Pf, f)
+                points += self.bench.pad_points(self.chain.fingertip(self.bench.stations[f], q), f)
                 colours += [force_colour(self.bench.pad_force_n(v)) for v in status.pad_volts[f]]
             self.pads.points = np.asarray(points)
             self.pads.colors = np.asarray(colours, dtype=np.uint8)
@@ -343,14 +307,8 @@ class View:
     def _draw_plan(self, plan):
         plan_id, kind, q = plan
         self.plan_id = plan_id
-        step = max(1, len(q) // 150)
         segs = []
-        for f, X_PS in enumerate(self.bench.stations):
-            path = []
-            for k in range(0, len(q), step):
-                self.fk.update_cfg(q[k, 6 * f:6 * f + 6])
-                T = X_PS @ self.fk.get_transform(self.bench.tip_link, self.bench.base_link)
-                path.append(T[:3, 3] - self.bench.tip_radius[f] * T[:3, 0])  # the tip ball's centre
+        for path in planned_tip_paths(self.bench, self.chain, q, 150):
             segs += [[a, b] for a, b in zip(path, path[1:])]
         if self.plan_lines is not None:
             self.plan_lines.remove()
