@@ -270,3 +270,13 @@ sim:
   # Static fixtures (boxes bolted to the platform), for test jigs and other
   # benches: {centre_m|_in: [x, y, z], half_extents_m|_in: [x, y, z], mu}.
   fixtures: []
+
+  # Arm links collide with the object, its support, the platform, the
+  # fixtures and the other arms, through the URDF's <collision> shapes (the
+  # visual meshes' convex hulls; docs/sim.md "Link collisions"). false: only
+  # the tip balls collide, as before link collisions existed.
+  link_collisions: true
+  link_material:               # [choice] painted cast aluminium and steel
+    stiffness_n_m: 1.0e5       # as the rigid tip: a stiff, slightly padded contact
+    damping_n_s_m: 300
+    mu: 0.3

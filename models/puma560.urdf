@@ -43,8 +43,15 @@
   meshes sit 10.35 mm closer to the base along y; d1 and d4 differ by
   0.17 mm and 1.3 mm. The flange, the 1/2 in finger rod and (in the renderer,
   from config/testbed.yaml) the tip ball are primitives. Visual only: the
-  kinematics ignores <visual>, and the simulation builds its own collision
-  shapes.
+  kinematics ignores <visual>.
+
+  Collisions (docs/sim.md, "Link collisions"): the simulator collides each
+  link's <collision>: for links 0-5 the convex hull of its visual mesh reduced
+  to at most 96 vertices (meshes/puma560/collision, written by
+  scripts/puma_collision_hulls.py; the full hull reaches at most 3.3 mm
+  outside it), for the flange and the finger rod their cylinders. The
+  planner does not read them: it checks its own capsules
+  (config/manipulation.yaml).
 -->
 <robot name="puma560">
   <material name="puma_base"><color rgba="0.35 0.36 0.38 1"/></material>
@@ -57,6 +64,10 @@
       <geometry><mesh filename="meshes/puma560/link0.stl"/></geometry>
       <material name="puma_base"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/puma560/collision/link0.stl"/></geometry>
+    </collision>
   </link>
   <link name="link1">
     <visual>
@@ -64,6 +75,10 @@
       <geometry><mesh filename="meshes/puma560/link1.stl"/></geometry>
       <material name="puma_cream"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.67183" rpy="1.570796 0 0"/>
+      <geometry><mesh filename="meshes/puma560/collision/link1.stl"/></geometry>
+    </collision>
   </link>
   <link name="link2">
     <visual>
@@ -71,6 +86,10 @@
       <geometry><mesh filename="meshes/puma560/link2.stl"/></geometry>
       <material name="puma_cream"/>
     </visual>
+    <collision>
+      <origin xyz="0.4318 0.01035 0" rpy="1.570796 0 0"/>
+      <geometry><mesh filename="meshes/puma560/collision/link2.stl"/></geometry>
+    </collision>
   </link>
   <link name="link3">
     <visual>
@@ -78,6 +97,10 @@
       <geometry><mesh filename="meshes/puma560/link3.stl"/></geometry>
       <material name="puma_cream"/>
     </visual>
+    <collision>
+      <origin xyz="-0.020278 -0.1397 -0.001746" rpy="-3.141593 0.046978 -3.141593"/>
+      <geometry><mesh filename="meshes/puma560/collision/link3.stl"/></geometry>
+    </collision>
   </link>
   <link name="link4">
     <visual>
@@ -85,6 +108,10 @@
       <geometry><mesh filename="meshes/puma560/link4.stl"/></geometry>
       <material name="puma_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="-1.570796 0 3.141593"/>
+      <geometry><mesh filename="meshes/puma560/collision/link4.stl"/></geometry>
+    </collision>
   </link>
   <link name="link5">
     <visual>
@@ -92,6 +119,10 @@
       <geometry><mesh filename="meshes/puma560/link5.stl"/></geometry>
       <material name="puma_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 1.570796 0"/>
+      <geometry><mesh filename="meshes/puma560/collision/link5.stl"/></geometry>
+    </collision>
   </link>
   <link name="link6">
     <!-- tool flange: 2 in disk, 45..56 mm from the wrist centre -->
@@ -100,6 +131,10 @@
       <geometry><cylinder radius="0.0254" length="0.011"/></geometry>
       <material name="puma_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0.0505 0 0" rpy="0 1.570796 0"/>
+      <geometry><cylinder radius="0.0254" length="0.011"/></geometry>
+    </collision>
   </link>
   <link name="finger">
     <!-- 1/2 in finger rod from the flange to the tip-ball centre (r_f = 1.375 in) -->
@@ -108,6 +143,10 @@
       <geometry><cylinder radius="0.00635" length="0.0615"/></geometry>
       <material name="finger_metal"/>
     </visual>
+    <collision>
+      <origin xyz="0.08675 0 0" rpy="0 1.570796 0"/>
+      <geometry><cylinder radius="0.00635" length="0.0615"/></geometry>
+    </collision>
   </link>
   <link name="fingertip"/>
 

@@ -118,6 +118,13 @@ void PrintText(const app::ScenarioResult& r) {
             << r.max_pad_force_n << " N; final state "
             << control::SupervisorStateName(r.final_state) << "; sim " << r.sim_time_s << " s in "
             << r.wall_time_s << " s wall\n";
+ if (r.link_contact_ticks > 0) {
+    std::cout << "LINK CONTACTS on " << r.link_contact_ticks << " ticks:";
+    for (const auto& p : r.link_contacts)
+      std::cout << "\n  " << p.what << " from " << p.first_s << " s to " << p.last_s << " s, "
+                << 1000.0 * p.max_depth_m << " mm deep";
+    std::cout << '\n';
+  }
   if (!r.csv_file.empty()) std::cout << "trajectory: " << r.csv_file << '\n';
   if (!r.lcmlog_file.empty())
     std::cout << "LCM log: " << r.lcmlog_file << " (" << r.lcmlog_messages << " messages)\n";

@@ -214,6 +214,26 @@ std::vector<ScenarioResult::FaceSwitchOutcome> FaceSwitchOutcomes(const Scenario
   return out;
 }
 
+void LinkContactProbe::Observe(double t_s, const sim::SimModel& model,
+                               const sim::GroundTruth& truth) {
+  if (truth.link_contact_count == 0) return;
+  ++ticks_;
+  const int n = std::min(truth.link_contact_count, sim::kMaxLinkContacts);
+  for (int i = 0; i < n; ++i) {
+    const sim::LinkContactTruth& c = truth.link_contacts[static_cast<std::size_t>(i)];
+    std::string what = sim::DescribeLinkContact(model, c);
+    auto it = std::find_if(pairs_.begin(), pairs_.end(),
+                           [&](const Pair& p) { return p.what == what; });
+    if (it == pairs_.end()) {
+      pairs_.push_back(Pair{std::move(what), t_s, t_s, 0, 0.0});
+      it = std::prev(pairs_.end());
+    }
+    it->last_s = t_s;
+    ++it->ticks;
+    it->max_depth_m = std::max(it->max_depth_m, c.depth_m);
+  }
+}
+
 ScenarioProbes::ScenarioProbes(const Scenario& sc, const sim::SimModel& model,
                                const sim::GroundTruth& truth0, double period_s)
     : cube_half_width_m_(model.object.shape == sim::ObjectShape::kSphere
@@ -227,7 +247,8 @@ ScenarioProbes::ScenarioProbes(const Scenario& sc, const sim::SimModel& model,
                      .min_fingers = sc.drop_min_fingers,
                      .grace_s = sc.drop_grace_s},
       drop_(drop_criteria_),
-      brackets_(model.object.half_extents_m.x()) {
+      brackets_(model.object.half_extents_m.x()),
+      model_(&model) {
   if (axis_.axis_P) rotation_.emplace(*axis_.axis_P, period_s, truth0.V_PO.tail<3>());
 }
 
@@ -245,6 +266,7 @@ bool ScenarioProbes::Observe(const Scenario& sc, double t_s, const sim::GroundTr
                     driver.InFlight(CommandKind::kSwitchFace), sc, truth);
   if (rotation_) rotation_->Observe(truth.V_PO.tail<3>());
   forces_.Observe(truth);
+  links_.Observe(t_s, *model_, truth);
   return drop_.Observe(t_s, truth, releasing_);
 }
 
@@ -271,6 +293,8 @@ void ScenarioProbes::Finish(const Scenario& sc, const Daemon& daemon, const sim:
   r->lifted_height_m = drop.lifted_height_m;
   r->max_pad_force_n = forces_.max_pad_force_n();
   r->max_finger_normal_force_n = forces_.max_finger_normal_force_n();
+  r->link_contacts = links_.pairs();
+  r->link_contact_ticks = links_.ticks();
   if (cube_half_width_m_) {
     r->final_contact_faces = ContactFaces(truth, *cube_half_width_m_);
     r->cube_orientation = MeasureCubeOrientation(daemon, X_PO);

@@ -158,8 +158,10 @@ class ScenarioProbes {
   DropCriteria drop_criteria_;
   DropProbe drop_;
   PeakForceProbe forces_;
+  LinkContactProbe links_;
   CalibrationDisplacementProbe calibration_;
   BracketProbe brackets_;
+  const sim::SimModel* model_;  // the link contacts' names
   bool releasing_ = false;  // a release puts the object down on purpose: not below-lifted
 };
 

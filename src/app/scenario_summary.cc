@@ -327,6 +327,18 @@ json ProvenanceJson(const Scenario& sc, const ScenarioRig& rig, const ScenarioRe
           {"files", files}};
 }
 
+// The simulator's arm link contacts (docs/sim.md, "Link collisions").
+json LinkContactsJson(const ScenarioResult& r) {
+  json pairs = json::array();
+  for (const auto& p : r.link_contacts)
+    pairs.push_back({{"pair", p.what},
+                     {"first_s", p.first_s},
+                     {"last_s", p.last_s},
+                     {"ticks", p.ticks},
+                     {"max_depth_m", p.max_depth_m}});
+  return {{"ticks", r.link_contact_ticks}, {"pairs", pairs}};
+}
+
 }  // namespace
 
 std::string BuildSummaryJson(const Scenario& sc, const ScenarioRig& rig,
@@ -346,6 +358,7 @@ std::string BuildSummaryJson(const Scenario& sc, const ScenarioRig& rig,
       {"compliance", ComplianceJson(r)},
       {"max_pad_force_n", r.max_pad_force_n},
       {"max_finger_normal_force_n", r.max_finger_normal_force_n},
+      {"link_contacts", LinkContactsJson(r)},
       {"sim_time_s", r.sim_time_s},
       {"ticks", r.ticks},
       {"final_state", control::SupervisorStateName(r.final_state)},

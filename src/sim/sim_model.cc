@@ -5,6 +5,7 @@
 #include <optional>
 #include <string_view>
 
+#include "link_shapes.h"
 #include "tactus/config/yaml.h"
 #include "tactus/core/error.h"
 #include "tactus/core/units.h"
@@ -338,6 +339,19 @@ std::vector<FixtureModel> ReadFixtures(const Field& fixtures) {
   return out;
 }
 
+// Whether links collide, their material, and their shapes from the URDF.
+void ReadLinkCollisions(const Field& root, const Field& s, SimModel* m) {
+  if (const auto f = s.Find("link_collisions")) m->link_collisions = f->Bool();
+  m->link_material = SurfaceMaterial{.stiffness_n_m = 1e5, .damping_n_s_m = 300.0, .mu = 0.3};
+  if (const auto f = s.Find("link_material")) m->link_material = ReadMaterial(*f, true);
+  const Field base = root["model"]["base_link"];
+  try {
+    m->link_shapes = internal::LoadLinkCollisions(m->bench.urdf_file, base.String());
+  } catch (const ConfigError& e) {
+    base.Fail(e.what());
+  }
+}
+
 }  // namespace
 
 SimModel LoadSimModel(const std::string& testbed_yaml) {
@@ -365,6 +379,7 @@ SimModel LoadSimModel(const std::string& testbed_yaml) {
   const Field pads = s["pads"];
   m.pads = ReadPads(pads);
   m.fixtures = ReadFixtures(s["fixtures"]);
+  ReadLinkCollisions(root, s, &m);
   CheckPadsOnTip(pads, m.pads, m.bench.tip_radius_m[0]);
   return m;
 }

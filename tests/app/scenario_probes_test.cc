@@ -183,6 +183,36 @@ TEST(PeakForceProbeTest, KeepsTheLargestPadLoadAndTipNormalForce) {
   EXPECT_EQ(probe.max_pad_force_n(), 1.5);
 }
 
+TEST(LinkContactProbeTest, NamesEachPairWithItsFirstAndLastTickAndDeepestPoint) {
+  const sim::SimModel model = sim::LoadSimModel(std::string(TACTUS_SOURCE_DIR) +
+                                                "/config/testbed.yaml");
+  LinkContactProbe probe;
+  sim::GroundTruth t;
+  probe.Observe(0.0, model, t);  // nothing touching
+  EXPECT_EQ(probe.ticks(), 0);
+  t.link_contact_count = 2;
+  t.link_contacts[0] = {.arm = 1, .link = 3, .with = sim::LinkContactWith::kObject,
+                        .depth_m = 0.002};
+  t.link_contacts[1] = {.arm = 0, .link = 6, .with = sim::LinkContactWith::kLink,
+                        .other_arm = 2, .other = 2, .depth_m = 0.001};
+  probe.Observe(0.5, model, t);
+  t.link_contact_count = 1;
+  t.link_contacts[0].depth_m = 0.004;
+  probe.Observe(0.6, model, t);
+  t.link_contact_count = 0;
+  probe.Observe(0.7, model, t);
+  ASSERT_EQ(probe.pairs().size(), 2u);
+  EXPECT_EQ(probe.ticks(), 2);
+  const auto& a = probe.pairs()[0];
+  EXPECT_EQ(a.what, "arm 2 link3 - object");
+  EXPECT_DOUBLE_EQ(a.first_s, 0.5);
+  EXPECT_DOUBLE_EQ(a.last_s, 0.6);
+  EXPECT_EQ(a.ticks, 2);
+  EXPECT_DOUBLE_EQ(a.max_depth_m, 0.004);
+  EXPECT_EQ(probe.pairs()[1].what, "arm 1 finger - arm 3 link2");
+  EXPECT_EQ(probe.pairs()[1].ticks, 1);
+}
+
 TEST(CalibrationDisplacementProbeTest, MeasuresFromTheSendUntilTheStepEnds) {
   CalibrationDisplacementProbe probe;
   probe.Observe(Vector3(1, 0, 0), true);  // not started: nothing

@@ -108,6 +108,9 @@ TEST(ScenarioTest, DefaultScenarioAcquiresAndLiftsTheBall) {
   const json j = json::parse(r.json);
   EXPECT_EQ(j["outcome"], "completed");
   EXPECT_EQ(j["final_state"], "idle");
+  // No arm link touched anything (docs/sim.md "Link collisions").
+  EXPECT_EQ(j["link_contacts"]["ticks"], 0);
+  EXPECT_TRUE(j["link_contacts"]["pairs"].empty());
   EXPECT_EQ(j["provenance"]["seed"], 1);
   EXPECT_EQ(j["provenance"]["files"].size(), 4u);
   EXPECT_EQ(j["provenance"]["files"][0]["sha256"],
@@ -275,8 +278,9 @@ TEST_P(ShortManipulationTest, ReachesTheCommandWithoutDroppingTheBall) {
   // origin at a back-off), and the phases in the CSV.
   const CsvContacts seen = CsvContactsSitOnTheBall(csv);
   EXPECT_EQ(seen.phases.count({"rotate", "step"}), 1u);
-  if (r.reconfigurations.regrasped > 0)
+  if (r.reconfigurations.regrasped > 0) {
     EXPECT_EQ(seen.phases.count({"rotate", "regrasp back-off"}), 1u);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -1,7 +1,9 @@
 // The whole simulated bench stepped at the 1 kHz servo rate: four arms
 // holding the ball (contacts on every finger, pads live), reported as
 // `real_time_factor` = simulated seconds per wall-clock second, in both arm
-// dynamics modes. Numbers are recorded in docs/sim.md and docs/benchmarks.md.
+// dynamics modes, with the arm links colliding (the default) and without
+// (only the tip balls and the object, as before link collisions). Numbers are
+// recorded in docs/sim.md and docs/benchmarks.md.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -19,9 +21,10 @@ using tactus::Pose;
 using tactus::Vector3;
 namespace sim = tactus::sim;
 
-sim::SimModel LoadModel(sim::ArmDynamics dynamics) {
+sim::SimModel LoadModel(sim::ArmDynamics dynamics, bool link_collisions) {
   sim::SimModel m = sim::LoadSimModel(std::string(TACTUS_SOURCE_DIR) + "/config/testbed.yaml");
   m.dynamics = dynamics;
+  m.link_collisions = link_collisions;
   return m;
 }
 
@@ -40,7 +43,8 @@ std::array<JointVector, sim::kNumArms> GraspJoints(const sim::SimModel& m) {
 
 void BM_SimBenchStep(benchmark::State& state) {
   const auto dynamics = state.range(0) == 0 ? sim::ArmDynamics::kReduced : sim::ArmDynamics::kFull;
-  const sim::SimModel model = LoadModel(dynamics);
+  const bool links = state.range(1) != 0;
+  const sim::SimModel model = LoadModel(dynamics, links);
   sim::SimBench bench(model, 1);
   // Start touching, then command the squeeze and let it settle.
   auto q = GraspJoints(model);
@@ -71,9 +75,15 @@ void BM_SimBenchStep(benchmark::State& state) {
       static_cast<double>(samples) * model.sample_time_s, benchmark::Counter::kIsRate);
   state.counters["fingers_touching"] = touching;
   state.counters["ode_messages"] = bench.ode_message_count();
-  state.SetLabel(dynamics == sim::ArmDynamics::kReduced ? "reduced" : "full");
+  state.counters["link_contacts"] = bench.truth().link_contact_count;
+  state.SetLabel(std::string(dynamics == sim::ArmDynamics::kReduced ? "reduced" : "full") +
+                 (links ? ", link collisions" : ", tips only"));
 }
-BENCHMARK(BM_SimBenchStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_SimBenchStep)
+    ->ArgsProduct({{0, 1}, {1, 0}})
+    ->ArgNames({"full", "links"})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0);
 
 }  // namespace
 

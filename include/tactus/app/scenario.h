@@ -227,6 +227,17 @@ struct ScenarioResult {
   double compliance_measured_m_per_v = 0.0;
   int compliance_samples = 0;
   double compliance_seed_index_per_v = 0.0;
+  /// The simulator's arm link contacts (docs/sim.md, "Link collisions"), per
+  /// pair: first and last seen, on how many ticks, the deepest penetration.
+  struct LinkContactOutcome {
+    std::string what;  ///< e.g. "arm 2 link3 - object" (sim::DescribeLinkContact)
+    double first_s = 0.0;
+    double last_s = 0.0;
+    int ticks = 0;
+    double max_depth_m = 0.0;
+  };
+  std::vector<LinkContactOutcome> link_contacts;
+  int link_contact_ticks = 0;  ///< ticks with any link contact
   double max_pad_force_n = 0.0;            ///< largest true load on one pad
   double max_finger_normal_force_n = 0.0;  ///< largest object normal force on a tip
   Vector3 final_object_position_m = Vector3::Zero();

@@ -101,6 +101,22 @@ class PeakForceProbe {
   double max_finger_normal_force_n_ = 0.0;
 };
 
+/// Every arm link contact of the run, per pair (docs/sim.md, "Link
+/// collisions"): when it was first and last seen, on how many ticks, and the
+/// deepest penetration.
+class LinkContactProbe {
+ public:
+  using Pair = ScenarioResult::LinkContactOutcome;
+  /// After each tick at sim time `t_s`.
+  void Observe(double t_s, const sim::SimModel& model, const sim::GroundTruth& truth);
+  const std::vector<Pair>& pairs() const { return pairs_; }
+  int ticks() const { return ticks_; }  ///< ticks with any link contact
+
+ private:
+  std::vector<Pair> pairs_;
+  int ticks_ = 0;
+};
+
 /// How far touching moved the object while a `calibrate` step was in flight:
 /// the largest distance of its centre from where it was when the step was sent [m].
 class CalibrationDisplacementProbe {

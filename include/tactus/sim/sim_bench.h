@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <memory>
 
 #include "tactus/core/types.h"
@@ -30,12 +31,34 @@ struct FingerContactTruth {
   Pose X_PF_ball = Pose::Identity();  ///< the tip ball as ODE has it (axes of f)
 };
 
+/// What an arm link (not the tip ball) touched this sample (docs/sim.md,
+/// "Link collisions").
+enum class LinkContactWith : unsigned char { kObject, kSupport, kPlatform, kFixture, kLink, kTip };
+
+struct LinkContactTruth {
+  int arm = -1;   ///< 0-based
+  int link = -1;  ///< index into SimModel::link_shapes
+  LinkContactWith with = LinkContactWith::kObject;
+  int other_arm = -1;   ///< kLink, kTip: the other arm
+  int other = -1;       ///< kLink: its link index; kFixture: the fixture index
+  double depth_m = 0.0;  ///< deepest penetration ODE found this sample
+  Vector3 p_P = Vector3::Zero();  ///< the deepest contact point
+};
+inline constexpr int kMaxLinkContacts = 16;
+
+/// "arm 2 link3 - object", "arm 1 finger - arm 3 link2", ... (arms 1-based).
+std::string DescribeLinkContact(const SimModel& model, const LinkContactTruth& c);
+
 struct GroundTruth {
   Pose X_PO = Pose::Identity();  ///< object pose
   Twist V_PO = Twist::Zero();    ///< [v of its centre; ω], palm frame
   std::array<FingerContactTruth, kNumArms> fingers{};
   int support_contacts = 0;  ///< object–support/platform contacts
   double support_normal_force_n = 0.0;
+  /// Link contacts this sample, one per pair (the first kMaxLinkContacts;
+  /// link_contact_count counts them all).
+  std::array<LinkContactTruth, kMaxLinkContacts> link_contacts{};
+  int link_contact_count = 0;
 };
 
 class SimBench {

@@ -121,6 +121,26 @@ struct FixtureModel {
   double mu = 0.5;
 };
 
+/// One collision shape of an arm link, from the URDF's `<collision>`
+/// (docs/sim.md, "Link collisions").
+struct LinkShape {
+  enum class Kind : unsigned char { kConvex, kCylinder, kBox, kSphere };
+  Kind kind = Kind::kConvex;
+  Pose X_SoG_S = Pose::Identity();  ///< the shape's frame at θ = 0, in the station frame
+  std::vector<Vector3> vertices;    ///< convex: hull vertices, shape frame [m]
+  std::vector<std::array<int, 3>> faces;     ///< convex: triangles, outward
+  double radius_m = 0.0;                     ///< cylinder (axis z), sphere
+  double length_m = 0.0;                     ///< cylinder
+  Vector3 half_extents_m = Vector3::Zero();  ///< box
+};
+
+/// An arm link's collision shapes and the joint that moves it.
+struct LinkCollisionModel {
+  std::string name;  ///< the URDF link
+  int joint = 0;     ///< moves with joint 1..6; 0: the fixed base
+  std::vector<LinkShape> shapes;
+};
+
 struct OdeSettings {
   OdeStepper stepper = OdeStepper::kQuick;
   int quick_iterations = 30;
@@ -175,6 +195,12 @@ struct SimModel {
   std::vector<SupportModel> supports{};
   double platform_mu = 0.5;  ///< the platform plane z = 0
   std::vector<FixtureModel> fixtures{};
+  /// Arm links collide with the object, its support, the platform, the
+  /// fixtures and the other arms (docs/sim.md, "Link collisions"); off: only
+  /// the tip balls collide (the behaviour before link collisions).
+  bool link_collisions = true;
+  std::vector<LinkCollisionModel> link_shapes{};  ///< the URDF's, every arm alike
+  SurfaceMaterial link_material{};                ///< the links' painted metal
   PadModel pads{};
 
   const SupportModel& Support(const std::string& name) const;
