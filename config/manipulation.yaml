@@ -116,6 +116,22 @@ checks:
   elbow_radius_in: 2.75
   forearm_radius_in: 2.0
   finger_radius_in: 0.5
+  # The bench's furniture the arms must clear (docs/manipulation.md "Checks
+  # before release"): axis-aligned boxes in the palm frame, the planner's own
+  # model of them (the simulator builds its own from testbed.yaml). Links keep
+  # min_fixture_clearance from them and from the platform plane, tip balls stay
+  # out of them. `under`: the object the piece stands under (ball | cube | any).
+  min_fixture_clearance_in: 0.25
+  platform_z_in: 0
+  fixtures:
+    - name: ball stand            # three 0.5 in seats on a 2.5 in circle (top 4.96 in) over a post
+      under: ball
+      centre_in: [47, 47, 2.48]
+      half_extents_in: [3.0, 3.0, 2.48]
+    - name: cube pedestal         # 6 in square, up to the resting cube's bottom (5.625 in)
+      under: cube
+      centre_in: [47, 47, 2.8125]
+      half_extents_in: [3.0, 3.0, 2.8125]
 
 # Face switching on the held cube (seed 5.9, 6.3.2; docs/manipulation.md "Face
 # switching on the cube"): one finger goes from its face to the next one over

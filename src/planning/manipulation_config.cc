@@ -29,6 +29,31 @@ double PositiveAngularSpeed(const config::Field& parent, const std::string& stem
   parent.Fail("missing '" + stem + "_rad_s' (or '" + stem + "_deg_s')");
 }
 
+// The bench's furniture the arms must clear (`checks`: optional, none without).
+void ReadFixtures(const config::Field& c, PlanCheckOptions* k) {
+  k->min_fixture_clearance_m = config::ReadLength(c, "min_fixture_clearance", 0.0);
+  if (!(k->min_fixture_clearance_m >= 0.0 && k->min_fixture_clearance_m <= 0.5))
+    c.Fail("min_fixture_clearance: expected a length in [0, 0.5] m, got " +
+           std::to_string(k->min_fixture_clearance_m) + " m");
+  k->platform_z_m = config::ReadLength(c, "platform_z", -1.0);  // below everything: unchecked
+  const auto list = c.Find("fixtures");
+  if (!list) return;
+  for (std::size_t i = 0; i < list->Size(); ++i) {
+    const config::Field f = list->At(i);
+    FixtureBox b;
+    b.name = f["name"].String();
+    const std::string under = f["under"].OneOf({"any", "ball", "cube"});
+    b.under = under == "ball"   ? FixtureBox::Under::kBall
+              : under == "cube" ? FixtureBox::Under::kCube
+                                : FixtureBox::Under::kAny;
+    b.centre_P = config::ReadLength3(f, "centre");
+    b.half_extents_m = config::ReadLength3(f, "half_extents");
+    if (!(b.half_extents_m.minCoeff() > 0.0))
+      f.Fail("half_extents: every half width must be > 0");
+    k->fixtures.push_back(b);
+  }
+}
+
 }  // namespace
 
 ManipulationOptions LoadManipulationConfig(const std::string& path) {
@@ -134,6 +159,7 @@ ManipulationOptions LoadManipulationConfig(const std::string& path) {
   k.arm.elbow_radius_m = PositiveLength(c, "elbow_radius");
   k.arm.forearm_radius_m = PositiveLength(c, "forearm_radius");
   k.arm.finger_radius_m = PositiveLength(c, "finger_radius");
+  ReadFixtures(c, &k);
   return o;
 }
 

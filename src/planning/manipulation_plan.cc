@@ -14,10 +14,11 @@
 namespace tactus::planning {
 
 const char* PlanStatusName(PlanStatus status) {
-  static constexpr std::array<const char*, 10> kNames{
+  static constexpr std::array<const char*, 11> kNames{
       "ok",          "unreachable",   "discontinuous", "singular_rates", "steering_failed",
-      "joint_limit", "near_singular", "joint_speed",   "arm_collision",  "object_collision"};
-  static_assert(NamesEveryValueUpTo(PlanStatus::kObjectCollision, kNames));
+      "joint_limit", "near_singular", "joint_speed",   "arm_collision",  "object_collision",
+      "fixture_collision"};
+  static_assert(NamesEveryValueUpTo(PlanStatus::kFixtureCollision, kNames));
   const auto i = static_cast<std::size_t>(status);
   return i < kNames.size() ? kNames[i] : "unknown";
 }

@@ -33,6 +33,45 @@ struct Capsule {
 };
 constexpr int kCapsules = 6;  // column, upper arm, elbow, forearm, finger, tip ball
 constexpr int kTipCapsule = 5;
+constexpr std::array<const char*, kCapsules> kCapsuleNames = {
+    "column", "upper arm", "elbow", "forearm", "finger", "tip ball"};
+
+// "forearm of finger 2" (bench fingers 1-based).
+std::string PartName(int capsule, int finger) {
+  return std::string(kCapsuleNames[U(capsule)]) + " of finger " + std::to_string(finger + 1);
+}
+
+// Distance from point p to an axis-aligned box (0 inside).
+double PointBoxDistance(const Vector3& p, const Vector3& centre, const Vector3& half) {
+  return ((p - centre).cwiseAbs() - half).cwiseMax(0.0).norm();
+}
+
+// Distance from segment ab to an axis-aligned box: the point-box distance is
+// convex along the segment, so a golden-section search finds its minimum.
+double SegmentBoxDistance(const Vector3& a, const Vector3& b, const Vector3& centre,
+                          const Vector3& half) {
+  const auto f = [&](double t) { return PointBoxDistance(a + t * (b - a), centre, half); };
+  constexpr double kInvPhi = 0.6180339887498949;
+  double lo = 0.0, hi = 1.0;
+  double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
+  double f1 = f(x1), f2 = f(x2);
+  for (int i = 0; i < 48 && hi - lo > 1e-9; ++i) {
+    if (f1 < f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - kInvPhi * (hi - lo);
+      f1 = f(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + kInvPhi * (hi - lo);
+      f2 = f(x2);
+    }
+  }
+  return std::min({f(0.0), f(1.0), f1, f2});
+}
 
 // Closest distance between segments p1q1 and p2q2 (Ericson, Real-Time
 // Collision Detection, 5.1.9).
@@ -92,12 +131,20 @@ std::array<Capsule, kCapsules> ArmCapsules(const BenchKinematics& bench, const A
           Capsule{D, F, geo.finger_radius_m},  Capsule{F, F, TipRadius(bench, finger)}};
 }
 
-double CapsuleClearance(const std::array<Capsule, kCapsules>& a,
-                        const std::array<Capsule, kCapsules>& b) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const Capsule& ca : a)
-    for (const Capsule& cb : b)
-      best = std::min(best, SegmentDistance(ca.a, ca.b, cb.a, cb.b) - ca.radius - cb.radius);
+struct Clearance {
+  double distance = std::numeric_limits<double>::infinity();
+  int part_a = -1, part_b = -1;  // capsule indices of the closest pair
+};
+
+Clearance CapsuleClearance(const std::array<Capsule, kCapsules>& a,
+                           const std::array<Capsule, kCapsules>& b) {
+  Clearance best;
+  for (int i = 0; i < kCapsules; ++i)
+    for (int j = 0; j < kCapsules; ++j) {
+      const Capsule &ca = a[U(i)], &cb = b[U(j)];
+      const double d = SegmentDistance(ca.a, ca.b, cb.a, cb.b) - ca.radius - cb.radius;
+      if (d < best.distance) best = {d, i, j};
+    }
   return best;
 }
 
@@ -162,29 +209,71 @@ PlanCheck CheckArmClearance(const ManipulationPlan& plan, const PlanCheckOptions
   const int k_fingers = static_cast<int>(plan.fingers.size());
   for (int j = i + 1; j < k_fingers; ++j) {
     if (k > 0 && !plan.fingers[U(i)].moving && !plan.fingers[U(j)].moving) continue;
-    const double c = CapsuleClearance(caps[U(i)], caps[U(j)]);
-    if (c < o.min_arm_clearance_m)
-      return {PlanStatus::kArmCollision, k, plan.fingers[U(i)].finger,
-              plan.fingers[U(j)].finger, c, Describe("clearance (m)", c)};
+    const Clearance c = CapsuleClearance(caps[U(i)], caps[U(j)]);
+    if (c.distance < o.min_arm_clearance_m) {
+      const int fi = plan.fingers[U(i)].finger, fj = plan.fingers[U(j)].finger;
+      std::ostringstream d;
+      d << PartName(c.part_a, fi) << " and " << PartName(c.part_b, fj) << ": clearance "
+        << c.distance << " m (min " << o.min_arm_clearance_m << " m)";
+      return {PlanStatus::kArmCollision, k, fi, fj, c.distance, d.str()};
+    }
   }
   return {};
 }
 
 // The links of finger i's arm (not its tip ball) clear of the ball at
-// sample k.
+// sample k. (A cube plan's object frame is a face's, and the plan does not
+// carry the cube's size: the simulator reports what this misses.)
 PlanCheck CheckObjectClearance(const Grasp& grasp, const ManipulationPlan& plan,
                                const PlanCheckOptions& o, const ArmCapsuleSet& caps, int i, int k) {
   const Vector3 centre = plan.X_PO[U(k)].translation();
   for (int cap = 0; cap < kTipCapsule; ++cap) {
     const Capsule& cp = caps[U(cap)];
     const double c = SegmentDistance(cp.a, cp.b, centre, centre) - cp.radius - grasp.object.radius;
-    if (c < o.min_object_clearance_m)
-      return {PlanStatus::kObjectCollision,
-              k,
-              plan.fingers[U(i)].finger,
-              -1,
-              c,
-              Describe("link-object clearance (m)", c)};
+    if (c < o.min_object_clearance_m) {
+      const int f = plan.fingers[U(i)].finger;
+      std::ostringstream d;
+      d << PartName(cap, f) << ": " << c << " m from the ball (min " << o.min_object_clearance_m
+        << " m)";
+      return {PlanStatus::kObjectCollision, k, f, -1, c, d.str()};
+    }
+  }
+  return {};
+}
+
+// Every part of finger i's arm clear of the platform and of the bench's
+// furniture under this object at sample k: links by min_fixture_clearance_m,
+// the tip ball out of them.
+PlanCheck CheckFixtureClearance(const Grasp& grasp, const ManipulationPlan& plan,
+                                const PlanCheckOptions& o, const ArmCapsuleSet& caps, int i,
+                                int k) {
+  const bool ball = grasp.object.kind == ObjectSurface::Kind::kSphere;
+  const int f = plan.fingers[U(i)].finger;
+  const auto refuse = [&](int cap, const std::string& what, double c, double min) {
+    std::ostringstream d;
+    d << PartName(cap, f) << ": " << c << " m from the " << what << " (min " << min << " m)";
+    return PlanCheck{PlanStatus::kFixtureCollision, k, f, -1, c, d.str()};
+  };
+  for (int cap = 0; cap < kCapsules; ++cap) {
+    const Capsule& cp = caps[U(cap)];
+    // The column stands on the platform (and is not moved by any joint).
+    const double min = cap == kTipCapsule ? 0.0 : o.min_fixture_clearance_m;
+    if (cap != 0) {
+      const double c = std::min(cp.a.z(), cp.b.z()) - cp.radius - o.platform_z_m;
+      if (c < min) return refuse(cap, "platform", c, min);
+    }
+    for (const FixtureBox& fx : o.fixtures) {
+      if ((fx.under == FixtureBox::Under::kBall && !ball) ||
+          (fx.under == FixtureBox::Under::kCube && ball))
+        continue;
+      if (SegmentDistance(cp.a, cp.b, fx.centre_P, fx.centre_P) - cp.radius -
+              fx.half_extents_m.norm() >=
+          min)
+        continue;
+      const double c =
+          SegmentBoxDistance(cp.a, cp.b, fx.centre_P, fx.half_extents_m) - cp.radius;
+      if (c < min) return refuse(cap, fx.name, c, min);
+    }
   }
   return {};
 }
@@ -194,7 +283,8 @@ PlanCheck CheckObjectClearance(const Grasp& grasp, const ManipulationPlan& plan,
 double ArmClearance(const BenchKinematics& bench, const ArmGeometry& geometry, int finger_a,
                     const JointVector& q_a, int finger_b, const JointVector& q_b) {
   return CapsuleClearance(ArmCapsules(bench, geometry, finger_a, q_a),
-                          ArmCapsules(bench, geometry, finger_b, q_b));
+                          ArmCapsules(bench, geometry, finger_b, q_b))
+      .distance;
 }
 
 HeldContactError MeasureHeldContacts(const BenchKinematics& bench, const Grasp& grasp,
@@ -232,8 +322,9 @@ PlanCheck CheckPlan(const BenchKinematics& bench, const Grasp& grasp, const Mani
     }
     for (int i = 0; i < k_fingers; ++i) {
       PlanCheck c = CheckArmClearance(plan, o, caps, i, k);
-      if (c.ok() && ball && (k == 0 || plan.fingers[U(i)].moving))
-        c = CheckObjectClearance(grasp, plan, o, caps[U(i)], i, k);
+      const bool measure = k == 0 || plan.fingers[U(i)].moving;
+      if (c.ok() && measure && ball) c = CheckObjectClearance(grasp, plan, o, caps[U(i)], i, k);
+      if (c.ok() && measure) c = CheckFixtureClearance(grasp, plan, o, caps[U(i)], i, k);
       if (!c.ok()) return c;
     }
   }

@@ -140,6 +140,7 @@ TEST(PlanCheckTest, FailsOnJointSpeedClearanceAndReachAndNeverThrows) {
     c.arm.forearm_radius_m = 0.3;  // fat forearms touch at the start
     const PlanCheck r = CheckPlan(Bench(), g, p, c);
     EXPECT_EQ(r.status, PlanStatus::kArmCollision);
+    EXPECT_NE(r.detail.find("forearm of finger"), std::string::npos) << r.detail;
     EXPECT_EQ(r.sample, 0);
     EXPECT_NE(r.finger, r.other);
     EXPECT_GE(r.other, 0);
@@ -163,6 +164,57 @@ TEST(PlanCheckTest, FailsOnJointSpeedClearanceAndReachAndNeverThrows) {
     EXPECT_EQ(pf.build.sample, 0);
     EXPECT_EQ(CheckPlan(Bench(), far, pf, o.checks).status, PlanStatus::kUnreachable);
   }
+}
+
+TEST(PlanCheckTest, ALinkInTheBenchsFurnitureOrUnderThePlatformIsRefusedByName) {
+  ManipulationOptions o = Options();
+  o.sample_period_s = 0.01;
+  // The bench's own furniture (config/manipulation.yaml) is loaded and clear.
+  ASSERT_EQ(o.checks.fixtures.size(), 2u);
+  EXPECT_EQ(o.checks.fixtures[0].name, "ball stand");
+  EXPECT_EQ(o.checks.fixtures[1].under, FixtureBox::Under::kCube);
+  EXPECT_NEAR(o.checks.min_fixture_clearance_m, 0.25 * 0.0254, 1e-12);
+  const Grasp g = Ball({0, 1, 2, 3}, FingerModel::kPointWithFriction, o);
+  const ObjectMotion rot{Vector3::UnitZ(), 10 * kDeg, Vector3::Zero()};
+  const ManipulationPlan p = PlanFixedPoint(Bench(), g, rot, o);
+  ASSERT_TRUE(CheckPlan(Bench(), g, p, o.checks).ok()) << CheckPlan(Bench(), g, p, o.checks).detail;
+  // A block at finger 1's wrist centre at the start (through FK).
+  const auto& m = Bench().model;
+  const JointVector& q = p.fingers[0].q.front();
+  const Pose g123 = kinematics::JointMotion(m, 0, q[0]) * kinematics::JointMotion(m, 1, q[1]) *
+                    kinematics::JointMotion(m, 2, q[2]);
+  const Vector3 wrist_P = Bench().X_PS[static_cast<std::size_t>(p.fingers[0].finger)] * (g123 * m.p_wrist_S());
+  {
+    PlanCheckOptions c = o.checks;
+    c.fixtures.push_back({"test block", FixtureBox::Under::kAny, wrist_P, Vector3::Constant(0.01)});
+    const PlanCheck r = CheckPlan(Bench(), g, p, c);
+    EXPECT_EQ(r.status, PlanStatus::kFixtureCollision);
+    EXPECT_EQ(r.sample, 0);
+    EXPECT_EQ(r.finger, p.fingers[0].finger);
+    EXPECT_LT(r.value, 0.0);
+    EXPECT_NE(r.detail.find("of finger " + std::to_string(p.fingers[0].finger + 1)),
+              std::string::npos)
+        << r.detail;
+    EXPECT_NE(r.detail.find("test block"), std::string::npos) << r.detail;
+    // Under the cube only: not on the bench with the ball.
+    c.fixtures.back().under = FixtureBox::Under::kCube;
+    EXPECT_TRUE(CheckPlan(Bench(), g, p, c).ok());
+    // Just clear of the block by less than the clearance: refused; by more: fine.
+    c.fixtures.back().under = FixtureBox::Under::kAny;
+    c.fixtures.back().centre_P = wrist_P + Vector3(0.0, 0.0, 0.5);
+    c.min_fixture_clearance_m = 0.0;
+    EXPECT_TRUE(CheckPlan(Bench(), g, p, c).ok()) << CheckPlan(Bench(), g, p, c).detail;
+    c.min_fixture_clearance_m = 0.5;
+    EXPECT_EQ(CheckPlan(Bench(), g, p, c).status, PlanStatus::kFixtureCollision);
+  }
+  {
+    PlanCheckOptions c = o.checks;
+    c.platform_z_m = wrist_P.z();  // the platform raised to the wrists
+    const PlanCheck r = CheckPlan(Bench(), g, p, c);
+    EXPECT_EQ(r.status, PlanStatus::kFixtureCollision);
+    EXPECT_NE(r.detail.find("platform"), std::string::npos) << r.detail;
+  }
+  EXPECT_STREQ(PlanStatusName(PlanStatus::kFixtureCollision), "fixture_collision");
 }
 
 TEST(PlanCheckTest, ArmClearanceOfCoincidentArmsIsMinusTheWidestDiameter) {

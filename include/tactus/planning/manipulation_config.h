@@ -27,6 +27,16 @@ struct ArmGeometry {
   double finger_radius_m = 0.0127;
 };
 
+/// A piece of the bench's furniture the arms must clear: an axis-aligned box
+/// in the palm frame (config/manipulation.yaml, `checks.fixtures`).
+struct FixtureBox {
+  enum class Under : unsigned char { kAny, kBall, kCube };
+  std::string name;  ///< named in refusals, e.g. "ball stand"
+  Under under = Under::kAny;  ///< on the bench with this object only
+  Vector3 centre_P = Vector3::Zero();
+  Vector3 half_extents_m = Vector3::Zero();
+};
+
 struct PlanCheckOptions {
   double max_joint_speed_rad_s = 1.0;
   double shoulder_margin_sine = 0.05;  ///< |sin| margins on the IK branch indicators
@@ -34,7 +44,12 @@ struct PlanCheckOptions {
   double wrist_margin_sine = 0.05;
   ArmGeometry arm;
   double min_arm_clearance_m = 0.01;    ///< between any two parts of different arms
-  double min_object_clearance_m = 0.0;  ///< between arm links (not the tip ball) and a ball object
+  double min_object_clearance_m = 0.0;  ///< between arm links (not the tip ball) and the object
+  /// The bench's furniture and the platform plane z = platform_z_m: arm links
+  /// keep min_fixture_clearance_m from them, tip balls stay out of them.
+  std::vector<FixtureBox> fixtures;
+  double platform_z_m = 0.0;
+  double min_fixture_clearance_m = 0.0;
 };
 
 /// How a reconfiguration is planned and executed (config/manipulation.yaml,

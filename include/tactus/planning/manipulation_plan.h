@@ -28,6 +28,8 @@ enum class PlanStatus : std::uint8_t {
   kArmCollision,     ///< two arms closer than the clearance (value: distance, m)
   kObjectCollision,  ///< an arm link (not the fingertip) inside the object's clearance (value:
                      ///< distance, m)
+  kFixtureCollision,  ///< an arm link inside the clearance of the bench's furniture or the
+                      ///< platform, or a tip ball in them (value: distance, m)
 };
 const char* PlanStatusName(PlanStatus status);
 
