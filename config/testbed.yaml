@@ -267,6 +267,35 @@ sim:
     adc_bits: 16                # [seed 5.1] 16-bit
     patch_reference_force_n: 10
 
+  # Pad truth profiles (docs/sim.md "Pad truth profiles"): what the real
+  # pads do that the controller's pad model (config/haptics.yaml) does not.
+  # `nominal` (built in, all zero) is the sensor curve above as it is. Values
+  # from the FlexiForce A201 data sheet (Tekscan): sensor-to-sensor variation
+  # up to +-40 % (taken as 3 sigma), hysteresis < 4.5 % of full scale, drift
+  # < 5 % per logarithmic time scale, linearity < +-3 % (the sensor curve's
+  # exponent already bends it); offsets: an op-amp stage's few mV to tens of
+  # mV; cross-talk: [choice] 5 % through the shared rubber skin.
+  pad_profile: nominal
+  pad_profiles:
+    realistic:
+      gain_spread: 0.13          # sigma of each pad's gain: +-40 % at 3 sigma
+      offset_spread_v: 0.01      # sigma of each pad's offset [V]
+      hysteresis: 0.045          # unloading reads high by 4.5 % of the recent peak
+      hysteresis_time_s: 5
+      creep_per_decade: 0.05     # +5 % per decade under a steady load
+      creep_time_s: 1
+      crosstalk: 0.05
+    realistic_dead_pad:          # the same, and pad 4 of finger 2 reads nothing, pad 1 of finger 3 rails
+      gain_spread: 0.13
+      offset_spread_v: 0.01
+      hysteresis: 0.045
+      hysteresis_time_s: 5
+      creep_per_decade: 0.05
+      creep_time_s: 1
+      crosstalk: 0.05
+      dead_pads: [[2, 4]]
+      saturated_pads: [[3, 1]]
+
   # Static fixtures (boxes bolted to the platform), for test jigs and other
   # benches: {centre_m|_in: [x, y, z], half_extents_m|_in: [x, y, z], mu}.
   fixtures: []

@@ -316,7 +316,10 @@ void ReadSimOverrides(const Field& sim, Scenario* sc) {
   CheckKeys(
       sim, {"pad_noise_sigma_v", "pad_noise_sigma_mv", "zero_offset_error_deg",
             "zero_offset_error_rad", "finger_type", "oracle_zero_offset_fraction", "object_yaw_deg",
-            "object_yaw_rad", "object_mass_kg", "object_stiffness_n_m", "ode_stepper"});
+            "object_yaw_rad", "object_mass_kg", "object_stiffness_n_m", "ode_stepper",
+            "pad_profile", "link_collisions"});
+  if (const auto f = sim.Find("pad_profile")) sc->pad_profile = f->String();
+  if (const auto f = sim.Find("link_collisions")) sc->link_collisions = f->Bool();
   if (const auto f = sim.Find("object_mass_kg")) sc->object_mass_kg = f->NumberIn(0.01, 20.0);
   if (const auto f = sim.Find("object_stiffness_n_m"))
     sc->object_stiffness_n_m = f->NumberIn(100.0, 1.0e7);

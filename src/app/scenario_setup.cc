@@ -33,6 +33,14 @@ sim::SimModel ScenarioBenchModel(const Scenario& sc, const DaemonConfig& cfg) {
   sim::SelectObject(model, AcquireObjectName(sc.object));
   if (sc.finger_type) sim::SelectFingerType(model, *sc.finger_type);
   if (sc.ode_stepper) model.ode.stepper = *sc.ode_stepper;
+  if (sc.link_collisions) model.link_collisions = *sc.link_collisions;
+  if (sc.pad_profile) {
+    try {
+      sim::SelectPadProfile(model, *sc.pad_profile);
+    } catch (const InvalidArgument& e) {
+      throw ConfigError(sc.file + ": sim.pad_profile: " + e.what() + " in " + cfg.bench_file);
+    }
+  }
   if (sc.object_yaw_rad) model.object.yaw_rad = *sc.object_yaw_rad;
   if (sc.object_mass_kg) model.object.mass_kg = *sc.object_mass_kg;
   if (sc.object_stiffness_n_m) {

@@ -320,6 +320,8 @@ json ProvenanceJson(const Scenario& sc, const ScenarioRig& rig, const ScenarioRe
           {"config",
            {{"rate_hz", cfg.control.rate_hz},
             {"pad_noise_sigma_v", rig.model().pads.noise_sigma_v},
+            {"pad_profile", rig.model().pad_truth.name},
+            {"link_collisions", rig.model().link_collisions},
             {"zero_offset_error_rad", JointsJson(sc.zero_offset_error_rad)},
             {"perturb",
              {{"zero_offset_bound_rad", Opt(sc.perturb_zero_offset_rad)},

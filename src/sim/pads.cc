@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace tactus::sim {
@@ -156,6 +157,48 @@ double NoiseSource::Gaussian() {
   spare_ = r * std::sin(theta);
   has_spare_ = true;
   return r * std::cos(theta);
+}
+
+PadTruth::PadTruth(const PadTruthModel& truth, const PadModel& pads, double sample_time_s,
+                   std::uint64_t seed)
+    : truth_(truth), pads_(pads), dt_(sample_time_s), on_(!truth.nominal()) {
+  for (auto& f : gain_) f.fill(1.0);
+  if (!on_) return;
+  NoiseSource draws(seed ^ 0x7061647472757468ULL);  // "padtruth": not the per-sample noise
+  for (std::size_t a = 0; a < kNumArms; ++a)
+    for (std::size_t k = 0; k < kPadsPerFinger; ++k) {
+      gain_[a][k] = std::max(0.2, 1.0 + truth.gain_spread * draws.Gaussian());
+      offset_[a][k] = truth.offset_spread_v * draws.Gaussian();
+    }
+  for (const auto& p : truth.dead_pads) dead_[Index(p.finger)][Index(p.pad)] = true;
+  for (const auto& p : truth.saturated_pads) saturated_[Index(p.finger)][Index(p.pad)] = true;
+  const auto dist = [&](std::size_t i, std::size_t j) {
+    return std::hypot(pads.du_m[i] - pads.du_m[j], pads.dv_m[i] - pads.dv_m[j]);
+  };
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < kPadsPerFinger; ++i)
+    for (std::size_t j = i + 1; j < kPadsPerFinger; ++j) closest = std::min(closest, dist(i, j));
+  for (std::size_t i = 0; i < kPadsPerFinger; ++i)
+    for (std::size_t j = 0; j < kPadsPerFinger; ++j)
+      if (i != j && dist(i, j) <= 1.05 * closest) neighbours_[i] |= 1u << j;
+  peak_decay_ = std::exp(-dt_ / truth.hysteresis_time_s);
+}
+
+double PadTruth::Volts(int a, int k, const PadForces& forces) {
+  const std::size_t i = Index(a), p = Index(k);
+  if (!on_) return PadVolts(pads_, forces[p]);
+  double f = forces[p];
+  for (std::size_t j = 0; j < kPadsPerFinger; ++j)
+    if (neighbours_[p] & (1u << j)) f += truth_.crosstalk * forces[j];
+  double& peak = peak_[i][p];
+  peak = std::max(f, peak * peak_decay_);
+  const double f_read = f + truth_.hysteresis * (peak - f);
+  double& loaded = loaded_s_[i][p];
+  loaded = f > 0.05 ? loaded + dt_ : 0.0;  // 50 mN: under it the pad is unloaded
+  const double creep = 1.0 + truth_.creep_per_decade * std::log10(1.0 + loaded / truth_.creep_time_s);
+  if (saturated_[i][p]) return pads_.saturation_v;
+  if (dead_[i][p]) return offset_[i][p];
+  return std::min(gain_[i][p] * creep * PadVolts(pads_, f_read), pads_.saturation_v) + offset_[i][p];
 }
 
 }  // namespace tactus::sim

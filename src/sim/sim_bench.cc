@@ -261,6 +261,7 @@ struct SimBench::Impl {
   NoiseSource noise;
   unsigned long ode_seed = 0;
   std::array<PadForces, kNumArms> pad_forces{};
+  PadTruth pad_truth;  // the pad profile's sensor (docs/sim.md "Pad truth profiles")
   std::array<std::array<std::int16_t, kPadsPerFinger>, kNumArms> pad_codes{};
   GroundTruth truth;
   std::uint64_t samples = 0;
@@ -366,6 +367,7 @@ SimBench::Impl::Impl(const SimModel& m, std::uint64_t seed) : model(m), noise(se
   BuildObject();
   BuildArms();
   if (model.link_collisions) BuildLinkGeoms();
+  pad_truth = PadTruth(model.pad_truth, model.pads, model.sample_time_s, seed);
 }
 
 void SimBench::Impl::BuildStatic() {
@@ -1081,7 +1083,8 @@ void SimBench::Impl::UpdatePads() {
     for (std::size_t k = 0; k < kPadsPerFinger; ++k) {
       // The same number of draws every sample, contact or not: determinism
       // does not depend on when contacts happen.
-      const double v = PadVolts(pads, pad_forces[a][k]) + pads.noise_sigma_v * noise.Gaussian();
+      const double v = pad_truth.Volts(static_cast<int>(a), static_cast<int>(k), pad_forces[a]) +
+                       pads.noise_sigma_v * noise.Gaussian();
       pad_codes[a][k] = AdcCode(pads, v);
     }
   }

@@ -187,6 +187,18 @@ void SelectObject(SimModel& model, const std::string& name) {
   throw InvalidArgument("no object '" + name + "' (have: " + names + ")");
 }
 
+void SelectPadProfile(SimModel& model, const std::string& name) {
+  std::string names;
+  for (const PadTruthModel& p : model.pad_profiles) {
+    if (p.name == name) {
+      model.pad_truth = p;
+      return;
+    }
+    names += (names.empty() ? "" : ", ") + p.name;
+  }
+  throw InvalidArgument("no pad profile '" + name + "' (have: " + names + ")");
+}
+
 void SelectFingerType(SimModel& model, const std::string& name) {
   std::string names;
   for (const auto& [n, m] : model.finger_types) {
@@ -317,6 +329,47 @@ PadModel ReadPads(const Field& pads) {
   return p;
 }
 
+// One pad profile: every field optional, zero by default (the nominal sensor).
+PadTruthModel ReadPadProfile(const std::string& name, const Field& f) {
+  PadTruthModel p;
+  p.name = name;
+  const auto num = [&](const char* key, double lo, double hi, double* out) {
+    if (const auto v = f.Find(key)) *out = v->NumberIn(lo, hi);
+  };
+  num("gain_spread", 0.0, 0.5, &p.gain_spread);
+  num("offset_spread_v", 0.0, 1.0, &p.offset_spread_v);
+  num("hysteresis", 0.0, 0.5, &p.hysteresis);
+  num("hysteresis_time_s", 0.01, 1e4, &p.hysteresis_time_s);
+  num("creep_per_decade", 0.0, 0.5, &p.creep_per_decade);
+  num("creep_time_s", 0.001, 1e4, &p.creep_time_s);
+  num("crosstalk", 0.0, 0.5, &p.crosstalk);
+  const auto pads = [&](const char* key, std::vector<PadTruthModel::Pad>* out) {
+    const auto list = f.Find(key);
+    if (!list) return;
+    for (std::size_t i = 0; i < list->Size(); ++i) {
+      const auto v = list->At(i).Numbers<2>();  // [finger, pad], 1-based
+      if (!(v[0] >= 1 && v[0] <= kNumArms && v[1] >= 1 && v[1] <= kPadsPerFinger &&
+            v[0] == std::floor(v[0]) && v[1] == std::floor(v[1])))
+        list->At(i).Fail("expected [finger 1-4, pad 1-6]");
+      out->push_back({static_cast<int>(v[0]) - 1, static_cast<int>(v[1]) - 1});
+    }
+  };
+  pads("dead_pads", &p.dead_pads);
+  pads("saturated_pads", &p.saturated_pads);
+  return p;
+}
+
+// The pad profiles and the one selected (optional: nominal without).
+void ReadPadProfiles(const Field& s, SimModel* m) {
+  m->pad_profiles.push_back(PadTruthModel{});
+  if (const auto profiles = s.Find("pad_profiles"))
+    for (const std::string& name : profiles->Keys()) {
+      if (name == "nominal") (*profiles)[name].Fail("'nominal' is the built-in profile");
+      m->pad_profiles.push_back(ReadPadProfile(name, (*profiles)[name]));
+    }
+  if (const auto f = s.Find("pad_profile")) SelectAt(*f, [&] { SelectPadProfile(*m, f->String()); });
+}
+
 // Each pad within the tip radius of the fingertip point.
 void CheckPadsOnTip(const Field& pads, const PadModel& p, double tip_radius_m) {
   for (std::size_t k = 0; k < kPadsPerFinger; ++k)
@@ -378,6 +431,7 @@ SimModel LoadSimModel(const std::string& testbed_yaml) {
   ReadCatalogue(s, &m);
   const Field pads = s["pads"];
   m.pads = ReadPads(pads);
+  ReadPadProfiles(s, &m);
   m.fixtures = ReadFixtures(s["fixtures"]);
   ReadLinkCollisions(root, s, &m);
   CheckPadsOnTip(pads, m.pads, m.bench.tip_radius_m[0]);

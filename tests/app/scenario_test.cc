@@ -302,6 +302,38 @@ INSTANTIATE_TEST_SUITE_P(
 // `sim.object_mass_kg` reaches the simulated ball: a ten times heavier ball
 // sags further in the same grasp (the slip controller's grip does not
 // depend on the weight; docs/results.md "How heavy an object").
+TEST(ScenarioTest, ThePadProfileAndLinkCollisionsOverridesReachTheBench) {
+  const std::string file = testing_files::WriteScenario(
+      "bench_overrides", "sim: {pad_profile: realistic, link_collisions: false}\n"
+                         "steps: [enable]\n");
+  const Scenario sc = LoadScenario(file);
+  ASSERT_EQ(sc.pad_profile.value_or(""), "realistic");
+  ASSERT_EQ(sc.link_collisions, std::optional<bool>(false));
+  const json config = json::parse(RunScenario(sc, {}).json)["provenance"]["config"];
+  EXPECT_EQ(config["pad_profile"], "realistic");
+  EXPECT_EQ(config["link_collisions"], false);
+  const json defaults =
+      json::parse(RunScenario(LoadScenario(testing_files::WriteScenario(
+                                  "bench_defaults", "steps: [enable]\n")),
+                              {})
+                      .json)["provenance"]["config"];
+  EXPECT_EQ(defaults["pad_profile"], "nominal");
+  EXPECT_EQ(defaults["link_collisions"], true);
+  // A profile the bench does not have: the scenario, the field and the names it has.
+  Scenario bad = sc;
+  bad.pad_profile = "perfect";
+  try {
+    (void)RunScenario(bad, {});
+    ADD_FAILURE() << "an unknown pad profile ran";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("sim.pad_profile"), std::string::npos) << what;
+    EXPECT_NE(what.find("perfect"), std::string::npos) << what;
+    EXPECT_NE(what.find("realistic"), std::string::npos) << what;
+    EXPECT_NE(what.find("bench_overrides"), std::string::npos) << what;
+  }
+}
+
 TEST(ScenarioTest, TheObjectMassOverrideReachesThePhysics) {
   const auto lifted = [](double mass_kg) {
     Scenario sc = LoadScenario(Source("config/scenarios/acquire_ball.yaml"));

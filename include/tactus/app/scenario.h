@@ -73,6 +73,11 @@ struct Scenario {
   std::optional<std::string> finger_type;
   /// Overrides testbed.yaml `sim.ode.stepper` (quick | exact; docs/sim.md "Friction creep").
   std::optional<sim::OdeStepper> ode_stepper;
+  /// Overrides testbed.yaml `sim.pad_profile` (a `sim.pad_profiles` name, or
+  /// nominal; docs/sim.md "Pad truth profiles").
+  std::optional<std::string> pad_profile;
+  /// Overrides testbed.yaml `sim.link_collisions` (docs/sim.md "Link collisions").
+  std::optional<bool> link_collisions;
   /// Overrides manipulation.yaml `cube_orientation.source` (touch |
   /// dead_reckoning; decision 63).
   std::optional<planning::CubeOrientationOptions::Source> cube_orientation;

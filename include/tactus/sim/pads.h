@@ -67,6 +67,38 @@ std::int16_t AdcCode(const PadModel& pads, double volts);
 /// Volts of an ADC code.
 double AdcVolts(const PadModel& pads, std::int16_t code);
 
+/// The bench's pads as a profile has them (docs/sim.md, "Pad truth
+/// profiles"): each pad's reading before noise and the ADC, with cross-talk
+/// from its neighbours, hysteresis (it lags the recent peak on the way down),
+/// creep (it rises under a steady load), its own gain and offset (drawn once
+/// from the seed, on a stream of their own), or dead (its offset) or
+/// saturated. The nominal profile is `PadVolts` as it is. Volts() keeps
+/// per-pad state: call it once per pad per sample. Real-time safe.
+class PadTruth {
+ public:
+  PadTruth() = default;
+  PadTruth(const PadTruthModel& truth, const PadModel& pads, double sample_time_s,
+           std::uint64_t seed);
+  /// Pad k of finger a, from the true loads of that finger's pads [V].
+  double Volts(int a, int k, const PadForces& forces);
+  double gain(int a, int k) const { return gain_[Index(a)][Index(k)]; }
+  double offset_v(int a, int k) const { return offset_[Index(a)][Index(k)]; }
+  /// Pad k's neighbours as a bit mask (bit j: pad j; centres within 1.05 × the closest spacing).
+  unsigned neighbours(int k) const { return neighbours_[Index(k)]; }
+
+ private:
+  static std::size_t Index(int i) { return static_cast<std::size_t>(i); }
+  using PerPad = std::array<std::array<double, kPadsPerFinger>, kNumArms>;
+  PadTruthModel truth_;
+  PadModel pads_;
+  double dt_ = 1e-3;
+  bool on_ = false;
+  PerPad gain_{}, offset_{}, peak_{}, loaded_s_{};
+  std::array<std::array<bool, kPadsPerFinger>, kNumArms> dead_{}, saturated_{};
+  std::array<unsigned, kPadsPerFinger> neighbours_{};
+  double peak_decay_ = 1.0;
+};
+
 /// Seeded Gaussian noise with a portable, specified algorithm (64-bit
 /// xoshiro256** and Box–Muller), so that runs are bit-identical across
 /// standard libraries.

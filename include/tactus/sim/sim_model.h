@@ -114,6 +114,31 @@ struct PadModel {
   double patch_reference_force_n = 10.0;  ///< Hertz scaling's match point
 };
 
+/// What the bench's pads do that the controller's pad model does not (docs/sim.md,
+/// "Pad truth profiles"): a profile of `sim.pad_profiles`, chosen by `sim.pad_profile`
+/// or a scenario's. All zero (`nominal`): the sensor curve as it is.
+struct PadTruthModel {
+  std::string name = "nominal";
+  double gain_spread = 0.0;        ///< σ of each pad's gain factor, relative, drawn per seed
+  double offset_spread_v = 0.0;    ///< σ of each pad's output offset [V], drawn per seed
+  double hysteresis = 0.0;         ///< unloading reads high by this fraction of the recent peak
+  double hysteresis_time_s = 5.0;  ///< the recent peak's memory (decay time)
+  double creep_per_decade = 0.0;   ///< under a steady load the reading rises this much per decade
+  double creep_time_s = 1.0;       ///< the creep law's time scale: 1 + c log10(1 + t/τ)
+  double crosstalk = 0.0;          ///< each pad sees this fraction of its neighbours' force
+  struct Pad {
+    int finger = 0;  ///< 0-based
+    int pad = 0;     ///< 0-based
+  };
+  std::vector<Pad> dead_pads;       ///< read their offset only
+  std::vector<Pad> saturated_pads;  ///< read the saturation voltage
+  bool nominal() const {
+    return gain_spread == 0.0 && offset_spread_v == 0.0 && hysteresis == 0.0 &&
+           creep_per_decade == 0.0 && crosstalk == 0.0 && dead_pads.empty() &&
+           saturated_pads.empty();
+  }
+};
+
 /// A static box bolted to the platform (test jigs, other benches).
 struct FixtureModel {
   Vector3 p_PoBo_P = Vector3::Zero();
@@ -202,6 +227,8 @@ struct SimModel {
   std::vector<LinkCollisionModel> link_shapes{};  ///< the URDF's, every arm alike
   SurfaceMaterial link_material{};                ///< the links' painted metal
   PadModel pads{};
+  PadTruthModel pad_truth{};                      ///< the active pad profile
+  std::vector<PadTruthModel> pad_profiles{};
 
   const SupportModel& Support(const std::string& name) const;
 };
@@ -212,6 +239,8 @@ SimModel LoadSimModel(const std::string& testbed_yaml);
 
 /// Makes `name` the active object. @throws InvalidArgument listing the names.
 void SelectObject(SimModel& model, const std::string& name);
+/// Makes `name` the active pad profile. @throws InvalidArgument listing the names.
+void SelectPadProfile(SimModel& model, const std::string& name);
 /// Makes `name` the active finger type. @throws InvalidArgument listing them.
 void SelectFingerType(SimModel& model, const std::string& name);
 
