@@ -228,6 +228,32 @@ TEST_P(LinkCollisionModes, AForearmPushesTheBallItOverlaps) {
   }
 }
 
+TEST_P(LinkCollisionModes, ArmsThatShareAStationTouchLinkByLinkAndApartTheyDoNot) {
+  // Arm 2 moved onto arm 1's station: each moving link meets its twin (the
+  // bases, both static, are never paired); moved 1.5 m to the side, no link
+  // of one touches the other.
+  for (const double offset : {0.0, 1.5}) {
+    SimModel m = ModelInMode();
+    m.bench.X_PS[1] = m.bench.X_PS[0];
+    m.bench.X_PS[1].translation() += m.bench.X_PS[0].linear() * Vector3(0.0, offset, 0.0);
+    SimBench b(m, 1);
+    b.StepSample();
+    const bool shared = offset == 0.0;
+    SCOPED_TRACE(shared ? "shared station" : "1.5 m apart");
+    EXPECT_EQ(Reported(b, "arm 1 link2 - arm 2 link2"), shared);
+    EXPECT_EQ(Reported(b, "arm 1 link3 - arm 2 link3"), shared);
+    EXPECT_EQ(Reported(b, "arm 1 link1 - arm 2 link1"), shared);
+    EXPECT_FALSE(Reported(b, "arm 1 station - arm 2 station"));
+    bool any_between = false;
+    for (int i = 0; i < std::min(b.truth().link_contact_count, kMaxLinkContacts); ++i) {
+      const auto& c = b.truth().link_contacts[static_cast<std::size_t>(i)];
+      any_between |= c.with == LinkContactWith::kLink &&
+                     ((c.arm == 0 && c.other_arm == 1) || (c.arm == 1 && c.other_arm == 0));
+    }
+    EXPECT_EQ(any_between, shared);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(BothArmModes, LinkCollisionModes,
                          ::testing::Values(ArmDynamics::kReduced, ArmDynamics::kFull),
                          [](const auto& param_info) {
