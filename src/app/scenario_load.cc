@@ -317,7 +317,21 @@ void ReadSimOverrides(const Field& sim, Scenario* sc) {
       sim, {"pad_noise_sigma_v", "pad_noise_sigma_mv", "zero_offset_error_deg",
             "zero_offset_error_rad", "finger_type", "oracle_zero_offset_fraction", "object_yaw_deg",
             "object_yaw_rad", "object_mass_kg", "object_stiffness_n_m", "ode_stepper",
-            "pad_profile", "link_collisions"});
+            "pad_profile", "link_collisions", "object_radius_m", "object_radius_in",
+            "object_half_extents_m", "object_half_extents_in", "object_friction"});
+  if (sim.Has("object_radius_m") || sim.Has("object_radius_in")) {
+    sc->object_radius_m = config::ReadLength(sim, "object_radius");
+    if (!(*sc->object_radius_m >= 0.02 && *sc->object_radius_m <= 0.25))
+      sim.Fail("object_radius: must be within [0.02, 0.25] m, got " +
+               std::to_string(*sc->object_radius_m) + " m");
+  }
+  if (sim.Has("object_half_extents_m") || sim.Has("object_half_extents_in")) {
+    sc->object_half_extents_m = config::ReadLength3(sim, "object_half_extents");
+    if (!(sc->object_half_extents_m->minCoeff() >= 0.01 &&
+          sc->object_half_extents_m->maxCoeff() <= 0.25))
+      sim.Fail("object_half_extents: each must be within [0.01, 0.25] m");
+  }
+  if (const auto f = sim.Find("object_friction")) sc->object_friction = f->NumberIn(0.05, 3.0);
   if (const auto f = sim.Find("pad_profile")) sc->pad_profile = f->String();
   if (const auto f = sim.Find("link_collisions")) sc->link_collisions = f->Bool();
   if (const auto f = sim.Find("object_mass_kg")) sc->object_mass_kg = f->NumberIn(0.01, 20.0);

@@ -43,6 +43,13 @@ sim::SimModel ScenarioBenchModel(const Scenario& sc, const DaemonConfig& cfg) {
   }
   if (sc.object_yaw_rad) model.object.yaw_rad = *sc.object_yaw_rad;
   if (sc.object_mass_kg) model.object.mass_kg = *sc.object_mass_kg;
+  if (sc.object_friction) model.object.material.mu = *sc.object_friction;
+  try {
+    if (sc.object_radius_m) sim::ResizeObject(model, *sc.object_radius_m);
+    if (sc.object_half_extents_m) sim::ResizeObject(model, *sc.object_half_extents_m);
+  } catch (const InvalidArgument& e) {
+    throw ConfigError(sc.file + ": sim.object_radius / object_half_extents: " + e.what());
+  }
   if (sc.object_stiffness_n_m) {
     auto& m = model.object.material;
     m.damping_n_s_m *= std::sqrt(*sc.object_stiffness_n_m / m.stiffness_n_m);

@@ -232,6 +232,7 @@ json ObjectJson(const Scenario& sc, const ScenarioRig& rig, const ScenarioProbes
           {"yaw_rad", object.yaw_rad},
           {"mass_kg", object.mass_kg},
           {"stiffness_n_m", object.material.stiffness_n_m},
+          {"mu", object.material.mu},
           {"radius_m", sphere ? json(object.radius_m) : json(nullptr)},
           {"half_extents_m", sphere ? json(nullptr) : Vec(object.half_extents_m)},
           {"translation_m", Vec(r.translation_m)},

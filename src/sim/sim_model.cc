@@ -187,6 +187,42 @@ void SelectObject(SimModel& model, const std::string& name) {
   throw InvalidArgument("no object '" + name + "' (have: " + names + ")");
 }
 
+void ResizeObject(SimModel& model, double radius_m) {
+  ObjectModel& o = model.object;
+  if (o.shape != ObjectShape::kSphere)
+    throw InvalidArgument("object '" + o.name + "' is a box: give half extents, not a radius");
+  if (!(radius_m > 0.0)) throw InvalidArgument("the radius must be > 0");
+  const SupportModel& s = model.Support(o.support);
+  if (s.kind == SupportKind::kTripod) {
+    // The seats stay at the height the configured ball puts them.
+    const double rc = s.seat_circle_radius_m;
+    const auto lift = [&](double r) {
+      const double reach = r + s.seat_radius_m;
+      if (!(reach > rc))
+        throw InvalidArgument("a ball of radius " + std::to_string(r) +
+                              " m falls through the seats (circle radius " + std::to_string(rc) +
+                              " m)");
+      return std::sqrt(reach * reach - rc * rc);
+    };
+    const double z_seat = o.p_PoOo_P.z() - lift(o.radius_m);
+    o.p_PoOo_P.z() = z_seat + lift(radius_m);
+  } else {
+    o.p_PoOo_P.z() += radius_m - o.radius_m;  // on the pedestal's top
+  }
+  o.radius_m = radius_m;
+}
+
+void ResizeObject(SimModel& model, const Vector3& half_extents_m) {
+  ObjectModel& o = model.object;
+  if (o.shape != ObjectShape::kBox)
+    throw InvalidArgument("object '" + o.name + "' is a sphere: give a radius, not half extents");
+  if (!(half_extents_m.minCoeff() > 0.0)) throw InvalidArgument("half extents must be > 0");
+  if (model.Support(o.support).kind != SupportKind::kPedestal)
+    throw InvalidArgument("a box rests on a pedestal");
+  o.p_PoOo_P.z() += half_extents_m.z() - o.half_extents_m.z();
+  o.half_extents_m = half_extents_m;
+}
+
 void SelectPadProfile(SimModel& model, const std::string& name) {
   std::string names;
   for (const PadTruthModel& p : model.pad_profiles) {

@@ -334,6 +334,27 @@ TEST(ScenarioTest, ThePadProfileAndLinkCollisionsOverridesReachTheBench) {
   }
 }
 
+TEST(ScenarioTest, AnObjectOfAnotherSizeAndFrictionIsTheSimulatorsAlone) {
+  const Scenario sc = LoadScenario(testing_files::WriteScenario(
+      "bigger_ball", "sim: {object_radius_in: 5.0, object_friction: 0.8}\nsteps: [enable]\n"));
+  ASSERT_NEAR(sc.object_radius_m.value_or(0.0), 5.0 * 0.0254, 1e-12);
+  const json object = json::parse(RunScenario(sc, {}).json)["object"];
+  EXPECT_NEAR(object["radius_m"].get<double>(), 0.127, 1e-12);
+  EXPECT_DOUBLE_EQ(object["mu"].get<double>(), 0.8);
+  // Re-seated on the same stand: higher than the 4.25 in ball's 8.5 in, and at rest there.
+  const double z = object["final_position_m"][2].get<double>();
+  EXPECT_GT(z, 8.5 * 0.0254 + 0.01);
+  EXPECT_LT(z, 8.5 * 0.0254 + 0.04);
+  // Sizes are checked at load, and against the shape when the bench is made.
+  testing_files::ExpectRefused(
+      {{"tiny_ball", "sim: {object_radius_m: 0.001}\nsteps: [enable]\n", "object_radius"},
+       {"slippery", "sim: {object_friction: 0}\nsteps: [enable]\n", "object_friction"}});
+  Scenario boxed = sc;
+  boxed.object_radius_m.reset();
+  boxed.object_half_extents_m = Vector3(0.05, 0.05, 0.05);
+  EXPECT_THROW((void)RunScenario(boxed, {}), ConfigError);
+}
+
 TEST(ScenarioTest, TheObjectMassOverrideReachesThePhysics) {
   const auto lifted = [](double mass_kg) {
     Scenario sc = LoadScenario(Source("config/scenarios/acquire_ball.yaml"));

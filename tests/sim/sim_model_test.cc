@@ -75,3 +75,45 @@ TEST(SimModelTest, BadValueIsReportedWithFieldAndLine) {
 
 }  // namespace
 }  // namespace tactus::sim
+
+namespace tactus::sim {
+namespace {
+
+// docs/sim.md "Objects of another size": the support stays, the object is
+// re-seated on it from its geometry, and rests there.
+TEST(ResizeObjectTest, ABallOfAnotherSizeRestsOnTheSameSeatsAtTheHeightItsRadiusGives) {
+  SimModel m = testing::Model();
+  const double r0 = m.object.radius_m, z0 = m.object.p_PoOo_P.z();
+  const SupportModel& s = m.Support(m.object.support);
+  const double rc = s.seat_circle_radius_m, rs = s.seat_radius_m;
+  const double z_seat = z0 - std::sqrt((r0 + rs) * (r0 + rs) - rc * rc);
+  const double r = units::InchesToMetres(3.5);
+  ResizeObject(m, r);
+  EXPECT_DOUBLE_EQ(m.object.radius_m, r);
+  EXPECT_NEAR(m.object.p_PoOo_P.z(), z_seat + std::sqrt((r + rs) * (r + rs) - rc * rc), 1e-12);
+  EXPECT_LT(m.object.p_PoOo_P.z(), z0);  // smaller: lower
+  SimBench b(m, 1);
+  b.StepSamples(1000);
+  EXPECT_NEAR(b.truth().X_PO.translation().z(), m.object.p_PoOo_P.z(), 1e-3);
+  EXPECT_LT(b.truth().V_PO.head<3>().norm(), 1e-3);  // at rest, not falling
+  EXPECT_GT(b.truth().support_contacts, 0);
+  // Through the seats, or the wrong shape: refused.
+  EXPECT_THROW(ResizeObject(m, 0.01), InvalidArgument);
+  EXPECT_THROW(ResizeObject(m, Vector3(0.05, 0.05, 0.05)), InvalidArgument);
+}
+
+TEST(ResizeObjectTest, ABiggerCubeStandsOnTheSamePedestalTop) {
+  SimModel m = testing::Model();
+  SelectObject(m, "cube");
+  const double bottom = m.object.p_PoOo_P.z() - m.object.half_extents_m.z();
+  const Vector3 h(0.08, 0.08, 0.08);
+  ResizeObject(m, h);
+  EXPECT_DOUBLE_EQ(m.object.p_PoOo_P.z() - h.z(), bottom);
+  SimBench b(m, 1);
+  b.StepSamples(500);
+  EXPECT_NEAR(b.truth().X_PO.translation().z(), m.object.p_PoOo_P.z(), 1e-3);
+  EXPECT_THROW(ResizeObject(m, 0.1), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace tactus::sim

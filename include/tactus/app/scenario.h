@@ -67,6 +67,13 @@ struct Scenario {
   /// contact's damping ratio — a softer or harder ball for the compliance
   /// input of the slip controller (seed 6.4.2) [N/m].
   std::optional<double> object_stiffness_n_m;
+  /// Another size of object than the bench's, not told to the controller
+  /// (`sim.object_radius_m|_in` for a sphere, `sim.object_half_extents_m|_in`
+  /// for a box); the simulator re-seats it on its support (sim::ResizeObject) [m].
+  std::optional<double> object_radius_m;
+  std::optional<Vector3> object_half_extents_m;
+  /// The object's surface friction coefficient (`sim.object_friction`).
+  std::optional<double> object_friction;
   std::optional<std::uint64_t> seed;  ///< overrides the daemon config's `seed`
   std::optional<double> pad_noise_sigma_v;  ///< overrides `sim.pads.noise_sigma_v` [V]
   /// Overrides `sim.finger_type` (testbed.yaml `sim.finger_types`: compliant | rigid).

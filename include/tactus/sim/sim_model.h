@@ -239,6 +239,16 @@ SimModel LoadSimModel(const std::string& testbed_yaml);
 
 /// Makes `name` the active object. @throws InvalidArgument listing the names.
 void SelectObject(SimModel& model, const std::string& name);
+/// Gives the active object another size — a sphere's radius, or a box's half
+/// extents — and re-seats it on its support, which stays where the file put
+/// it (built for the object as configured): a ball on the tripod's seats at
+/// the height its radius gives, a box on the pedestal's top. The controller
+/// is not told (docs/sim.md "Objects of another size"). @throws
+/// InvalidArgument for a non-positive size, the wrong shape, or a ball that
+/// would fall through the seats.
+void ResizeObject(SimModel& model, double radius_m);
+void ResizeObject(SimModel& model, const Vector3& half_extents_m);
+
 /// Makes `name` the active pad profile. @throws InvalidArgument listing the names.
 void SelectPadProfile(SimModel& model, const std::string& name);
 /// Makes `name` the active finger type. @throws InvalidArgument listing them.
