@@ -80,7 +80,9 @@ class KeyFrameWriter {
     render::WritePng(image, file);
     files_.push_back(file);
     // frames.json: the frames in the order they were drawn, with their sim time (the
-    // report shows them so; file names alone sort "end" first).
+    // report shows them so; file names alone sort "end" first). Rewritten whole after
+    // every frame, so that a run cut short still has an index of what it drew: n frames
+    // write O(n²) bytes of JSON, small beside the n PNGs rendered and written.
     index_.push_back(
         nlohmann::json{{"label", label}, {"file", label + ".png"}, {"time_s", daemon.time_s()},
                        {"camera", camera_}});
