@@ -4,9 +4,12 @@
 
 #include <ode/ode.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdarg>
 #include <memory>
+
+#include "tactus/core/types.h"
 
 namespace tactus::sim::internal {
 
@@ -22,6 +25,51 @@ struct JointGroupDeleter {
 using WorldPtr = std::unique_ptr<dxWorld, WorldDeleter>;
 using SpacePtr = std::unique_ptr<dxSpace, SpaceDeleter>;
 using JointGroupPtr = std::unique_ptr<dxJointGroup, JointGroupDeleter>;
+
+/// Contact parameters of a pair, already in ODE's terms for the step size.
+struct PairSurface {
+  double mu = 0.0;
+  double erp = 0.0;
+  double cfm = 0.0;
+  double stiffness = 0.0;
+  double damping = 0.0;
+  double spin = 0.0;
+  double rolling = 0.0;
+};
+
+/// Two springs (or dampers) in series; one side ≤ 0 (none) leaves the other.
+inline double Series(double a, double b) {
+  return (a > 0.0 && b > 0.0) ? a * b / (a + b) : std::max(a, b);
+}
+
+/// ODE's soft contact as a spring–damper (ODE manual, "ERP and CFM"):
+/// ERP = h k / (h k + c), CFM = 1 / (h k + c).
+inline PairSurface MakeSurface(double k, double c, double mu, double spin, double rolling,
+                               double h) {
+  return PairSurface{.mu = mu,
+                     .erp = h * k / (h * k + c),
+                     .cfm = 1.0 / (h * k + c),
+                     .stiffness = k,
+                     .damping = c,
+                     .spin = spin,
+                     .rolling = rolling};
+}
+
+inline Vector3 ToVector(const dReal* v) { return Vector3(v[0], v[1], v[2]); }
+
+inline void ToOde(const Matrix3& R, dMatrix3 out) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out[4 * i + j] = R(i, j);
+    out[4 * i + 3] = 0.0;
+  }
+}
+
+inline Matrix3 FromOde(const dReal* R) {
+  Matrix3 M;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) M(i, j) = R[4 * i + j];
+  return M;
+}
 
 /// ODE warnings seen while this log was active on the calling thread.
 struct OdeMessageLog {

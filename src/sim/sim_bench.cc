@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "arm_model.h"
+#include "link_collisions.h"
 #include "ode_support.h"
 #include "tactus/core/error.h"
 #include "tactus/kinematics/forward_kinematics.h"
@@ -18,96 +19,24 @@ namespace {
 
 using internal::ArmFrames;
 using internal::ArmInertia;
+using internal::FromOde;
+using internal::MakeSurface;
+using internal::PairSurface;
+using internal::Series;
+using internal::ToOde;
+using internal::ToVector;
 
 constexpr int kMaxContacts = 64;
 
-enum class GeomKind : unsigned char { kTip, kObject, kStatic, kLink };
+enum class GeomKind : unsigned char { kTip, kObject, kStatic };
 constexpr unsigned long kTipBit = 1;
 constexpr unsigned long kObjectBit = 2;
 constexpr unsigned long kStaticBit = 4;
-constexpr unsigned long kLinkBit = 8;  // a moving arm link
-constexpr unsigned long kBaseBit = 16;  // an arm's fixed base (static)
 
 struct GeomTag {
   GeomKind kind = GeomKind::kStatic;
-  int finger = -1;  // tips and links: the arm; statics: the index into static_tags
+  int finger = -1;  // tips: the arm; statics: the index into static_tags
   double mu = 0.0;  // static surfaces only
-  int link = -1;    // links: the index into SimModel::link_shapes
-};
-
-// A geom and the radius of a sphere about its position that holds it (the
-// link collisions' own broad phase); a plane has none. Links also carry a box
-// in the geom's frame that holds them (centre, half widths).
-struct BoundedGeom {
-  dGeomID geom = nullptr;
-  double radius = 0.0;
-  bool plane = false;
-  Vector3 box_centre = Vector3::Zero();
-  Vector3 box_half = Vector3::Zero();
-};
-
-// A box in the palm frame: centre, axes (columns), half widths.
-struct OrientedBox {
-  Vector3 c = Vector3::Zero();
-  Matrix3 R = Matrix3::Identity();
-  Vector3 e = Vector3::Zero();
-};
-
-// Whether two oriented boxes overlap: the separating-axis test on the 15
-// axes (Gottschalk's OBBTree; Ericson, Real-Time Collision Detection, 4.4.1).
-bool BoxesOverlap(const OrientedBox& a, const OrientedBox& b) {
-  const Matrix3 R = a.R.transpose() * b.R;
-  const Vector3 t = a.R.transpose() * (b.c - a.c);
-  Matrix3 A = R.cwiseAbs();
-  A.array() += 1e-12;
-  for (int i = 0; i < 3; ++i)
-    if (std::abs(t[i]) > a.e[i] + b.e.dot(A.row(i))) return false;
-  for (int j = 0; j < 3; ++j)
-    if (std::abs(t.dot(R.col(j))) > a.e.dot(A.col(j)) + b.e[j]) return false;
-  for (int i = 0; i < 3; ++i) {
-    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-    for (int j = 0; j < 3; ++j) {
-      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      const double ra = a.e[i1] * A(i2, j) + a.e[i2] * A(i1, j);
-      const double rb = b.e[j1] * A(i, j2) + b.e[j2] * A(i, j1);
-      if (std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j)) > ra + rb) return false;
-    }
-  }
-  return true;
-}
-
-// Whether a sphere and an oriented box overlap.
-bool SphereBoxOverlap(const Vector3& p, double r, const OrientedBox& b) {
-  const Vector3 local = b.R.transpose() * (p - b.c);
-  const Vector3 outside = (local.cwiseAbs() - b.e).cwiseMax(0.0);
-  return outside.squaredNorm() < r * r;
-}
-
-// The bounding radius of a primitive geom about its position.
-double BoundingRadius(dGeomID g) {
-  switch (dGeomGetClass(g)) {
-    case dSphereClass:
-      return dGeomSphereGetRadius(g);
-    case dBoxClass: {
-      dVector3 l;
-      dGeomBoxGetLengths(g, l);
-      return 0.5 * std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
-    }
-    case dCylinderClass: {
-      dReal r = 0.0, len = 0.0;
-      dGeomCylinderGetParams(g, &r, &len);
-      return std::hypot(r, 0.5 * len);
-    }
-    default:
-      return std::numeric_limits<double>::infinity();
-  }
-}
-
-// One convex link shape in ODE's layout (ODE keeps the pointers).
-struct ConvexData {
-  std::vector<dReal> planes;  // (n, d) per face, n outward
-  std::vector<dReal> points;
-  std::vector<unsigned> polygons;  // 3, i0, i1, i2 per face
 };
 
 enum class PairKind : unsigned char { kTipObject, kTipStatic, kObjectStatic };
@@ -123,52 +52,9 @@ struct ContactRecord {
   Vector3 normal = Vector3::Zero();  // ODE's: moving g1 along it separates
 };
 
-// Contact parameters of a pair, already in ODE's terms for the step size.
-struct PairSurface {
-  double mu = 0.0;
-  double erp = 0.0;
-  double cfm = 0.0;
-  double stiffness = 0.0;
-  double damping = 0.0;
-  double spin = 0.0;
-  double rolling = 0.0;
-};
-
-double Series(double a, double b) {
-  return (a > 0.0 && b > 0.0) ? a * b / (a + b) : std::max(a, b);
-}
-
-PairSurface MakeSurface(double k, double c, double mu, double spin, double rolling, double h) {
-  // ODE's soft contact as a spring–damper (ODE manual, "ERP and CFM"):
-  // ERP = h k / (h k + c), CFM = 1 / (h k + c).
-  return PairSurface{.mu = mu,
-                     .erp = h * k / (h * k + c),
-                     .cfm = 1.0 / (h * k + c),
-                     .stiffness = k,
-                     .damping = c,
-                     .spin = spin,
-                     .rolling = rolling};
-}
-
-Vector3 ToVector(const dReal* v) { return Vector3(v[0], v[1], v[2]); }
-
-void ToOde(const Matrix3& R, dMatrix3 out) {
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) out[4 * i + j] = R(i, j);
-    out[4 * i + 3] = 0.0;
-  }
-}
-
 // An object's orientation as it rests on its support: turned about palm z.
 Matrix3 RestingRotation(const ObjectModel& o) {
   return Eigen::AngleAxisd(o.yaw_rad, Vector3::UnitZ()).toRotationMatrix();
-}
-
-Matrix3 FromOde(const dReal* R) {
-  Matrix3 M;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) M(i, j) = R[4 * i + j];
-  return M;
 }
 
 // Ad_Xᵀ: a wrench in P coordinates (about P's origin) to S coordinates
@@ -202,8 +88,6 @@ struct ArmSim {
   Vector3 tip_centre_before = Vector3::Zero();
   Wrench W_mount_P = Wrench::Zero();  // the finger's wrench on the arm, last sample
   std::array<dBodyID, kJointsPerArm> links{};  // full: link bodies
-  // Link collisions: reduced mode's kinematic link bodies (full: `links`).
-  std::array<dBodyID, kJointsPerArm> link_bodies{};
   std::array<dJointID, kJointsPerArm> hinges{};
   std::array<double, kJointsPerArm> hinge_angle{};  // unwrapped
 };
@@ -224,25 +108,13 @@ struct SimBench::Impl {
   Matrix6 C_inv_T = Matrix6::Identity();  // τ_θ = C⁻ᵀ τ_m
   std::array<ArmSim, kNumArms> arms{};
   std::array<GeomTag, kNumArms> tip_tags{};
-  // Link collisions: a tag per (arm, link), the convex shapes' data, and the
-  // pairs' surfaces. Sized at construction (geoms point into them).
-  std::vector<GeomTag> link_tags;
-  std::vector<ConvexData> convex_data;
-  // The link geoms (in no ODE space: CollideLinks is their broad phase), per
-  // arm, and what they may touch; positions refreshed every collision.
-  std::array<std::vector<BoundedGeom>, kNumArms> link_geoms;
-  std::array<std::vector<Vector3>, kNumArms> link_geom_pos;
-  std::array<std::vector<OrientedBox>, kNumArms> link_geom_box;
-  std::array<std::vector<const GeomTag*>, kNumArms> link_geom_tags;
-  std::array<std::vector<bool>, kNumArms> link_geom_base;
-  std::vector<BoundedGeom> static_geoms;
-  double object_bound = 0.0;
-  PairSurface link_object, link_tip, link_link;
-  std::vector<PairSurface> link_static;
   GeomTag object_tag{GeomKind::kObject, -1, 0.0};
   // Static surfaces: [0] the support, [1] the platform, [2 + i] fixture i.
   // Sized once at construction (geoms point into it).
   std::vector<GeomTag> static_tags;
+  // The arm links' collisions (null without), and what they may touch.
+  std::unique_ptr<internal::LinkCollisions> links;
+  internal::LinkTargets link_targets;
   dBodyID object_body = nullptr;
   dGeomID object_geom = nullptr;
   ObjectGeometry object_geometry;  // at the last collision
@@ -270,19 +142,10 @@ struct SimBench::Impl {
   Impl(const SimModel& m, std::uint64_t seed);
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
-  ~Impl() {
-    // The link geoms are in no space, so the space does not destroy them.
-    for (auto& arm_geoms : link_geoms)
-      for (const BoundedGeom& g : arm_geoms) dGeomDestroy(g.geom);
-  }
   void BuildStatic();
   void BuildObject();
   void BuildArms();
-  void BuildLinkGeoms();
-  void SetKinematicLinks(ArmSim& arm);
-  void CollideLinks();
-  void OnLinkNear(dGeomID g1, const GeomTag* t1, dGeomID g2, const GeomTag* t2) noexcept;
-  void RecordLinkContact(const GeomTag& link, const GeomTag& other, const dContactGeom& c) noexcept;
+  void BuildLinkCollisions(const std::vector<double>& static_mu);
   void PlaceArm(int a);
   std::int32_t Encoder(int a, int j) const;
   void IntegrateReduced(ArmSim& arm, double dt);
@@ -350,23 +213,10 @@ SimBench::Impl::Impl(const SimModel& m, std::uint64_t seed) : model(m), noise(se
     static_tags[s] = GeomTag{GeomKind::kStatic, static_cast<int>(s), static_mu[s]};
   }
 
-  const SurfaceMaterial& l = model.link_material;
-  link_object = MakeSurface(Series(l.stiffness_n_m, o.stiffness_n_m),
-                            Series(l.damping_n_s_m, o.damping_n_s_m), std::sqrt(l.mu * o.mu), 0.0,
-                            0.0, h);
-  link_tip = MakeSurface(Series(l.stiffness_n_m, f.stiffness_n_m),
-                         Series(l.damping_n_s_m, f.damping_n_s_m), std::sqrt(l.mu * f.mu), 0.0,
-                         0.0, h);
-  link_link = MakeSurface(0.5 * l.stiffness_n_m, 0.5 * l.damping_n_s_m, l.mu, 0.0, 0.0, h);
-  link_static.resize(static_mu.size());
-  for (std::size_t s = 0; s < static_mu.size(); ++s)
-    link_static[s] = MakeSurface(l.stiffness_n_m, l.damping_n_s_m, std::sqrt(l.mu * static_mu[s]),
-                                 0.0, 0.0, h);
-
   BuildStatic();
   BuildObject();
   BuildArms();
-  if (model.link_collisions) BuildLinkGeoms();
+  if (model.link_collisions) BuildLinkCollisions(static_mu);
   pad_truth = PadTruth(model.pad_truth, model.pads, model.sample_time_s, seed);
 }
 
@@ -375,7 +225,7 @@ void SimBench::Impl::BuildStatic() {
   dGeomSetData(plane, &static_tags[1]);
   dGeomSetCategoryBits(plane, kStaticBit);
   dGeomSetCollideBits(plane, kTipBit | kObjectBit);
-  static_geoms.push_back(BoundedGeom{plane, 0.0, true});
+  link_targets.statics.push_back({plane, 0.0, true, 1});
 
   const ObjectModel& o = model.object;
   const SupportModel& s = model.Support(o.support);
@@ -384,16 +234,12 @@ void SimBench::Impl::BuildStatic() {
     dGeomSetData(g, &static_tags[0]);
     dGeomSetCategoryBits(g, kStaticBit);
     dGeomSetCollideBits(g, kTipBit | kObjectBit);
-    static_geoms.push_back(BoundedGeom{g, BoundingRadius(g), false});
+    link_targets.statics.push_back({g, internal::BoundingRadius(g), false, 0});
   };
   if (s.kind == SupportKind::kTripod) {
     if (o.shape != ObjectShape::kSphere)
       throw InvalidArgument("the tripod support holds spheres only");
-    const double reach = o.radius_m + s.seat_radius_m;
-    if (!(reach > s.seat_circle_radius_m))
-      throw InvalidArgument("tripod seat circle is wider than object radius + seat radius");
-    const double z_seat =
-        c.z() - std::sqrt(reach * reach - s.seat_circle_radius_m * s.seat_circle_radius_m);
+    const double z_seat = c.z() - TripodSeatLift(s, o.radius_m);
     for (int k = 0; k < 3; ++k) {
       const double a = std::numbers::pi / 2.0 + 2.0 * std::numbers::pi * k / 3.0;
       dGeomID seat = dCreateSphere(space.get(), s.seat_radius_m);
@@ -425,7 +271,7 @@ void SimBench::Impl::BuildStatic() {
     dGeomSetPosition(box, f.p_PoBo_P.x(), f.p_PoBo_P.y(), f.p_PoBo_P.z());
     add_static(box);
     dGeomSetData(box, &static_tags[2 + i]);
-    static_geoms.back().radius = BoundingRadius(box);
+    link_targets.statics.back().index = static_cast<int>(2 + i);
   }
 }
 
@@ -446,7 +292,8 @@ void SimBench::Impl::BuildObject() {
   dGeomSetData(object_geom, &object_tag);
   dGeomSetCategoryBits(object_geom, kObjectBit);
   dGeomSetCollideBits(object_geom, kTipBit | kStaticBit);
-  object_bound = BoundingRadius(object_geom);
+  link_targets.object = object_geom;
+  link_targets.object_radius = internal::BoundingRadius(object_geom);
   object_geometry.shape = o.shape;
   object_geometry.radius_m = o.radius_m;
   object_geometry.half_extents_m = o.half_extents_m;
@@ -467,6 +314,7 @@ void SimBench::Impl::BuildArms() {
     dGeomSetData(arm.tip_geom, &tip_tags[static_cast<std::size_t>(a)]);
     dGeomSetCategoryBits(arm.tip_geom, kTipBit);
     dGeomSetCollideBits(arm.tip_geom, kObjectBit | kStaticBit);
+    link_targets.tips[static_cast<std::size_t>(a)] = arm.tip_geom;
     for (int j = 0; j < kJointsPerArm; ++j)
       arm.servo[static_cast<std::size_t>(j)] = ServoAxis(model.servo[static_cast<std::size_t>(j)]);
 
@@ -542,203 +390,15 @@ void SimBench::Impl::BuildArms() {
   }
 }
 
-// Every arm's link shapes as ODE geoms (docs/sim.md, "Link collisions"): the
-// base's static, placed at its station; a moving link's on its body — the
-// full mode's link body, or in reduced mode a kinematic body the arm's FK
-// moves each sample. Both kinds of body have station axes at θ = 0 and sit
-// at the link's centre of mass, so a shape's offset is its zero pose
-// relative to that centre.
-void SimBench::Impl::BuildLinkGeoms() {
-  const std::vector<LinkCollisionModel>& shapes = model.link_shapes;
-  for (const LinkCollisionModel& lc : shapes)
-    for (const LinkShape& sh : lc.shapes) {
-      if (sh.kind != LinkShape::Kind::kConvex) continue;
-      ConvexData d;
-      for (const Vector3& v : sh.vertices) d.points.insert(d.points.end(), {v.x(), v.y(), v.z()});
-      for (const auto& t : sh.faces) {
-        const Vector3 &a = sh.vertices[static_cast<std::size_t>(t[0])],
-                      &b = sh.vertices[static_cast<std::size_t>(t[1])],
-                      &c = sh.vertices[static_cast<std::size_t>(t[2])];
-        const Vector3 n = (b - a).cross(c - a);
-        if (n.norm() < 1e-14) continue;
-        const Vector3 u = n.normalized();
-        d.planes.insert(d.planes.end(), {u.x(), u.y(), u.z(), u.dot(a)});
-        d.polygons.insert(d.polygons.end(), {3u, static_cast<unsigned>(t[0]),
-                                             static_cast<unsigned>(t[1]),
-                                             static_cast<unsigned>(t[2])});
-      }
-      convex_data.push_back(std::move(d));
-    }
-  link_tags.resize(kNumArms * shapes.size());
-  for (int a = 0; a < kNumArms; ++a) {
-    ArmSim& arm = arms[static_cast<std::size_t>(a)];
-    const Pose& X_PS = model.bench.X_PS[static_cast<std::size_t>(a)];
-    if (model.dynamics == ArmDynamics::kReduced)
-      for (dBodyID& b : arm.link_bodies) {
-        b = dBodyCreate(world.get());
-        dBodySetKinematic(b);
-      }
-    std::size_t convex = 0;
-    for (std::size_t li = 0; li < shapes.size(); ++li) {
-      const LinkCollisionModel& lc = shapes[li];
-      GeomTag& tag = link_tags[static_cast<std::size_t>(a) * shapes.size() + li];
-      tag = GeomTag{GeomKind::kLink, a, model.link_material.mu, static_cast<int>(li)};
-      for (const LinkShape& sh : lc.shapes) {
-        dGeomID g = nullptr;
-        switch (sh.kind) {
-          case LinkShape::Kind::kConvex: {
-            ConvexData& d = convex_data[convex++];
-            g = dCreateConvex(nullptr, d.planes.data(),
-                              static_cast<unsigned>(d.planes.size() / 4), d.points.data(),
-                              static_cast<unsigned>(d.points.size() / 3), d.polygons.data());
-            break;
-          }
-          case LinkShape::Kind::kCylinder:
-            g = dCreateCylinder(nullptr, sh.radius_m, sh.length_m);
-            break;
-          case LinkShape::Kind::kBox: {
-            const Vector3 w = 2.0 * sh.half_extents_m;
-            g = dCreateBox(nullptr, w.x(), w.y(), w.z());
-            break;
-          }
-          case LinkShape::Kind::kSphere:
-            g = dCreateSphere(nullptr, sh.radius_m);
-            break;
-        }
-        dGeomSetData(g, &tag);
-        BoundedGeom bounded{g, BoundingRadius(g), false};
-        if (sh.kind == LinkShape::Kind::kConvex) {
-          Vector3 lo = sh.vertices.front(), hi = lo;
-          bounded.radius = 0.0;
-          for (const Vector3& v : sh.vertices) {
-            bounded.radius = std::max(bounded.radius, v.norm());
-            lo = lo.cwiseMin(v);
-            hi = hi.cwiseMax(v);
-          }
-          bounded.box_centre = 0.5 * (lo + hi);
-          bounded.box_half = 0.5 * (hi - lo);
-        } else {
-          bounded.box_half = sh.kind == LinkShape::Kind::kCylinder
-                                 ? Vector3(sh.radius_m, sh.radius_m, 0.5 * sh.length_m)
-                             : sh.kind == LinkShape::Kind::kBox ? sh.half_extents_m
-                                                                : Vector3::Constant(sh.radius_m);
-        }
-        link_geoms[static_cast<std::size_t>(a)].push_back(bounded);
-        link_geom_tags[static_cast<std::size_t>(a)].push_back(&tag);
-        link_geom_base[static_cast<std::size_t>(a)].push_back(lc.joint == 0);
-        dMatrix3 R;
-        if (lc.joint == 0) {
-          dGeomSetCategoryBits(g, kBaseBit);
-          dGeomSetCollideBits(g, kTipBit | kObjectBit | kLinkBit);
-          const Pose X_PG = X_PS * sh.X_SoG_S;
-          dGeomSetPosition(g, X_PG.translation().x(), X_PG.translation().y(),
-                           X_PG.translation().z());
-          ToOde(X_PG.linear(), R);
-          dGeomSetRotation(g, R);
-          continue;
-        }
-        const auto k = static_cast<std::size_t>(lc.joint - 1);
-        dGeomSetCategoryBits(g, kLinkBit);
-        dGeomSetCollideBits(g, kTipBit | kObjectBit | kStaticBit | kLinkBit | kBaseBit);
-        dGeomSetBody(g, model.dynamics == ArmDynamics::kReduced ? arm.link_bodies[k]
-                                                                 : arm.links[k]);
-        const Vector3 offset = sh.X_SoG_S.translation() - inertia.com0_S[k];
-        dGeomSetOffsetPosition(g, offset.x(), offset.y(), offset.z());
-        ToOde(sh.X_SoG_S.linear(), R);
-        dGeomSetOffsetRotation(g, R);
-      }
-    }
-  }
-  for (int a = 0; a < kNumArms; ++a) {
-    link_geom_pos[static_cast<std::size_t>(a)].resize(link_geoms[static_cast<std::size_t>(a)].size());
-    link_geom_box[static_cast<std::size_t>(a)].resize(link_geoms[static_cast<std::size_t>(a)].size());
-    SetKinematicLinks(arms[static_cast<std::size_t>(a)]);
-  }
-}
-
-// The link geoms' broad phase: bounding spheres against the object, the
-// static surfaces (links of the base excepted: they stand on the platform),
-// the other arms' tips and links, then the links' boxes. ODE's space would
-// recompute every convex hull's box each step, and would hand on every pair
-// of the four arms' long links whose boxes overlap to the costly
-// convex-convex test.
-void SimBench::Impl::CollideLinks() {
-  for (std::size_t a = 0; a < kNumArms; ++a)
-    for (std::size_t i = 0; i < link_geoms[a].size(); ++i) {
-      const BoundedGeom& l = link_geoms[a][i];
-      link_geom_pos[a][i] = ToVector(dGeomGetPosition(l.geom));
-      OrientedBox& box = link_geom_box[a][i];
-      box.R = FromOde(dGeomGetRotation(l.geom));
-      box.c = link_geom_pos[a][i] + box.R * l.box_centre;
-      box.e = l.box_half;
-    }
-  const Vector3 p_object = ToVector(dGeomGetPosition(object_geom));
-  const double r_f = model.bench.tip_radius_m[0];
-  const auto near = [](const Vector3& p, double r, const Vector3& q, double s) {
-    return (p - q).squaredNorm() < (r + s) * (r + s);
-  };
-  for (std::size_t a = 0; a < kNumArms; ++a) {
-    for (std::size_t i = 0; i < link_geoms[a].size(); ++i) {
-      const BoundedGeom& l = link_geoms[a][i];
-      const Vector3& p = link_geom_pos[a][i];
-      const GeomTag* tag = link_geom_tags[a][i];
-      const OrientedBox& box = link_geom_box[a][i];
-      if (near(p, l.radius, p_object, object_bound) &&
-          SphereBoxOverlap(p_object, object_bound, box))
-        OnLinkNear(l.geom, tag, object_geom, &object_tag);
-      if (!link_geom_base[a][i])
-        for (const BoundedGeom& st : static_geoms) {
-          const bool hit = st.plane ? p.z() < l.radius
-                                    : near(p, l.radius, ToVector(dGeomGetPosition(st.geom)),
-                                           st.radius);
-          if (hit)
-            OnLinkNear(l.geom, tag, st.geom, static_cast<const GeomTag*>(dGeomGetData(st.geom)));
-        }
-      for (std::size_t b = 0; b < kNumArms; ++b) {
-        if (b == a) continue;
-        const Vector3 p_tip = ToVector(dGeomGetPosition(arms[b].tip_geom));
-        if (near(p, l.radius, p_tip, r_f) && SphereBoxOverlap(p_tip, r_f, box))
-          OnLinkNear(l.geom, tag, arms[b].tip_geom, &tip_tags[b]);
-        if (b < a) continue;
-        for (std::size_t j = 0; j < link_geoms[b].size(); ++j) {
-          if (link_geom_base[a][i] && link_geom_base[b][j]) continue;
-          if (near(p, l.radius, link_geom_pos[b][j], link_geoms[b][j].radius) &&
-              BoxesOverlap(box, link_geom_box[b][j]))
-            OnLinkNear(l.geom, tag, link_geoms[b][j].geom, link_geom_tags[b][j]);
-        }
-      }
-    }
-  }
-}
-
-// Reduced mode: each link body at its pose in the current frames, moving
-// with the joint velocities just integrated (as the tip's mount).
-void SimBench::Impl::SetKinematicLinks(ArmSim& arm) {
-  if (arm.link_bodies[0] == nullptr) return;
-  const std::size_t a = static_cast<std::size_t>(&arm - arms.data());
-  const Pose& X_PS = model.bench.X_PS[a];
-  const ArmFrames& f = arm.frames;
-  Vector3 w_S = Vector3::Zero();
-  for (std::size_t k = 0; k < kJointsPerArm; ++k) {
-    const auto i = static_cast<Eigen::Index>(k);
-    w_S += f.w_S[k] * arm.q_dot[i];
-    // v of the link's centre: Σ_{j ≤ k} ω_j q̇_j × (c_k − p_j).
-    Vector3 v_S = Vector3::Zero();
-    for (std::size_t j = 0; j <= k; ++j)
-      v_S += arm.q_dot[static_cast<Eigen::Index>(j)] * f.w_S[j].cross(f.com_S[k] - f.p_S[j]);
-    const Vector3 c = X_PS * f.com_S[k];
-    const Vector3 v = X_PS.linear() * v_S, w = X_PS.linear() * w_S;
-    dBodyID b = arm.link_bodies[k];
-    dBodySetPosition(b, c.x(), c.y(), c.z());
-    dMatrix3 R;
-    ToOde(X_PS.linear() * f.R_S[k], R);
-    dBodySetRotation(b, R);
-    dBodySetLinearVel(b, v.x(), v.y(), v.z());
-    dBodySetAngularVel(b, w.x(), w.y(), w.z());
-    // Disabled, a link body costs the step nothing; a contact joint with a
-    // dynamic body pulls it into that body's island (ODE enables it there).
-    dBodyDisable(b);
-  }
+// The arm links' collisions (link_collisions.h), each arm's links placed.
+void SimBench::Impl::BuildLinkCollisions(const std::vector<double>& static_mu) {
+  link_targets.tip_radius = model.bench.tip_radius_m[0];
+  std::array<std::array<dBodyID, kJointsPerArm>, kNumArms> full_links{};
+  for (std::size_t a = 0; a < kNumArms; ++a) full_links[a] = arms[a].links;
+  links = std::make_unique<internal::LinkCollisions>(model, inertia, world.get(), full_links,
+                                                     static_mu, h);
+  for (int a = 0; a < kNumArms; ++a)
+    links->Place(a, arms[static_cast<std::size_t>(a)].frames, arms[static_cast<std::size_t>(a)].q_dot);
 }
 
 // Puts arm a at rest at arm.q (set by the caller) and its servos on there.
@@ -754,7 +414,7 @@ void SimBench::Impl::PlaceArm(int a) {
   arm.X_PF = arm.X_PF_arm;
   if (model.dynamics == ArmDynamics::kReduced) {
     SetKinematicTip(arm);
-    SetKinematicLinks(arm);
+    if (links) links->Place(a, arm.frames, arm.q_dot);
     const Vector3 c = arm.X_PF.translation();
     dBodySetPosition(arm.tip_body, c.x(), c.y(), c.z());
     dMatrix3 R;
@@ -873,15 +533,13 @@ void SimBench::Impl::Collide() {
   object_geometry.X_PO.linear() = FromOde(dBodyGetRotation(object_body));
   object_geometry.X_PO.translation() = ToVector(dBodyGetPosition(object_body));
   dSpaceCollide(space.get(), this, &NearCallback);
-  if (model.link_collisions) CollideLinks();
+  if (links) links->Collide(link_targets, contact_group.get(), &truth);
 }
 
 void SimBench::Impl::OnNear(dGeomID g1, dGeomID g2) noexcept {
   const auto* t1 = static_cast<const GeomTag*>(dGeomGetData(g1));
   const auto* t2 = static_cast<const GeomTag*>(dGeomGetData(g2));
   if (t1 == nullptr || t2 == nullptr) return;
-  if (t1->kind == GeomKind::kLink) return OnLinkNear(g1, t1, g2, t2);
-  if (t2->kind == GeomKind::kLink) return OnLinkNear(g2, t2, g1, t1);
   // Order the pair: tip first, else object first.
   if (t2->kind == GeomKind::kTip ||
       (t2->kind == GeomKind::kObject && t1->kind == GeomKind::kStatic)) {
@@ -939,83 +597,6 @@ void SimBench::Impl::OnNear(dGeomID g1, dGeomID g2) noexcept {
     r.pos = pos;
     r.normal = normal;
   }
-}
-
-// A link (g1) near anything: its own arm is skipped (adjacent links overlap at
-// their joints; the PUMA's limits keep the others apart), every other contact
-// is recorded, and a contact joint is made where one side is dynamic (reduced
-// mode's kinematic links push the object and the tips, and feel nothing; full
-// mode's links are pushed back). A kinematic or static link in a static
-// surface or another kinematic link is recorded only.
-void SimBench::Impl::OnLinkNear(dGeomID g1, const GeomTag* t1, dGeomID g2,
-                                const GeomTag* t2) noexcept {
-  if ((t2->kind == GeomKind::kLink || t2->kind == GeomKind::kTip) && t2->finger == t1->finger)
-    return;
-  const PairSurface* surface = &link_link;
-  if (t2->kind == GeomKind::kObject) surface = &link_object;
-  if (t2->kind == GeomKind::kTip) surface = &link_tip;
-  if (t2->kind == GeomKind::kStatic) surface = &link_static[static_cast<std::size_t>(t2->finger)];
-  const int max_n =
-      std::min(model.ode.max_contacts_per_pair, static_cast<int>(collide_buffer.size()));
-  const int n = dCollide(g1, g2, max_n, &collide_buffer[0].geom, sizeof(dContact));
-  if (n <= 0) return;
-  dBodyID b1 = dGeomGetBody(g1);
-  dBodyID b2 = dGeomGetBody(g2);
-  const bool dynamic = (b1 != nullptr && !dBodyIsKinematic(b1)) ||
-                       (b2 != nullptr && !dBodyIsKinematic(b2));
-  for (int i = 0; i < n; ++i) {
-    dContact& c = collide_buffer[static_cast<std::size_t>(i)];
-    RecordLinkContact(*t1, *t2, c.geom);
-    if (!dynamic) continue;
-    c.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
-    c.surface.mu = surface->mu;
-    c.surface.soft_erp = surface->erp;
-    c.surface.soft_cfm = surface->cfm;
-    dJointID j = dJointCreateContact(world.get(), contact_group.get(), &c);
-    dJointAttach(j, b1, b2);
-  }
-}
-
-// One pair's contact this sample, the deepest point kept.
-void SimBench::Impl::RecordLinkContact(const GeomTag& link, const GeomTag& other,
-                                       const dContactGeom& c) noexcept {
-  LinkContactTruth r;
-  r.arm = link.finger;
-  r.link = link.link;
-  switch (other.kind) {
-    case GeomKind::kObject:
-      r.with = LinkContactWith::kObject;
-      break;
-    case GeomKind::kTip:
-      r.with = LinkContactWith::kTip;
-      r.other_arm = other.finger;
-      break;
-    case GeomKind::kLink:
-      r.with = LinkContactWith::kLink;
-      r.other_arm = other.finger;
-      r.other = other.link;
-      break;
-    case GeomKind::kStatic:
-      r.with = other.finger == 0   ? LinkContactWith::kSupport
-               : other.finger == 1 ? LinkContactWith::kPlatform
-                                   : LinkContactWith::kFixture;
-      if (r.with == LinkContactWith::kFixture) r.other = other.finger - 2;
-      break;
-  }
-  r.depth_m = c.depth;
-  r.p_P = ToVector(c.pos);
-  const int stored = std::min(truth.link_contact_count, kMaxLinkContacts);
-  for (int i = 0; i < stored; ++i) {
-    LinkContactTruth& e = truth.link_contacts[static_cast<std::size_t>(i)];
-    if (e.arm == r.arm && e.link == r.link && e.with == r.with && e.other_arm == r.other_arm &&
-        e.other == r.other) {
-      if (r.depth_m > e.depth_m) e = r;
-      return;
-    }
-  }
-  if (truth.link_contact_count < kMaxLinkContacts)
-    truth.link_contacts[static_cast<std::size_t>(truth.link_contact_count)] = r;
-  ++truth.link_contact_count;
 }
 
 // Contact forces of the step just taken → tip wrenches and ground truth.
@@ -1108,7 +689,7 @@ void SimBench::Impl::Step() {
     if (reduced) {
       IntegrateReduced(arm, dt);
       SetKinematicTip(arm);  // at the old pose, moving at the new velocity
-      SetKinematicLinks(arm);
+      if (links) links->Place(static_cast<int>(&arm - arms.data()), arm.frames, arm.q_dot);
     }
     arm.W_mount_P.setZero();
   }

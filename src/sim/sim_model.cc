@@ -187,6 +187,16 @@ void SelectObject(SimModel& model, const std::string& name) {
   throw InvalidArgument("no object '" + name + "' (have: " + names + ")");
 }
 
+double TripodSeatLift(const SupportModel& tripod, double radius_m) {
+  const double reach = radius_m + tripod.seat_radius_m, rc = tripod.seat_circle_radius_m;
+  if (!(reach > rc))
+    throw InvalidArgument("a ball of radius " + std::to_string(radius_m) +
+                          " m falls through the tripod's seats (object radius + seat radius " +
+                          std::to_string(reach) + " m is not wider than the seat circle's " +
+                          std::to_string(rc) + " m)");
+  return std::sqrt(reach * reach - rc * rc);
+}
+
 void ResizeObject(SimModel& model, double radius_m) {
   ObjectModel& o = model.object;
   if (o.shape != ObjectShape::kSphere)
@@ -195,17 +205,8 @@ void ResizeObject(SimModel& model, double radius_m) {
   const SupportModel& s = model.Support(o.support);
   if (s.kind == SupportKind::kTripod) {
     // The seats stay at the height the configured ball puts them.
-    const double rc = s.seat_circle_radius_m;
-    const auto lift = [&](double r) {
-      const double reach = r + s.seat_radius_m;
-      if (!(reach > rc))
-        throw InvalidArgument("a ball of radius " + std::to_string(r) +
-                              " m falls through the seats (circle radius " + std::to_string(rc) +
-                              " m)");
-      return std::sqrt(reach * reach - rc * rc);
-    };
-    const double z_seat = o.p_PoOo_P.z() - lift(o.radius_m);
-    o.p_PoOo_P.z() = z_seat + lift(radius_m);
+    const double z_seat = o.p_PoOo_P.z() - TripodSeatLift(s, o.radius_m);
+    o.p_PoOo_P.z() = z_seat + TripodSeatLift(s, radius_m);
   } else {
     o.p_PoOo_P.z() += radius_m - o.radius_m;  // on the pedestal's top
   }

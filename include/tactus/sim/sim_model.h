@@ -239,6 +239,11 @@ SimModel LoadSimModel(const std::string& testbed_yaml);
 
 /// Makes `name` the active object. @throws InvalidArgument listing the names.
 void SelectObject(SimModel& model, const std::string& name);
+/// How far above the centres of a tripod's seat balls a ball of radius
+/// `radius_m` rests on them: √((r + r_seat)² − r_circle²) [m]. @throws
+/// InvalidArgument when it would fall through (r + r_seat ≤ r_circle).
+double TripodSeatLift(const SupportModel& tripod, double radius_m);
+
 /// Gives the active object another size — a sphere's radius, or a box's half
 /// extents — and re-seats it on its support, which stays where the file put
 /// it (built for the object as configured): a ball on the tripod's seats at
