@@ -22,9 +22,10 @@ using kinematics::PoseFromUrdf;
 // this (the STL's single-precision coordinates round at ~1e-7 m).
 constexpr double kConvexTolerance_m = 1e-5;
 
-// The mesh's vertices (joined) and triangles, scaled, wound outward, and
-// checked convex.
-void ReadConvexMesh(const std::string& file, const Vector3& scale, const std::string& where,
+// The mesh's vertices (joined, about their centroid: ODE's convex geom wants
+// its origin inside the hull) and triangles, scaled, wound outward, and
+// checked convex. Returns the centroid, in the mesh's frame.
+Vector3 ReadConvexMesh(const std::string& file, const Vector3& scale, const std::string& where,
                     LinkShape* shape) {
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
@@ -58,13 +59,14 @@ void ReadConvexMesh(const std::string& file, const Vector3& scale, const std::st
   Vector3 centroid = Vector3::Zero();
   for (const Vector3& v : shape->vertices) centroid += v;
   centroid /= static_cast<double>(shape->vertices.size());
+  for (Vector3& v : shape->vertices) v -= centroid;
   for (std::size_t f = 0; f < shape->faces.size(); ++f) {
     auto& t = shape->faces[f];
     const Vector3& a = shape->vertices[static_cast<std::size_t>(t[0])];
     Vector3 n = (shape->vertices[static_cast<std::size_t>(t[1])] - a)
                     .cross(shape->vertices[static_cast<std::size_t>(t[2])] - a);
     if (n.norm() < 1e-14) continue;  // degenerate sliver; its neighbours bound the hull
-    if (n.dot(a - centroid) < 0.0) {
+    if (n.dot(a) < 0.0) {  // the centroid, inside, is the origin
       std::swap(t[1], t[2]);
       n = -n;
     }
@@ -78,18 +80,20 @@ void ReadConvexMesh(const std::string& file, const Vector3& scale, const std::st
         throw ConfigError(s.str());
       }
   }
+  return centroid;
 }
 
 LinkShape ReadShape(const urdf::Collision& c, const std::filesystem::path& folder,
                     const std::string& where) {
   LinkShape s;
+  Vector3 centroid = Vector3::Zero();  // a mesh's, where its vertices are centred
   if (!c.geometry) throw ConfigError(where + ": <collision> without <geometry>");
   switch (c.geometry->type) {
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
       s.kind = LinkShape::Kind::kConvex;
-      ReadConvexMesh((folder / m.filename).string(), Vector3(m.scale.x, m.scale.y, m.scale.z),
-                     where, &s);
+      centroid = ReadConvexMesh((folder / m.filename).string(),
+                                Vector3(m.scale.x, m.scale.y, m.scale.z), where, &s);
       break;
     }
     case urdf::Geometry::CYLINDER: {
@@ -114,16 +118,7 @@ LinkShape ReadShape(const urdf::Collision& c, const std::filesystem::path& folde
       (s.kind == LinkShape::Kind::kSphere && !(s.radius_m > 0.0)) ||
       (s.kind == LinkShape::Kind::kBox && !(s.half_extents_m.minCoeff() > 0.0)))
     throw ConfigError(where + ": a collision primitive with a zero or negative size");
-  s.X_SoG_S = PoseFromUrdf(c.origin);
-  if (s.kind == LinkShape::Kind::kConvex) {
-    // ODE's convex geom wants its origin inside the hull: re-centre on the
-    // vertices' centroid (inside, the hull being convex).
-    Vector3 centroid = Vector3::Zero();
-    for (const Vector3& v : s.vertices) centroid += v;
-    centroid /= static_cast<double>(s.vertices.size());
-    for (Vector3& v : s.vertices) v -= centroid;
-    s.X_SoG_S = s.X_SoG_S * Eigen::Translation3d(centroid);
-  }
+  s.X_SoG_S = PoseFromUrdf(c.origin) * Eigen::Translation3d(centroid);
   return s;
 }
 
